@@ -1,0 +1,259 @@
+#include "case_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "lattice_fill.hpp"
+#include "neighbour/cell_list.hpp"
+#include "params/input_error.hpp"
+#include "patch_sampler.hpp"
+#include "point_dedup.hpp"
+
+namespace sph {
+
+namespace {
+
+template <int D>
+struct Builder {
+  const CaseInput& in;
+  double h, dx, ds, r0, g, rho0, c;
+  std::map<std::string, int> tag_index;
+  std::vector<std::string> tags;
+  std::vector<AnalyticWall<D>> walls;
+  std::vector<Vec<D>> bpts;  // boundary particles
+  std::vector<int> btag;
+  std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
+
+  explicit Builder(const CaseInput& i) : in(i) {
+    h = in["resolution"].real("h");
+    dx = h / in["resolution"].real("h_over_dx");
+    ds = dx * in["resolution"].real("boundary_spacing");
+    r0 = in["physics"].real("r0") > 0 ? in["physics"].real("r0") : dx;
+    g = in["physics"].real("g");
+    rho0 = in["physics"].real("rho0");
+    c = in["physics"].real("c");
+    if (r0 >= 2 * h)
+      throw InputError(fmt::format("{}: r0 = {:g} m must be smaller than the kernel support 2h = {:g} m",
+                                   in["physics"].where("r0"), r0, 2 * h));
+  }
+
+  int tag(const std::string& name) {
+    auto it = tag_index.find(name);
+    if (it != tag_index.end()) return it->second;
+    tag_index[name] = static_cast<int>(tags.size());
+    tags.push_back(name);
+    return static_cast<int>(tags.size()) - 1;
+  }
+
+  void add_walls() {
+    for (const ParamSet& w : in.list("wall")) {
+      AnalyticWall<D> aw;
+      aw.type = w.str("type") == "plane" ? AnalyticWall<D>::Type::Plane : AnalyticWall<D>::Type::Patch;
+      aw.point = w.vec<D>("point");
+      const Vec<D> n = w.vec<D>("normal");
+      if (n.norm() < 1e-12) throw InputError(w.where("normal") + ": the normal must not be zero");
+      aw.normal = n.normalized();
+      aw.tag = tag(w.str("tag"));
+      if (aw.type == AnalyticWall<D>::Type::Patch) {
+        const auto e = w.vec_list<D>("edges");
+        if (static_cast<int>(e.size()) != D - 1)
+          throw InputError(fmt::format("{}: a patch in {}D needs {} edge vector(s), got {}", w.where("edges"), D,
+                                       D - 1, e.size()));
+        for (int k = 0; k < D - 1; ++k) {
+          if (e[k].norm() < 1e-12) throw InputError(w.where("edges") + ": an edge vector is zero");
+          if (std::abs(e[k].normalized().dot(aw.normal)) > 1e-6)
+            throw InputError(w.where("edges") + ": the edges must be perpendicular to the normal");
+          aw.edges[k] = e[k];
+        }
+        if constexpr (D == 3)
+          if (std::abs(e[0].normalized().dot(e[1].normalized())) > 1e-6)
+            throw InputError(w.where("edges") + ": the two edges of a patch must be perpendicular");
+      } else if (w.has("edges") && !w.vec_list<D>("edges").empty()) {
+        throw InputError(w.where("edges") + ": 'edges' is for type = \"patch\" only");
+      }
+      if (w.str("representation") == "analytic") {
+        walls.push_back(aw);
+      } else {
+        if (aw.type == AnalyticWall<D>::Type::Plane)
+          throw InputError(w.where("representation") +
+                           ": an infinite plane cannot be made of particles; use type = \"patch\" with 'edges'");
+        for (const auto& p : sample_patch<D>(aw.point, aw.edges, ds)) {
+          bpts.push_back(p);
+          btag.push_back(aw.tag);
+        }
+      }
+    }
+  }
+
+  void add_boxes() {
+    for (const ParamSet& b : in.list("box")) {
+      const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+      for (int d = 0; d < D; ++d)
+        if (!(hi[d] > lo[d])) throw InputError(b.where("max") + ": must exceed 'min' in every coordinate");
+      const int t = tag(b.str("tag"));
+      for (const auto& p : sample_box_surface<D>(lo, hi, ds)) {
+        bpts.push_back(p);
+        btag.push_back(t);
+      }
+      solids.emplace_back(lo, hi);
+    }
+  }
+
+  CaseData<D> build(BuildSummary* sum) {
+    add_walls();
+    add_boxes();
+    // boundary particles: remove duplicates along shared edges
+    const auto keep = unique_points<D>(bpts, 0.25 * ds);
+    std::vector<Vec<D>> bp;
+    std::vector<int> bt;
+    for (auto k : keep) {
+      bp.push_back(bpts[k]);
+      bt.push_back(btag[k]);
+    }
+    std::array<std::vector<double>, D> bx;
+    for (int d = 0; d < D; ++d)
+      for (const auto& p : bp) bx[d].push_back(p[d]);
+    CellList<D> bcells;
+    bcells.build(bx, bp.size(), r0);
+
+    const ParamSet& dom = in["domain"];
+    const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
+    for (int d = 0; d < D; ++d)
+      if (!(dhi[d] > dlo[d])) throw InputError(dom.where("max") + ": must exceed 'min' in every coordinate");
+
+    const double keep_dist = r0 * (1.0 - 1e-6);
+    const bool hydro = in["physics"].str("initial_density") == "hydrostatic";
+    const double mass = rho0 * std::pow(dx, D);
+    std::vector<Vec<D>> fpts, fvel;
+    std::vector<double> frho;
+    double max_height = 0;
+    for (const ParamSet& f : in.list("fluid")) {
+      const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
+      for (int d = 0; d < D; ++d) {
+        if (!(hi[d] > lo[d])) throw InputError(f.where("max") + ": must exceed 'min' in every coordinate");
+        if (lo[d] < dlo[d] || hi[d] > dhi[d])
+          throw InputError(fmt::format("{}: the fluid box [{}] - [{}] is not inside the domain [{}] - [{}]",
+                                       f.where("min"), str(lo), str(hi), str(dlo), str(dhi)));
+      }
+      const Vec<D> vel = f.has("velocity") ? f.vec<D>("velocity") : Vec<D>::Zero();
+      const double top = hi[up_axis<D>()];
+      max_height = std::max(max_height, hi[up_axis<D>()] - lo[up_axis<D>()]);
+      std::size_t kept = 0;
+      for (const auto& p : lattice_points<D>(lo, hi, dx)) {
+        if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
+        fpts.push_back(p);
+        fvel.push_back(vel);
+        frho.push_back(hydro ? rho0 + rho0 * g * (top - p[up_axis<D>()]) / (c * c) : rho0);
+        ++kept;
+      }
+      if (kept == 0)
+        throw InputError(fmt::format("{}: this fluid box holds no particle once those within r0 = {:g} m of a "
+                                     "boundary are removed", f.where("min"), r0));
+    }
+    // overlapping fluid boxes: keep the first particle at a site
+    const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
+
+    CaseData<D> cd;
+    cd.dx = dx;
+    cd.r0 = r0;
+    cd.D_rep = in["physics"].real("D") > 0 ? in["physics"].real("D") : 5.0 * g * std::max(max_height, dx);
+    cd.walls = walls;
+    cd.tags = tags;
+    auto& P = cd.particles;
+    for (auto k : fkeep) P.push(fpts[k], fvel[k], mass, frho[k], Kind::Fluid, -1);
+    for (std::size_t k = 0; k < bp.size(); ++k)
+      P.push(bp[k], Vec<D>::Zero(), mass, rho0, Kind::Boundary, bt[k]);
+    if (sum) summarize(cd, *sum);
+    return cd;
+  }
+
+  bool clear_of_boundaries(const Vec<D>& p, const std::vector<Vec<D>>& bp, const CellList<D>& bcells,
+                           double keep_dist) const {
+    for (const auto& w : walls) {
+      Vec<D> n;
+      if (w.distance(p, n) < keep_dist) return false;
+    }
+    for (const auto& [lo, hi] : solids) {
+      bool inside = true;
+      for (int d = 0; d < D; ++d) inside = inside && p[d] > lo[d] - keep_dist && p[d] < hi[d] + keep_dist;
+      if (inside) return false;
+    }
+    bool near = false;
+    bcells.for_each_near(p, [&](std::uint32_t j) {
+      if (!near && (bp[j] - p).norm() < keep_dist) near = true;
+    });
+    return !near;
+  }
+
+  static std::string str(const Vec<D>& v) {
+    std::string s;
+    for (int d = 0; d < D; ++d) s += fmt::format("{}{:g}", d ? ", " : "", v[d]);
+    return s;
+  }
+
+  void summarize(const CaseData<D>& cd, BuildSummary& s) const {
+    s = {};
+    s.dx = dx; s.h = h; s.r0 = r0; s.D_rep = cd.D_rep; s.boundary_spacing = ds;
+    const auto& P = cd.particles;
+    std::map<std::pair<int, int>, PartSummary> parts;  // (kind, tag)
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      auto& ps = parts[{P.kind[i], P.tag[i]}];
+      if (ps.count == 0) {
+        ps.tag = P.tag[i] >= 0 ? tags[P.tag[i]] : "fluid";
+        ps.kind = P.kind[i] == 0 ? "fluid" : "boundary particles";
+        ps.lo.assign(D, 1e300);
+        ps.hi.assign(D, -1e300);
+      }
+      ++ps.count;
+      for (int d = 0; d < D; ++d) {
+        ps.lo[d] = std::min(ps.lo[d], P.x[d][i]);
+        ps.hi[d] = std::max(ps.hi[d], P.x[d][i]);
+      }
+      if (P.kind[i] == 0) { ++s.fluid; s.fluid_mass += P.m[i]; } else { ++s.boundary; }
+    }
+    for (auto& [k, ps] : parts) s.parts.push_back(ps);
+    for (const auto& w : walls) {
+      PartSummary ps;
+      ps.tag = tags[w.tag];
+      ps.kind = w.type == AnalyticWall<D>::Type::Plane ? "analytic plane" : "analytic patch";
+      s.parts.push_back(ps);
+    }
+    s.walls = walls.size();
+  }
+};
+
+}  // namespace
+
+std::string BuildSummary::text() const {
+  std::string out = fmt::format("h = {:g} m, dx = {:g} m, boundary spacing = {:g} m, r0 = {:g} m, D = {:g} m^2/s^2\n",
+                                h, dx, boundary_spacing, r0, D_rep);
+  out += fmt::format("{:<20} {:<20} {:>10}  bounding box\n", "part", "kind", "particles");
+  for (const auto& p : parts) {
+    std::string bb;
+    if (!p.lo.empty()) {
+      bb = "[";
+      for (size_t d = 0; d < p.lo.size(); ++d) bb += fmt::format("{}{:.4g}", d ? ", " : "", p.lo[d]);
+      bb += "] - [";
+      for (size_t d = 0; d < p.hi.size(); ++d) bb += fmt::format("{}{:.4g}", d ? ", " : "", p.hi[d]);
+      bb += "]";
+    }
+    out += fmt::format("{:<20} {:<20} {:>10}  {}\n", p.tag, p.kind, p.count, bb);
+  }
+  out += fmt::format("total: {} fluid, {} boundary particles, {} analytic walls; fluid mass {:.4g} kg{}\n", fluid,
+                     boundary, walls, fluid_mass, "");
+  return out;
+}
+
+template <int D>
+CaseData<D> build_case(const CaseInput& in, BuildSummary* summary) {
+  Builder<D> b(in);
+  return b.build(summary);
+}
+
+template CaseData<2> build_case<2>(const CaseInput&, BuildSummary*);
+template CaseData<3> build_case<3>(const CaseInput&, BuildSummary*);
+
+}  // namespace sph

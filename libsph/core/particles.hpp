@@ -1,0 +1,65 @@
+#pragma once
+// Particles as a structure of arrays. Fluid and boundary particles share the arrays; `kind`
+// tells them apart. Boundary particles only exert the repulsive force of eq. (6).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace sph {
+
+enum class Kind : std::uint8_t { Fluid = 0, Boundary = 1, Body = 2 };
+
+template <int D>
+struct Particles {
+  std::array<std::vector<double>, D> x, v;  // position [m], velocity [m/s]
+  std::vector<double> rho, p, m;            // density [kg/m^3], pressure [Pa], mass [kg] (kg/m in 2D)
+  std::vector<std::uint8_t> kind;           // Kind
+  std::vector<std::int32_t> tag;            // boundary group (index into the case's tag names); -1 for fluid
+  std::vector<std::int64_t> id;             // stable id, kept through reorderings
+
+  std::size_t size() const { return rho.size(); }
+  Vec<D> pos(std::size_t i) const {
+    Vec<D> r;
+    for (int d = 0; d < D; ++d) r[d] = x[d][i];
+    return r;
+  }
+  Vec<D> vel(std::size_t i) const {
+    Vec<D> r;
+    for (int d = 0; d < D; ++d) r[d] = v[d][i];
+    return r;
+  }
+  void push(const Vec<D>& pos, const Vec<D>& vel, double mass, double density, Kind k, std::int32_t t) {
+    for (int d = 0; d < D; ++d) {
+      x[d].push_back(pos[d]);
+      v[d].push_back(vel[d]);
+    }
+    rho.push_back(density);
+    p.push_back(0.0);
+    m.push_back(mass);
+    kind.push_back(static_cast<std::uint8_t>(k));
+    tag.push_back(t);
+    id.push_back(static_cast<std::int64_t>(id.size()));
+  }
+  std::size_t count(Kind k) const {
+    std::size_t n = 0;
+    for (auto c : kind) n += (c == static_cast<std::uint8_t>(k));
+    return n;
+  }
+  // Apply a permutation: element i of the result is element perm[i] of the input.
+  void permute(const std::vector<std::uint32_t>& perm) {
+    auto apply = [&](auto& a) {
+      auto tmp = a;
+      for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = a[perm[i]];
+      a.swap(tmp);
+    };
+    for (int d = 0; d < D; ++d) {
+      apply(x[d]);
+      apply(v[d]);
+    }
+    apply(rho); apply(p); apply(m); apply(kind); apply(tag); apply(id);
+  }
+};
+
+}  // namespace sph

@@ -1,0 +1,163 @@
+#include "io/case_file.hpp"
+
+#include <fmt/format.h>
+
+#include "io/hdf5_file.hpp"
+#include "params/input_error.hpp"
+
+namespace sph {
+
+namespace {
+constexpr std::int64_t kFormat = 1;
+}
+
+template <int D>
+void write_case_file(const std::string& path, const CaseData<D>& c, const CaseInput& in, const Schema& schema) {
+  h5::write_atomically(path, [&](h5::File& f) {
+    const auto& P = c.particles;
+    const std::size_t n = P.size();
+    std::vector<double> x(n * D), v(n * D);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) {
+        x[i * D + d] = P.x[d][i];
+        v[i * D + d] = P.v[d][i];
+      }
+    f.write("/particles/x", x, D);
+    f.write("/particles/v", v, D);
+    f.write("/particles/rho", P.rho);
+    f.write("/particles/mass", P.m);
+    f.write("/particles/id", P.id);
+    f.write("/particles/kind", P.kind);
+    f.write("/particles/tag", P.tag);
+    std::vector<std::uint8_t> type, active;
+    std::vector<double> point, normal, edges;
+    std::vector<std::int32_t> tag;
+    for (const auto& w : c.walls) {
+      type.push_back(static_cast<std::uint8_t>(w.type));
+      active.push_back(w.active ? 1 : 0);
+      for (int d = 0; d < D; ++d) {
+        point.push_back(w.point[d]);
+        normal.push_back(w.normal[d]);
+      }
+      for (const auto& e : w.edges)
+        for (int d = 0; d < D; ++d) edges.push_back(e[d]);
+      tag.push_back(w.tag);
+    }
+    f.group("/walls");
+    f.write("/walls/type", type);
+    f.write("/walls/active", active);
+    f.write("/walls/point", point, D);
+    f.write("/walls/normal", normal, D);
+    f.write("/walls/edges", edges, (D - 1) * D);
+    f.write("/walls/tag", tag);
+    f.write("/tags", c.tags);
+    f.group("/parameters");
+    for (const auto& s : schema.sections) {
+      if (s.is_array) continue;
+      const ParamSet& ps = in[s.name];
+      for (const auto& p : s.params) {
+        const std::string key = s.name + "." + p.key;
+        const ParamValue& val = ps.get(p.key);
+        switch (p.type) {
+          case ParamType::Real:
+          case ParamType::Integer:
+          case ParamType::Boolean: f.attr("/parameters", key, val.num); break;
+          case ParamType::String:
+          case ParamType::Choice: f.attr("/parameters", key, val.str); break;
+          default: {
+            std::string t;
+            for (const auto& row : val.vecs) {
+              t += t.empty() ? "[" : ", [";
+              for (std::size_t k = 0; k < row.size(); ++k) t += fmt::format("{}{:g}", k ? ", " : "", row[k]);
+              t += "]";
+            }
+            f.attr("/parameters", key, t);
+          }
+        }
+        if (p.unit != "-") f.attr("/parameters", key + ".unit", p.unit);
+      }
+    }
+    f.attr("/", "format", kFormat);
+    f.attr("/", "dim", static_cast<std::int64_t>(D));
+    f.attr("/", "dx", c.dx);
+    f.attr("/", "r0", c.r0);
+    f.attr("/", "D", c.D_rep);
+    f.attr("/", "source", c.source);
+    f.attr("/", "source_file", c.source_file);
+    f.attr("/", "overrides", c.overrides);
+  });
+}
+
+int case_file_dim(const std::string& path) {
+  h5::File f = h5::File::open(path);
+  if (!f.has_attr("/", "format") || !f.has_attr("/", "dim"))
+    throw InputError(fmt::format("{}: not a case file written by sphgeom (no 'format'/'dim' attributes)", path));
+  return static_cast<int>(f.attr_int("/", "dim"));
+}
+
+template <int D>
+CaseData<D> read_case_file(const std::string& path) {
+  h5::File f = h5::File::open(path);
+  if (case_file_dim(path) != D) throw InputError(fmt::format("{}: expected a {}D case", path, D));
+  CaseData<D> c;
+  c.dx = f.attr_double("/", "dx");
+  c.r0 = f.attr_double("/", "r0");
+  c.D_rep = f.attr_double("/", "D");
+  c.source = f.attr_string("/", "source");
+  c.source_file = f.attr_string("/", "source_file");
+  c.overrides = f.attr_string("/", "overrides");
+  std::size_t cols = 0;
+  const auto x = f.read_double("/particles/x", &cols);
+  const auto v = f.read_double("/particles/v");
+  auto& P = c.particles;
+  P.rho = f.read_double("/particles/rho");
+  P.m = f.read_double("/particles/mass");
+  P.id = f.read_int64("/particles/id");
+  P.kind = f.read_uint8("/particles/kind");
+  P.tag = f.read_int32("/particles/tag");
+  const std::size_t n = P.rho.size();
+  if ((n && cols != static_cast<std::size_t>(D)) || x.size() != n * D || v.size() != n * D || P.m.size() != n ||
+      P.id.size() != n || P.kind.size() != n || P.tag.size() != n)
+    throw InputError(fmt::format("{}: inconsistent particle arrays", path));
+  P.p.assign(n, 0.0);
+  for (int d = 0; d < D; ++d) {
+    P.x[d].resize(n);
+    P.v[d].resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      P.x[d][i] = x[i * D + d];
+      P.v[d][i] = v[i * D + d];
+    }
+  }
+  const auto type = f.read_uint8("/walls/type");
+  const auto active = f.read_uint8("/walls/active");
+  const auto point = f.read_double("/walls/point");
+  const auto normal = f.read_double("/walls/normal");
+  const auto edges = f.read_double("/walls/edges");
+  const auto wtag = f.read_int32("/walls/tag");
+  const std::size_t nw = type.size();
+  if (point.size() != nw * D || normal.size() != nw * D || edges.size() != nw * (D - 1) * D || wtag.size() != nw ||
+      active.size() != nw)
+    throw InputError(fmt::format("{}: inconsistent wall arrays", path));
+  for (std::size_t k = 0; k < nw; ++k) {
+    AnalyticWall<D> w;
+    w.type = static_cast<typename AnalyticWall<D>::Type>(type[k]);
+    w.active = active[k] != 0;
+    for (int d = 0; d < D; ++d) {
+      w.point[d] = point[k * D + d];
+      w.normal[d] = normal[k * D + d];
+    }
+    for (int e = 0; e < D - 1; ++e)
+      for (int d = 0; d < D; ++d) w.edges[e][d] = edges[(k * (D - 1) + e) * D + d];
+    w.tag = wtag[k];
+    c.walls.push_back(w);
+  }
+  c.tags = f.read_strings("/tags");
+  return c;
+}
+
+template void write_case_file<2>(const std::string&, const CaseData<2>&, const CaseInput&, const Schema&);
+template void write_case_file<3>(const std::string&, const CaseData<3>&, const CaseInput&, const Schema&);
+template CaseData<2> read_case_file<2>(const std::string&);
+template CaseData<3> read_case_file<3>(const std::string&);
+
+}  // namespace sph

@@ -1,0 +1,284 @@
+#include "io/hdf5_file.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "params/input_error.hpp"
+
+namespace sph::h5 {
+
+namespace {
+
+struct Quiet {  // silence HDF5's own error stack printing; we report errors ourselves
+  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const Quiet quiet;
+
+void check(herr_t e, const std::string& what) {
+  if (e < 0) throw std::runtime_error("HDF5: " + what);
+}
+
+struct Handle {  // closes any HDF5 object id
+  hid_t id;
+  explicit Handle(hid_t i, const std::string& what) : id(i) {
+    if (i < 0) throw std::runtime_error("HDF5: " + what);
+  }
+  ~Handle() {
+    if (id >= 0) H5Oclose(id);
+  }
+  operator hid_t() const { return id; }
+};
+struct Space {
+  hid_t id;
+  explicit Space(hid_t i) : id(i) {}
+  ~Space() { H5Sclose(id); }
+  operator hid_t() const { return id; }
+};
+struct Type {
+  hid_t id;
+  explicit Type(hid_t i) : id(i) {}
+  ~Type() { H5Tclose(id); }
+  operator hid_t() const { return id; }
+};
+
+template <class T>
+void write_numbers(hid_t file, const std::string& path, const std::string& name, const std::vector<T>& v,
+                   std::size_t cols, hid_t mem_type, hid_t file_type) {
+  if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
+  hsize_t dims[2] = {static_cast<hsize_t>(v.size() / cols), static_cast<hsize_t>(cols)};
+  const int rank = cols > 1 ? 2 : 1;
+  Space space(H5Screate_simple(rank, dims, nullptr));
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (dims[0] >= 4096) {
+    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), dims[1]};
+    H5Pset_chunk(dcpl, rank, chunk);
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 4);
+  }
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t d = H5Dcreate2(file, name.c_str(), file_type, space, lcpl, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
+  H5Pclose(lcpl);
+  Handle ds(d, fmt::format("cannot create dataset {} in {}", name, path));
+  if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+                        fmt::format("cannot write dataset {} in {}", name, path));
+}
+
+template <class T>
+std::vector<T> read_numbers(hid_t file, const std::string& path, const std::string& name, hid_t mem_type,
+                            std::size_t* cols) {
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    throw InputError(fmt::format("{}: dataset {} is missing", path, name));
+  Handle ds(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path));
+  Space space(H5Dget_space(ds));
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 1 || rank > 2) throw InputError(fmt::format("{}: dataset {} has rank {}", path, name, rank));
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  if (cols) *cols = rank == 2 ? dims[1] : 1;
+  std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
+  if (!v.empty() && H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path, name));
+  return v;
+}
+
+}  // namespace
+
+File File::create(const std::string& path) {
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", path));
+  return File(id, path);
+}
+
+File File::open(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path));
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw InputError(fmt::format("{}: not a readable HDF5 file (truncated or corrupt?)", path));
+  return File(id, path);
+}
+
+File::~File() { close(); }
+
+void File::close() {
+  if (id_ >= 0) {
+    H5Fclose(id_);
+    id_ = -1;
+  }
+}
+
+void File::group(const std::string& name) {
+  if (exists(name)) return;
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t g = H5Gcreate2(id_, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  H5Pclose(lcpl);
+  if (g < 0) throw std::runtime_error(fmt::format("{}: cannot create group {}", path_, name));
+  H5Gclose(g);
+}
+
+bool File::exists(const std::string& name) const {
+  if (name == "/") return true;
+  // check each path component so that H5Lexists never sees a missing parent
+  std::string cur;
+  size_t pos = 0;
+  while (pos != std::string::npos) {
+    size_t next = name.find('/', pos + 1);
+    cur = name.substr(0, next);
+    if (!cur.empty() && cur != "/" && H5Lexists(id_, cur.c_str(), H5P_DEFAULT) <= 0) return false;
+    pos = next;
+  }
+  return true;
+}
+
+void File::write(const std::string& n, const std::vector<double>& v, std::size_t c) {
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE);
+}
+void File::write(const std::string& n, const std::vector<std::int64_t>& v, std::size_t c) {
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT64, H5T_STD_I64LE);
+}
+void File::write(const std::string& n, const std::vector<std::int32_t>& v, std::size_t c) {
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT32, H5T_STD_I32LE);
+}
+void File::write(const std::string& n, const std::vector<std::uint8_t>& v, std::size_t c) {
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_UINT8, H5T_STD_U8LE);
+}
+
+void File::write(const std::string& name, const std::vector<std::string>& v) {
+  std::vector<const char*> ptrs;
+  for (const auto& s : v) ptrs.push_back(s.c_str());
+  hsize_t dims[1] = {v.size()};
+  Space space(H5Screate_simple(1, dims, nullptr));
+  Type t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t, H5T_VARIABLE);
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  Handle ds(H5Dcreate2(id_, name.c_str(), t, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
+            fmt::format("cannot create {} in {}", name, path_));
+  H5Pclose(lcpl);
+  if (!v.empty()) check(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write strings " + name);
+}
+
+std::vector<double> File::read_double(const std::string& n, std::size_t* cols) const {
+  return read_numbers<double>(id_, path_, n, H5T_NATIVE_DOUBLE, cols);
+}
+std::vector<std::int64_t> File::read_int64(const std::string& n) const {
+  return read_numbers<std::int64_t>(id_, path_, n, H5T_NATIVE_INT64, nullptr);
+}
+std::vector<std::int32_t> File::read_int32(const std::string& n) const {
+  return read_numbers<std::int32_t>(id_, path_, n, H5T_NATIVE_INT32, nullptr);
+}
+std::vector<std::uint8_t> File::read_uint8(const std::string& n) const {
+  return read_numbers<std::uint8_t>(id_, path_, n, H5T_NATIVE_UINT8, nullptr);
+}
+
+std::vector<std::string> File::read_strings(const std::string& name) const {
+  if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  Space space(H5Dget_space(ds));
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  Type t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t, H5T_VARIABLE);
+  std::vector<char*> ptrs(n, nullptr);
+  std::vector<std::string> out;
+  if (n && H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+    throw InputError(fmt::format("{}: dataset {} cannot be read", path_, name));
+  for (auto* p : ptrs) out.emplace_back(p ? p : "");
+  if (n) H5Dvlen_reclaim(t, space, H5P_DEFAULT, ptrs.data());
+  return out;
+}
+
+void File::attr(const std::string& obj, const std::string& name, double v) {
+  Space s(H5Screate(H5S_SCALAR));
+  if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
+  hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+}
+void File::attr(const std::string& obj, const std::string& name, std::int64_t v) {
+  Space s(H5Screate(H5S_SCALAR));
+  if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
+  hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  H5Awrite(a, H5T_NATIVE_INT64, &v);
+  H5Aclose(a);
+}
+void File::attr(const std::string& obj, const std::string& name, const std::string& v) {
+  Space s(H5Screate(H5S_SCALAR));
+  Type t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t, v.size() + 1);
+  H5Tset_strpad(t, H5T_STR_NULLTERM);
+  if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
+  hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  H5Awrite(a, t, v.c_str());
+  H5Aclose(a);
+}
+
+bool File::has_attr(const std::string& obj, const std::string& name) const {
+  return H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+double File::attr_double(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) throw InputError(fmt::format("{}: attribute {} of {} is missing", path_, name, obj));
+  hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  double v = 0;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+std::int64_t File::attr_int(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) throw InputError(fmt::format("{}: attribute {} of {} is missing", path_, name, obj));
+  hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  std::int64_t v = 0;
+  H5Aread(a, H5T_NATIVE_INT64, &v);
+  H5Aclose(a);
+  return v;
+}
+std::string File::attr_string(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) throw InputError(fmt::format("{}: attribute {} of {} is missing", path_, name, obj));
+  hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  Type ft(H5Aget_type(a));
+  const size_t n = H5Tget_size(ft);
+  std::string s(n, '\0');
+  Type mt(H5Tcopy(H5T_C_S1));
+  H5Tset_size(mt, n);
+  H5Aread(a, mt, s.data());
+  H5Aclose(a);
+  s.resize(std::strlen(s.c_str()));
+  return s;
+}
+
+namespace {
+herr_t collect_attr(hid_t, const char* name, const H5A_info_t*, void* op) {
+  static_cast<std::vector<std::string>*>(op)->emplace_back(name);
+  return 0;
+}
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* op) {
+  static_cast<std::vector<std::string>*>(op)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> File::attr_names(const std::string& obj) const {
+  std::vector<std::string> out;
+  H5Aiterate_by_name(id_, obj.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attr, &out, H5P_DEFAULT);
+  return out;
+}
+
+std::vector<std::string> File::children(const std::string& g) const {
+  std::vector<std::string> out;
+  if (!exists(g)) return out;
+  H5Literate_by_name(id_, g.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_link, &out, H5P_DEFAULT);
+  return out;
+}
+
+}  // namespace sph::h5

@@ -1,0 +1,114 @@
+#pragma once
+// Cell-linked list on a uniform grid of cell size >= the interaction radius: particles are
+// bucketed by a counting sort, and each particle's neighbours are found in the 3^D cells
+// around its own. One implementation for 2D and 3D.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class CellList {
+ public:
+  // Build from coordinate arrays x[d][0..n). `cell` is the cell edge (>= search radius).
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell) {
+    cell_ = cell;
+    inv_ = 1.0 / cell;
+    std::array<double, D> lo, hi;
+    lo.fill(std::numeric_limits<double>::max());
+    hi.fill(std::numeric_limits<double>::lowest());
+    for (int d = 0; d < D; ++d)
+      for (std::size_t i = 0; i < n; ++i) {
+        lo[d] = std::min(lo[d], x[d][i]);
+        hi[d] = std::max(hi[d], x[d][i]);
+      }
+    std::size_t total = 1;
+    for (int d = 0; d < D; ++d) {
+      if (n == 0) { lo[d] = 0; hi[d] = 0; }
+      origin_[d] = lo[d];
+      dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * inv_)) + 1;
+      total *= static_cast<std::size_t>(dims_[d]);
+    }
+    if (total > std::max<std::size_t>(64 * n + 1024, 1u << 20))
+      throw std::runtime_error("cell list: particle cloud too sparse for a uniform grid (particles far outside the domain?)");
+    cell_of_.resize(n);
+    start_.assign(total + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::int64_t c = 0;
+      for (int d = D - 1; d >= 0; --d) {
+        std::int64_t k = static_cast<std::int64_t>((x[d][i] - origin_[d]) * inv_);
+        k = std::clamp<std::int64_t>(k, 0, dims_[d] - 1);
+        c = c * dims_[d] + k;
+      }
+      cell_of_[i] = static_cast<std::uint32_t>(c);
+      ++start_[c + 1];
+    }
+    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+    order_.resize(n);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  // Calls f(j) for every particle j in the 3^D cells around particle i (i itself included);
+  // the caller checks the distance.
+  template <class F>
+  void for_each_candidate(std::size_t i, F&& f) const {
+    std::array<std::int64_t, D> k;
+    std::int64_t c = cell_of_[i];
+    for (int d = 0; d < D; ++d) {
+      k[d] = c % dims_[d];
+      c /= dims_[d];
+    }
+    visit(k, f);
+  }
+
+  // The same for an arbitrary point p (any point: outside the grid it is clamped to it).
+  template <class P, class F>
+  void for_each_near(const P& p, F&& f) const {
+    if (order_.empty()) return;
+    std::array<std::int64_t, D> k;
+    for (int d = 0; d < D; ++d)
+      k[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[d] - origin_[d]) * inv_)), 0,
+                                      dims_[d] - 1);
+    visit(k, f);
+  }
+
+  // Particle indices grouped by cell (a permutation for reordering the particle arrays).
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
+  double cell_size() const { return cell_; }
+  std::size_t memory_bytes() const {
+    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4;
+  }
+
+ private:
+  template <class F>
+  void visit(const std::array<std::int64_t, D>& k, F&& f) const {
+    const std::int64_t a0 = std::max<std::int64_t>(k[0] - 1, 0), a1 = std::min(k[0] + 1, dims_[0] - 1);
+    // the cells a0..a1 of one row are contiguous in the sorted order
+    auto row = [&](std::int64_t r) {
+      const std::uint32_t s = start_[r + a0], e = start_[r + a1 + 1];
+      for (std::uint32_t q = s; q < e; ++q) f(order_[q]);
+    };
+    if constexpr (D == 2) {
+      for (std::int64_t b = std::max<std::int64_t>(k[1] - 1, 0); b <= std::min(k[1] + 1, dims_[1] - 1); ++b)
+        row(b * dims_[0]);
+    } else {
+      for (std::int64_t cz = std::max<std::int64_t>(k[2] - 1, 0); cz <= std::min(k[2] + 1, dims_[2] - 1); ++cz)
+        for (std::int64_t b = std::max<std::int64_t>(k[1] - 1, 0); b <= std::min(k[1] + 1, dims_[1] - 1); ++b)
+          row((cz * dims_[1] + b) * dims_[0]);
+    }
+  }
+
+  double cell_ = 1.0, inv_ = 1.0;
+  std::array<double, D> origin_{};
+  std::array<std::int64_t, D> dims_{};
+  std::vector<std::uint32_t> cell_of_, start_, order_;
+};
+
+}  // namespace sph

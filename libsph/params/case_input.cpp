@@ -1,0 +1,270 @@
+#include "params/case_input.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "params/input_error.hpp"
+
+namespace sph {
+
+const ParamSet& CaseInput::operator[](const std::string& s) const {
+  auto it = single.find(s);
+  if (it == single.end()) throw std::logic_error("no section [" + s + "]");
+  return it->second;
+}
+
+const std::vector<ParamSet>& CaseInput::list(const std::string& s) const {
+  static const std::vector<ParamSet> empty;
+  auto it = arrays.find(s);
+  return it == arrays.end() ? empty : it->second;
+}
+
+namespace {
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+std::string allowed_keys(const SectionDecl& s) {
+  std::string out;
+  for (const auto& p : s.params) out += (out.empty() ? "" : ", ") + p.key;
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& file, int line, const std::string& what) {
+  throw InputError(fmt::format("{}:{}: {}", file, line, what));
+}
+
+std::vector<double> read_numbers(const toml::node& n, const std::string& file, const std::string& ctx) {
+  const toml::array* a = n.as_array();
+  if (!a) fail(file, line_of(n), ctx + ": expected an array of numbers such as [0.0, 1.0]");
+  std::vector<double> v;
+  for (const auto& e : *a) {
+    if (auto d = e.value<double>()) {
+      if (!std::isfinite(*d)) fail(file, line_of(e), ctx + ": values must be finite numbers");
+      v.push_back(*d);
+    } else {
+      fail(file, line_of(e), ctx + ": expected a number in the array");
+    }
+  }
+  return v;
+}
+
+ParamValue read_value(const ParamDecl& d, const toml::node& n, const std::string& file, const std::string& sec) {
+  const std::string ctx = fmt::format("[{}] {}", sec, d.key);
+  ParamValue v;
+  v.type = d.type;
+  v.line = line_of(n);
+  auto type_error = [&] {
+    std::ostringstream os;
+    n.visit([&](auto&& el) { os << el; });
+    std::ostringstream ty;
+    ty << n.type();
+    fail(file, v.line, fmt::format("{}: expected {} ({}), got {} {}", ctx, type_name(d.type), d.range_text(),
+                                   ty.str(), os.str()));
+  };
+  switch (d.type) {
+    case ParamType::Real: {
+      auto x = n.value<double>();
+      if (!x || n.is_boolean()) type_error();
+      v.num = *x;
+      break;
+    }
+    case ParamType::Integer: {
+      if (!n.is_integer()) type_error();
+      v.num = static_cast<double>(*n.value<int64_t>());
+      break;
+    }
+    case ParamType::Boolean: {
+      if (!n.is_boolean()) type_error();
+      v.num = *n.value<bool>() ? 1.0 : 0.0;
+      break;
+    }
+    case ParamType::String:
+    case ParamType::Choice: {
+      if (!n.is_string()) type_error();
+      v.str = *n.value<std::string>();
+      break;
+    }
+    case ParamType::Vector: v.vecs.push_back(read_numbers(n, file, ctx)); break;
+    case ParamType::VectorList: {
+      const toml::array* a = n.as_array();
+      if (!a) type_error();
+      for (const auto& e : *a) v.vecs.push_back(read_numbers(e, file, ctx));
+      break;
+    }
+  }
+  return v;
+}
+
+void check_value(const ParamDecl& d, const ParamValue& v, const std::string& file, const std::string& sec) {
+  const std::string ctx = fmt::format("[{}] {}", sec, d.key);
+  if (d.type == ParamType::Real || d.type == ParamType::Integer) {
+    bool ok = std::isfinite(v.num) && v.num <= d.max && (d.min_exclusive ? v.num > d.min : v.num >= d.min);
+    if (!ok) fail(file, v.line, fmt::format("{} = {:g} is out of range; allowed: {}{}", ctx, v.num,
+                                            d.range_text(), d.unit == "-" ? "" : " " + d.unit));
+  }
+  if (d.type == ParamType::Choice) {
+    for (const auto& c : d.choices)
+      if (c == v.str) return;
+    fail(file, v.line, fmt::format("{} = \"{}\" is not allowed; {}", ctx, v.str, d.range_text()));
+  }
+}
+
+ParamValue default_value(const ParamDecl& d) {
+  ParamValue v;
+  v.type = d.type;
+  v.num = d.def;
+  v.str = d.def_text;
+  if ((d.type == ParamType::Vector) && !d.def_text.empty()) {
+    auto t = toml::parse("v = " + d.def_text);
+    v.vecs.push_back(read_numbers(*t.get("v"), "<default>", d.key));
+  }
+  return v;
+}
+
+ParamSet read_section(const SectionDecl& s, const toml::table* t, int header_line, const std::string& file) {
+  ParamSet ps;
+  ps.section = s.name;
+  ps.file = file;
+  ps.line = header_line;
+  if (t) {
+    for (const auto& [k, node] : *t) {
+      const std::string key(k.str());
+      const ParamDecl* d = s.find(key);
+      if (!d)
+        fail(file, line_of(node),
+             fmt::format("unknown key '{}' in [{}]; allowed keys: {}", key, s.name, allowed_keys(s)));
+      ParamValue v = read_value(*d, node, file, s.name);
+      check_value(*d, v, file, s.name);
+      ps.values[key] = std::move(v);
+    }
+  }
+  for (const auto& d : s.params) {
+    if (ps.values.count(d.key)) continue;
+    if (d.required)
+      fail(file, header_line,
+           fmt::format("[{}] is missing required key '{}' ({}{}: {})", s.name, d.key, type_name(d.type),
+                       d.unit == "-" ? "" : ", " + d.unit, d.help));
+    ps.values[d.key] = default_value(d);
+  }
+  return ps;
+}
+
+void check_dims(ParamSet& ps, const SectionDecl& s, int dim) {
+  for (const auto& d : s.params) {
+    const auto& v = ps.values.at(d.key);
+    if (d.type != ParamType::Vector && d.type != ParamType::VectorList) continue;
+    for (const auto& row : v.vecs)
+      if (static_cast<int>(row.size()) != dim)
+        fail(ps.file, v.line ? v.line : ps.line,
+             fmt::format("[{}] {}: expected {} numbers (the case is {}D), got {}", s.name, d.key, dim, dim,
+                         row.size()));
+  }
+}
+
+}  // namespace
+
+CaseInput parse_case_text(const std::string& text, const std::string& file, const Schema& schema,
+                          const std::string& dim_key) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    fail(file, static_cast<int>(e.source().begin.line), fmt::format("TOML syntax error: {}", e.description()));
+  }
+  CaseInput in;
+  in.file = file;
+  for (const auto& [k, node] : root) {
+    const std::string name(k.str());
+    const SectionDecl* s = schema.find(name);
+    if (!s) {
+      std::string names;
+      for (const auto& sd : schema.sections) names += (names.empty() ? "" : ", ") + sd.name;
+      fail(file, line_of(node), fmt::format("unknown section '{}'; allowed sections: {}", name, names));
+    }
+    if (s->is_array) {
+      const toml::array* a = node.as_array();
+      if (!a || !a->is_array_of_tables())
+        fail(file, line_of(node), fmt::format("'{}' must be written as [[{}]] entries", name, name));
+      for (const auto& e : *a) in.arrays[name].push_back(read_section(*s, e.as_table(), line_of(e), file));
+    } else {
+      const toml::table* t = node.as_table();
+      if (!t) fail(file, line_of(node), fmt::format("'{}' must be a table written as [{}]", name, name));
+      in.single[name] = read_section(*s, t, line_of(node), file);
+    }
+  }
+  for (const auto& s : schema.sections)
+    if (!s.is_array && !in.single.count(s.name)) in.single[s.name] = read_section(s, nullptr, 1, file);
+
+  const auto dot = dim_key.find('.');
+  in.dim = static_cast<int>(in.single.at(dim_key.substr(0, dot)).integer(dim_key.substr(dot + 1)));
+  for (auto& [name, ps] : in.single) check_dims(ps, *schema.find(name), in.dim);
+  for (auto& [name, list] : in.arrays)
+    for (auto& ps : list) check_dims(ps, *schema.find(name), in.dim);
+  return in;
+}
+
+CaseInput parse_case_file(const std::string& path, const Schema& schema, const std::string& dim_key) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(fmt::format("{}: cannot open the case file", path));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_case_text(ss.str(), path, schema, dim_key);
+}
+
+void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
+  const auto eq = a.find('=');
+  const auto dot = a.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw InputError(fmt::format("--set '{}': expected section.key=value, e.g. time.end=1.5", a));
+  const std::string sec = a.substr(0, dot), key = a.substr(dot + 1, eq - dot - 1), val = a.substr(eq + 1);
+  const SectionDecl* s = schema.find(sec);
+  if (!s || s->is_array) throw InputError(fmt::format("--set '{}': no section [{}] that can be set", a, sec));
+  const ParamDecl* d = s->find(key);
+  if (!d) throw InputError(fmt::format("--set '{}': unknown key '{}' in [{}]; allowed keys: {}", a, key, sec,
+                                       allowed_keys(*s)));
+  toml::table t;
+  try {
+    t = toml::parse("v = " + val, std::string("--set"));
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("--set '{}': value is not valid TOML ({})", a, e.description()));
+  }
+  ParamValue v = read_value(*d, *t.get("v"), "--set", sec);
+  v.line = 0;
+  check_value(*d, v, "--set", sec);
+  in.single[sec].values[key] = v;
+  check_dims(in.single[sec], *s, in.dim);
+}
+
+std::string describe_schema(const Schema& schema) {
+  std::string out = schema.title + "\n";
+  for (const auto& s : schema.sections) {
+    out += fmt::format("\n{}{}{}  {}\n", s.is_array ? "[[" : "[", s.name, s.is_array ? "]]" : "]", s.help);
+    for (const auto& p : s.params)
+      out += fmt::format("  {:<22} {:<8} {:<26} default {:<12} {}\n", p.key, p.unit, p.range_text(),
+                         p.required ? "(required)" : p.default_text(), p.help);
+  }
+  return out;
+}
+
+std::string template_toml(const Schema& schema) {
+  std::string out = "# " + schema.title + "\n# Generated by `sphgeom --template` from the parameter declarations;\n"
+                    "# every key, unit, range and default below comes from libsph/params/case_schema.cpp.\n";
+  for (const auto& s : schema.sections) {
+    out += fmt::format("\n# {}\n{}{}{}\n", s.help, s.is_array ? "[[" : "[", s.name, s.is_array ? "]]" : "]");
+    for (const auto& p : s.params) {
+      std::string unit = p.unit == "-" ? "" : " [" + p.unit + "]";
+      out += fmt::format("# {}{}; {}{}\n", p.help, unit, p.range_text(), p.required ? "; required" : "");
+      if (p.required || p.default_text().empty())
+        out += fmt::format("# {} = ...\n", p.key);
+      else
+        out += fmt::format("{} = {}\n", p.key, p.default_text());
+    }
+  }
+  return out;
+}
+
+}  // namespace sph

@@ -1,0 +1,101 @@
+#include "params/case_schema.hpp"
+
+namespace sph {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+Schema build() {
+  Schema s;
+  s.title = "sphcoast case file (TOML). Units are SI; vectors have one entry per dimension (x, y[, z]), z up in 3D, y up in 2D.";
+
+  s.sections.push_back({"case", false, "What the case is and its dimension.", {
+      text("name", "case", "short name used in logs and output file names"),
+      text("description", "", "free text"),
+      integer("dim", 2, 2, 3, "number of space dimensions; 2D runs are per unit width (masses in kg/m)"),
+  }});
+
+  s.sections.push_back({"resolution", false, "Particle resolution (Section 2.4 of Liang et al. 2010).", {
+      real_req("h", "m", 1e-5, 10.0, "smoothing length h; kernel support is 2h"),
+      real("h_over_dx", "-", 1.0, 0.5, 3.0, "h divided by the fluid lattice spacing dx (the paper: dx = h)"),
+      real("boundary_spacing", "-", 0.5, 0.1, 1.0,
+           "spacing of boundary particles as a fraction of dx (the paper: 0.5)"),
+  }});
+
+  s.sections.push_back({"physics", false, "Fluid model, equations (1)-(6).", {
+      real("g", "m/s^2", 9.8, 0.0, 100.0, "gravitational acceleration, acting along -z (3D) or -y (2D)"),
+      real_pos("rho0", "kg/m^3", 1000.0, 1e5, "reference density of eq. (4)"),
+      real_pos("c", "m/s", 20.0, 1e4, "numerical sound speed C of eq. (4)"),
+      real("alpha", "-", 0.001, 0.0, 10.0, "artificial viscosity coefficient of eq. (5)"),
+      real("epsilon", "-", 0.5, 0.0, 1.0, "XSPH coefficient of eq. (2)"),
+      choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel, support 2h"),
+      real("D", "m^2/s^2", 0.0, 0.0, 1e6,
+           "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (Monaghan 1994)"),
+      real("r0", "m", 0.0, 0.0, 10.0, "repulsive-force range r0 of eq. (6); 0 = dx (the initial spacing)"),
+      choice("initial_density", "uniform", {"uniform", "hydrostatic"},
+             "initial density: uniform rho0 (the paper) or hydrostatic from each fluid block's top"),
+  }});
+
+  s.sections.push_back({"time", false, "Time stepping: leapfrog (kick-drift-kick).", {
+      real_req("end", "s", 0.0, 1e6, "simulated time after the damping phase"),
+      real_pos("cfl", "-", 0.25, 2.0, "dt <= cfl * h / (c + max|v|)"),
+      real_pos("force_factor", "-", 0.25, 2.0, "dt <= force_factor * sqrt(h / max|a|)"),
+      real("dt", "s", 0.0, 0.0, 1.0, "fixed time step; 0 = adaptive from the two conditions above"),
+      integer("sort_interval", 20, 1, 1e6, "steps between reorderings of the particle arrays by cell"),
+  }});
+
+  s.sections.push_back({"damping", false,
+      "Preliminary phase with a large viscosity to reach hydrostatic equilibrium (Section 2.4); "
+      "t = 0 is the end of this phase.", {
+      boolean("enabled", true, "run the damping phase before t = 0"),
+      real("alpha", "-", 0.5, 0.0, 10.0, "artificial viscosity coefficient during the damping phase"),
+      real("min_time", "s", 0.2, 0.0, 1e4, "shortest damping phase"),
+      real_pos("max_time", "s", 2.0, 1e4, "longest damping phase"),
+      real_pos("v_tol", "m/s", 2e-3, 1e3, "the phase ends once the RMS fluid speed falls below this"),
+  }});
+
+  s.sections.push_back({"output", false, "What sphrun writes.", {
+      real_pos("interval", "s", 0.05, 1e6, "simulated time between frames"),
+      boolean("damping_frames", false, "also write frames during the damping phase"),
+  }});
+
+  s.sections.push_back({"domain", false,
+      "Computational box: a fluid particle leaving it stops the run with an error.", {
+      vec("min", "m", "lower corner"),
+      vec("max", "m", "upper corner"),
+  }});
+
+  s.sections.push_back({"wall", true,
+      "A wall: an infinite plane, or a finite planar patch (a segment in 2D, a parallelogram in 3D).", {
+      choice("type", "plane", {"plane", "patch"}, "infinite plane, or a patch spanned by 'edges' from 'point'"),
+      choice("representation", "analytic", {"analytic", "particles"},
+             "analytic wall equation, or boundary particles at the boundary spacing"),
+      vec("point", "m", "a point on the plane; for a patch, its corner"),
+      vec("normal", "-", "normal pointing into the fluid (need not be unit length)"),
+      vec_list("edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
+      text("tag", "wall", "name of the boundary group (for force monitors)"),
+  }});
+
+  s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {
+      vec("min", "m", "lower corner"),
+      vec("max", "m", "upper corner"),
+      text("tag", "box", "name of the boundary group (for force monitors)"),
+  }});
+
+  s.sections.push_back({"fluid", true,
+      "A box filled with fluid on a lattice of spacing dx anchored at 'min'; particles within r0 of "
+      "any boundary, or inside a solid, are removed.", {
+      vec("min", "m", "lower corner"),
+      vec("max", "m", "upper corner"),
+      vec("velocity", "m/s", "initial velocity", false, ""),
+  }});
+  return s;
+}
+}  // namespace
+
+const Schema& case_schema() {
+  static const Schema s = build();
+  return s;
+}
+
+}  // namespace sph

@@ -1,0 +1,116 @@
+#include "params/parameter.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sph {
+
+const char* type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Real: return "number";
+    case ParamType::Integer: return "integer";
+    case ParamType::Boolean: return "boolean";
+    case ParamType::String: return "string";
+    case ParamType::Choice: return "string";
+    case ParamType::Vector: return "array of numbers";
+    case ParamType::VectorList: return "array of arrays of numbers";
+  }
+  return "?";
+}
+
+static std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:g}", v);
+}
+
+std::string ParamDecl::range_text() const {
+  switch (type) {
+    case ParamType::Boolean: return "true or false";
+    case ParamType::String: return "any text";
+    case ParamType::Choice: {
+      std::string s = "one of";
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
+      return s;
+    }
+    case ParamType::Vector: return "one number per dimension";
+    case ParamType::VectorList: return "list of vectors, one number per dimension each";
+    default: break;
+  }
+  if (std::isinf(min) && std::isinf(max)) return "any value";
+  return fmt::format("{}{}, {}]", min_exclusive ? "(" : "[", num(min), num(max));
+}
+
+std::string ParamDecl::default_text() const {
+  if (required) return "";
+  switch (type) {
+    case ParamType::Real: return num(def);
+    case ParamType::Integer: return fmt::format("{}", static_cast<long long>(def));
+    case ParamType::Boolean: return def != 0 ? "true" : "false";
+    case ParamType::String:
+    case ParamType::Choice: return "\"" + def_text + "\"";
+    default: return def_text;
+  }
+}
+
+const ParamDecl* SectionDecl::find(const std::string& k) const {
+  for (const auto& p : params)
+    if (p.key == k) return &p;
+  return nullptr;
+}
+
+const SectionDecl* Schema::find(const std::string& n) const {
+  for (const auto& s : sections)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
+ParamDecl real(std::string key, std::string unit, double def, double min, double max, std::string help) {
+  ParamDecl p;
+  p.key = std::move(key); p.unit = std::move(unit); p.def = def; p.min = min; p.max = max; p.help = std::move(help);
+  return p;
+}
+ParamDecl real_pos(std::string key, std::string unit, double def, double max, std::string help) {
+  ParamDecl p = real(std::move(key), std::move(unit), def, 0.0, max, std::move(help));
+  p.min_exclusive = true;
+  return p;
+}
+ParamDecl real_req(std::string key, std::string unit, double min, double max, std::string help) {
+  ParamDecl p = real(std::move(key), std::move(unit), 0.0, min, max, std::move(help));
+  p.required = true;
+  return p;
+}
+ParamDecl integer(std::string key, double def, double min, double max, std::string help) {
+  ParamDecl p = real(std::move(key), "-", def, min, max, std::move(help));
+  p.type = ParamType::Integer;
+  return p;
+}
+ParamDecl boolean(std::string key, bool def, std::string help) {
+  ParamDecl p = real(std::move(key), "-", def ? 1 : 0, 0, 1, std::move(help));
+  p.type = ParamType::Boolean;
+  return p;
+}
+ParamDecl text(std::string key, std::string def, std::string help, bool required) {
+  ParamDecl p;
+  p.key = std::move(key); p.type = ParamType::String; p.def_text = std::move(def); p.help = std::move(help);
+  p.required = required;
+  return p;
+}
+ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help) {
+  ParamDecl p;
+  p.key = std::move(key); p.type = ParamType::Choice; p.def_text = std::move(def);
+  p.choices = std::move(choices); p.help = std::move(help);
+  return p;
+}
+ParamDecl vec(std::string key, std::string unit, std::string help, bool required, std::string def) {
+  ParamDecl p;
+  p.key = std::move(key); p.type = ParamType::Vector; p.unit = std::move(unit); p.help = std::move(help);
+  p.required = required; p.def_text = std::move(def);
+  return p;
+}
+ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required) {
+  ParamDecl p = vec(std::move(key), std::move(unit), std::move(help), required);
+  p.type = ParamType::VectorList;
+  return p;
+}
+
+}  // namespace sph

@@ -1,0 +1,57 @@
+#pragma once
+// One declaration per case-file parameter: name, type, unit, default, allowed range and help.
+// The case-file parser, its validation, `--describe` and the annotated template in
+// pipelines/ are all generated from these declarations (see case_schema.cpp).
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList };
+
+const char* type_name(ParamType t);
+
+struct ParamDecl {
+  std::string key;
+  ParamType type = ParamType::Real;
+  std::string unit = "-";
+  bool required = false;
+  double def = 0.0;                 // Real, Integer, Boolean (0/1)
+  std::string def_text;             // String, Choice; textual default for Vector types ("" = none)
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;       // range (min, max] instead of [min, max]
+  std::vector<std::string> choices; // Choice
+  std::string help;
+
+  std::string range_text() const;   // human-readable allowed values
+  std::string default_text() const; // TOML text of the default ("" when required / none)
+};
+
+struct SectionDecl {
+  std::string name;
+  bool is_array = false;  // [[name]] (any number of entries) rather than [name]
+  std::string help;
+  std::vector<ParamDecl> params;
+  const ParamDecl* find(const std::string& key) const;
+};
+
+struct Schema {
+  std::string title;
+  std::vector<SectionDecl> sections;
+  const SectionDecl* find(const std::string& name) const;
+};
+
+// Builder helpers that keep the declaration tables short and readable.
+ParamDecl real(std::string key, std::string unit, double def, double min, double max, std::string help);
+ParamDecl real_pos(std::string key, std::string unit, double def, double max, std::string help);  // (0, max]
+ParamDecl real_req(std::string key, std::string unit, double min, double max, std::string help);
+ParamDecl integer(std::string key, double def, double min, double max, std::string help);
+ParamDecl boolean(std::string key, bool def, std::string help);
+ParamDecl text(std::string key, std::string def, std::string help, bool required = false);
+ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help);
+ParamDecl vec(std::string key, std::string unit, std::string help, bool required = true, std::string def = "");
+ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required = true);
+
+}  // namespace sph

@@ -1,0 +1,129 @@
+#pragma once
+// The run of a case: the damping phase (Section 2.4), then the time loop to time.end with
+// frames at the output interval, the progress line, and a stop on blow-up that keeps the
+// last good frame.
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "io/frame.hpp"
+#include "solver/progress.hpp"
+#include "solver/simulation.hpp"
+
+namespace sph {
+
+struct RunOptions {
+  double t_end = 1.0, out_interval = 0.05;
+  bool damping = true, damping_frames = false;
+  double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3;
+  bool progress = true;
+  std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
+};
+
+struct RunResult {
+  bool ok = true;
+  std::string error;
+  double damping_time = 0;
+  long long damping_steps = 0, steps = 0;
+  int frames = 0;
+  double wall = 0;
+};
+
+template <int D, class K>
+Frame to_frame(const Simulation<D, K>& s) {
+  Frame f;
+  f.dim = D;
+  f.time = s.time;
+  f.step = s.steps;
+  const auto& P = s.P;
+  const std::size_t n = P.size();
+  f.x.resize(n * D);
+  f.v.resize(n * D);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) {
+      f.x[i * D + d] = P.x[d][i];
+      f.v[i * D + d] = P.v[d][i];
+    }
+  f.rho = P.rho;
+  f.p = P.p;
+  f.id = P.id;
+  f.kind = P.kind;
+  f.tag = P.tag;
+  f.tag_names = s.tag_names;
+  return f;
+}
+
+template <int D, class K>
+struct RunHooks {
+  std::function<void(const Simulation<D, K>&)> on_step;   // after every step of the main phase (monitors)
+  std::function<void(const Simulation<D, K>&)> on_frame;  // after every frame (main phase)
+};
+
+template <int D, class K>
+RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D, K>& hooks = {}) {
+  RunResult res;
+  Progress prog(o.progress);
+  int frame_no = 0;
+  auto write = [&]() {
+    if (o.out_dir.empty()) return;
+    const auto dir = std::filesystem::path(o.out_dir) / "frames";
+    std::filesystem::create_directories(dir);
+    write_frame((dir / fmt::format("frame_{:06d}.h5", frame_no++)).string(), to_frame(sim));
+    ++res.frames;
+    if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);
+  };
+  auto fail = [&](const std::string& why) {
+    res.ok = false;
+    res.error = why;
+    prog.done();
+    res.wall = prog.elapsed();
+    return res;
+  };
+
+  if (o.damping) {
+    const double alpha_normal = sim.alpha;
+    sim.alpha = o.damp_alpha;
+    sim.time = -o.damp_max;  // damping runs in negative time; reset to 0 when it ends
+    const double t0 = sim.time;
+    double next = t0;
+    while (true) {
+      const double elapsed = sim.time - t0;
+      if (elapsed >= o.damp_max || (elapsed >= o.damp_min && sim.rms_speed() < o.damp_vtol)) break;
+      if (o.damping_frames && sim.time >= next - 1e-12) {
+        write();
+        next += o.out_interval;
+      }
+      sim.step(std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12));
+      ++res.damping_steps;
+      if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
+      prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
+    }
+    res.damping_time = sim.time - t0;
+    sim.alpha = alpha_normal;
+    sim.compute_rates();  // rates with the normal viscosity
+  }
+  sim.time = 0.0;
+  double next_out = 0.0;
+  write();
+  next_out += o.out_interval;
+  const long long start_steps = sim.steps;
+  while (sim.time < o.t_end - 1e-12) {
+    double dt = sim.stable_dt();
+    if (sim.time + dt > next_out) dt = std::max(next_out - sim.time, 1e-12);  // land on output times
+    sim.step(dt);
+    if (auto bad = sim.check_state()) return fail(*bad);
+    if (hooks.on_step) hooks.on_step(sim);
+    if (sim.time >= next_out - 1e-12) {
+      write();
+      next_out += o.out_interval;
+    }
+    prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size());
+  }
+  prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size(), true);
+  prog.done();
+  res.steps = sim.steps - start_steps;
+  res.wall = prog.elapsed();
+  return res;
+}
+
+}  // namespace sph

@@ -1,0 +1,44 @@
+#pragma once
+// From a case (its parameters and particles) to a ready solver and run options.
+#include "io/case_file.hpp"
+#include "params/case_input.hpp"
+#include "solver/runner.hpp"
+#include "solver/solver_params.hpp"
+
+namespace sph {
+
+template <int D>
+SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
+  SolverParams<D> p;
+  p.h = in["resolution"].real("h");
+  p.dx = c.dx;
+  p.g = in["physics"].real("g");
+  p.rho0 = in["physics"].real("rho0");
+  p.c = in["physics"].real("c");
+  p.alpha = in["physics"].real("alpha");
+  p.epsilon = in["physics"].real("epsilon");
+  p.D_rep = c.D_rep;
+  p.r0 = c.r0;
+  p.cfl = in["time"].real("cfl");
+  p.force_factor = in["time"].real("force_factor");
+  p.dt_fixed = in["time"].real("dt");
+  p.sort_interval = static_cast<int>(in["time"].integer("sort_interval"));
+  p.dom_min = in["domain"].vec<D>("min");
+  p.dom_max = in["domain"].vec<D>("max");
+  return p;
+}
+
+inline RunOptions run_options(const CaseInput& in) {
+  RunOptions o;
+  o.t_end = in["time"].real("end");
+  o.out_interval = in["output"].real("interval");
+  o.damping_frames = in["output"].flag("damping_frames");
+  o.damping = in["damping"].flag("enabled");
+  o.damp_alpha = in["damping"].real("alpha");
+  o.damp_min = in["damping"].real("min_time");
+  o.damp_max = in["damping"].real("max_time");
+  o.damp_vtol = in["damping"].real("v_tol");
+  return o;
+}
+
+}  // namespace sph

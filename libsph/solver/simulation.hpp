@@ -1,0 +1,333 @@
+#pragma once
+// The weakly-compressible SPH solver of Section 2: equations (1)-(6) with leapfrog
+// (kick-drift-kick) time stepping, on particles sorted by cell. One template for 2D and 3D,
+// and for any kernel with W(r) and dW_over_r(r).
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "boundary/analytic_wall.hpp"
+#include "boundary/repulsive_force.hpp"
+#include "core/particles.hpp"
+#include "fluid/artificial_viscosity.hpp"
+#include "fluid/linear_eos.hpp"
+#include "neighbour/cell_list.hpp"
+#include "solver/solver_params.hpp"
+
+namespace sph {
+
+template <int D, class Kernel>
+class Simulation {
+ public:
+  Particles<D> P;
+  std::vector<AnalyticWall<D>> walls;
+  SolverParams<D> prm;
+  std::vector<std::string> tag_names;
+
+  double time = 0.0;       // simulated time [s]
+  std::int64_t steps = 0;  // steps taken
+  double alpha;            // current viscosity coefficient (raised in the damping phase)
+
+  // Rates at the current state.
+  std::array<std::vector<double>, D> acc, xsph;  // dv/dt (eq. 1), XSPH correction (eq. 2)
+  std::vector<double> drho;                      // drho/dt (eq. 3)
+  std::vector<Vec<D>> tag_force;                 // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
+  std::int64_t pair_count = 0;                   // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
+
+  // Wall-clock seconds per phase, accumulated.
+  double t_neigh = 0, t_force = 0, t_integrate = 0;
+
+  Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w, SolverParams<D> p, std::vector<std::string> tags)
+      : P(std::move(particles)), walls(std::move(w)), prm(p), tag_names(std::move(tags)), alpha(p.alpha),
+        kernel_(p.h), eos_(p.c, p.rho0), rep_{p.D_rep, p.r0} {
+    resize();
+    for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
+    sort_particles();
+    compute_rates();
+  }
+
+  bool is_fluid(std::size_t i) const { return P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid); }
+  const Kernel& kernel() const { return kernel_; }
+  const LinearEOS& eos() const { return eos_; }
+
+  // Largest stable step: CFL and force conditions (Monaghan 1994), or the fixed step.
+  double stable_dt() const {
+    if (prm.dt_fixed > 0) return prm.dt_fixed;
+    double vmax2 = 0, amax2 = 0;
+    const std::size_t n = P.size();
+#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      double v2 = 0, a2 = 0;
+      for (int d = 0; d < D; ++d) {
+        v2 += P.v[d][i] * P.v[d][i];
+        a2 += acc[d][i] * acc[d][i];
+      }
+      vmax2 = std::max(vmax2, v2);
+      amax2 = std::max(amax2, a2);
+    }
+    const double dt_cfl = prm.cfl * prm.h / (prm.c + std::sqrt(vmax2));
+    const double dt_f = amax2 > 0 ? prm.force_factor * std::sqrt(prm.h / std::sqrt(amax2)) : dt_cfl;
+    return std::min(dt_cfl, dt_f);
+  }
+
+  // One leapfrog step of size dt: half kick, drift with the XSPH velocity, new rates, half kick.
+  void step(double dt) {
+    double t0 = omp_get_wtime();
+    const std::size_t n = P.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      for (int d = 0; d < D; ++d) {
+        const double vh = P.v[d][i] + 0.5 * dt * acc[d][i];
+        vhalf_[d][i] = vh;
+        P.x[d][i] += dt * (vh + xsph[d][i]);
+        P.v[d][i] = vh + 0.5 * dt * acc[d][i];  // predicted v(n+1) for the rates
+      }
+      rhohalf_[i] = P.rho[i] + 0.5 * dt * drho[i];
+      P.rho[i] = rhohalf_[i] + 0.5 * dt * drho[i];
+      P.p[i] = eos_.pressure(P.rho[i]);
+    }
+    t_integrate += omp_get_wtime() - t0;
+    ++steps;
+    time += dt;
+    if (steps % prm.sort_interval == 0) sort_particles();
+    compute_rates();
+    t0 = omp_get_wtime();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      for (int d = 0; d < D; ++d) P.v[d][i] = vhalf_[d][i] + 0.5 * dt * acc[d][i];
+      P.rho[i] = rhohalf_[i] + 0.5 * dt * drho[i];
+      P.p[i] = eos_.pressure(P.rho[i]);
+    }
+    t_integrate += omp_get_wtime() - t0;
+  }
+
+  // Rebuild the neighbour grid and evaluate eqs. (1)-(3) and (6) at the current state.
+  void compute_rates() {
+    double t0 = omp_get_wtime();
+    cells_.build(P.x, P.size(), 2.0 * prm.h);
+    t_neigh += omp_get_wtime() - t0;
+    t0 = omp_get_wtime();
+    xsph_pass();
+    force_pass();
+    t_force += omp_get_wtime() - t0;
+  }
+
+  // Reorder the particle arrays by cell so that neighbours sit close in memory.
+  void sort_particles() {
+    const double t0 = omp_get_wtime();
+    cells_.build(P.x, P.size(), 2.0 * prm.h);
+    const auto& order = cells_.order();
+    P.permute(order);
+    auto apply = [&](std::vector<double>& a) {
+      std::vector<double> tmp(a.size());
+      for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = a[order[i]];
+      a.swap(tmp);
+    };
+    for (int d = 0; d < D; ++d) {
+      apply(acc[d]);
+      apply(xsph[d]);
+      apply(vhalf_[d]);
+    }
+    apply(drho);
+    apply(rhohalf_);
+    t_neigh += omp_get_wtime() - t0;
+  }
+
+  // Diagnostics -----------------------------------------------------------------------------
+  double kinetic_energy() const {  // of the fluid [J, J/m in 2D]
+    double e = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) e += 0.5 * P.m[i] * P.vel(i).squaredNorm();
+    return e;
+  }
+  double potential_energy() const {  // m g z of the fluid
+    double e = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) e += P.m[i] * prm.g * P.x[up_axis<D>()][i];
+    return e;
+  }
+  double fluid_mass() const {
+    double s = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) s += P.m[i];
+    return s;
+  }
+  double max_speed() const {
+    double v2 = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) v2 = std::max(v2, P.vel(i).squaredNorm());
+    return std::sqrt(v2);
+  }
+  double rms_speed() const {
+    double v2 = 0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) {
+        v2 += P.vel(i).squaredNorm();
+        ++k;
+      }
+    return k ? std::sqrt(v2 / k) : 0.0;
+  }
+
+  // A description of what went wrong, or nothing: NaN/Inf, a density far from rho0, a fluid
+  // particle outside the domain or behind a wall plane.
+  std::optional<std::string> check_state() const {
+    const std::size_t n = P.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      bool finite = std::isfinite(P.rho[i]);
+      for (int d = 0; d < D; ++d) finite = finite && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
+      if (!finite)
+        return fmt::format("particle {} has a non-finite position, velocity or density at t = {:.6f} s", P.id[i], time);
+      const double ratio = P.rho[i] / prm.rho0;
+      if (ratio < 0.7 || ratio > 1.3)
+        return fmt::format("particle {} has density {:.1f} kg/m^3 ({:+.0f} % from rho0) at t = {:.6f} s: the "
+                           "pressure field has blown up (reduce time.cfl, or raise physics.c or physics.alpha)",
+                           P.id[i], P.rho[i], 100 * (ratio - 1), time);
+      const Vec<D> r = P.pos(i);
+      for (int d = 0; d < D; ++d)
+        if (r[d] < prm.dom_min[d] || r[d] > prm.dom_max[d])
+          return fmt::format("fluid particle {} left the domain at ({}) at t = {:.6f} s", P.id[i], fmt_vec(r), time);
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (walls[w].behind(r, 0.5 * prm.dx))
+          return fmt::format("fluid particle {} went through wall {} ('{}') at ({}) at t = {:.6f} s; raise "
+                             "physics.D or reduce time.cfl", P.id[i], w, tag_label(walls[w].tag), fmt_vec(r), time);
+    }
+    return std::nullopt;
+  }
+
+  std::string tag_label(std::int32_t t) const {
+    return t >= 0 && t < static_cast<std::int32_t>(tag_names.size()) ? tag_names[t] : "untagged";
+  }
+  static std::string fmt_vec(const Vec<D>& r) {
+    std::string s;
+    for (int d = 0; d < D; ++d) s += fmt::format("{}{:.4f}", d ? ", " : "", r[d]);
+    return s;
+  }
+
+  std::size_t memory_bytes() const {
+    std::size_t per = (4 * D + 3) * sizeof(double) + 1 + 4 + 8;  // particles
+    per += (3 * D + 2) * sizeof(double);                            // rates and half-step state
+    return per * P.size() + cells_.memory_bytes();
+  }
+
+ private:
+  Kernel kernel_;
+  LinearEOS eos_;
+  RepulsiveForce rep_;
+  CellList<D> cells_;
+  std::array<std::vector<double>, D> vhalf_;
+  std::vector<double> rhohalf_;
+
+  void resize() {
+    const std::size_t n = P.size();
+    for (int d = 0; d < D; ++d) {
+      acc[d].assign(n, 0.0);
+      xsph[d].assign(n, 0.0);
+      vhalf_[d].assign(n, 0.0);
+    }
+    drho.assign(n, 0.0);
+    rhohalf_.assign(n, 0.0);
+    tag_force.assign(tag_names.size(), Vec<D>::Zero());
+  }
+
+  // XSPH correction of eq. (2): vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij.
+  void xsph_pass() {
+    const std::size_t n = P.size();
+    const double h2max = 4.0 * prm.h * prm.h;
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      const Vec<D> ri = P.pos(i), vi = P.vel(i);
+      Vec<D> s = Vec<D>::Zero();
+      cells_.for_each_candidate(i, [&](std::uint32_t j) {
+        if (j == i || !is_fluid(j)) return;
+        double r2 = 0;
+        for (int d = 0; d < D; ++d) {
+          const double dd = ri[d] - P.x[d][j];
+          r2 += dd * dd;
+        }
+        if (r2 >= h2max) return;
+        s += (P.m[j] * kernel_.W(std::sqrt(r2))) * (vi - P.vel(j));
+      });
+      s *= -prm.epsilon / P.rho[i];
+      for (int d = 0; d < D; ++d) xsph[d][i] = s[d];
+    }
+  }
+
+  // Momentum (eq. 1, with eq. 5 and the repulsive force of eq. 6) and continuity (eq. 3).
+  void force_pass() {
+    const std::size_t n = P.size();
+    const double h2max = 4.0 * prm.h * prm.h;
+    const ArtificialViscosity visc{alpha, prm.c, prm.h};
+    const std::size_t ntag = tag_names.size();
+    std::vector<Vec<D>> tf(ntag, Vec<D>::Zero());
+    std::int64_t pairs = 0;
+    Vec<D> gvec = Vec<D>::Zero();
+    gvec[up_axis<D>()] = -prm.g;
+#pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
+#pragma omp for schedule(dynamic, 256)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!is_fluid(i)) continue;
+        const Vec<D> ri = P.pos(i), vi = P.vel(i);
+        Vec<D> vbi;
+        for (int d = 0; d < D; ++d) vbi[d] = vi[d] + xsph[d][i];
+        const double rhoi = P.rho[i], pi_ = P.p[i] / (rhoi * rhoi);
+        Vec<D> a = gvec;
+        double dr = 0;
+        cells_.for_each_candidate(i, [&](std::uint32_t j) {
+          if (j == i) return;
+          Vec<D> rij;
+          for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
+          const double r2 = rij.squaredNorm();
+          if (r2 >= h2max) return;
+          if (is_fluid(j)) {
+            ++pairs;
+            const double r = std::sqrt(r2);
+            const Vec<D> gradW = kernel_.dW_over_r(r) * rij;
+            Vec<D> vij, vbij;
+            for (int d = 0; d < D; ++d) {
+              vij[d] = vi[d] - P.v[d][j];
+              vbij[d] = vbi[d] - (P.v[d][j] + xsph[d][j]);
+            }
+            const double rhoj = P.rho[j];
+            const double Pi = visc.pi(vij.dot(rij), r2, rhoi, rhoj);
+            a -= (P.m[j] * (pi_ + P.p[j] / (rhoj * rhoj) + Pi)) * gradW;
+            dr += P.m[j] * vbij.dot(gradW);
+          } else if (r2 < prm.r0 * prm.r0) {
+            const double r = std::sqrt(r2);
+            const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
+            a += f;
+            if (P.tag[j] >= 0) local[P.tag[j]] -= P.m[i] * f;  // eq. (8)
+          }
+        });
+        for (const auto& w : walls) {
+          if (!w.active) continue;
+          Vec<D> nrm;
+          const double dist = w.distance(ri, nrm);
+          if (dist >= prm.r0) continue;
+          const Vec<D> f = rep_.magnitude(dist) * nrm;
+          a += f;
+          if (w.tag >= 0) local[w.tag] -= P.m[i] * f;
+        }
+        for (int d = 0; d < D; ++d) acc[d][i] = a[d];
+        drho[i] = dr;
+      }
+#pragma omp critical
+      for (std::size_t t = 0; t < ntag; ++t) tf[t] += local[t];
+    }
+    tag_force = tf;
+    pair_count = pairs;
+  }
+};
+
+}  // namespace sph

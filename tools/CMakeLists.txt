@@ -1,0 +1,12 @@
+# The three executables; each is a thin command-line layer over libsph and geometry.
+foreach(tool sphgeom sphrun sphpost)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE sphgeometry CLI11::CLI11)
+endforeach()
+if(TARGET sphmesh)
+  target_link_libraries(sphgeom PRIVATE sphmesh)
+  target_compile_definitions(sphgeom PRIVATE SPH_HAVE_MESH=1)
+endif()
+if(TARGET sphpostlib)
+  target_link_libraries(sphpost PRIVATE sphpostlib)
+endif()

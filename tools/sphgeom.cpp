@@ -1,0 +1,93 @@
+// sphgeom: case file (TOML) -> particles (HDF5 case file for sphrun).
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "case_builder.hpp"
+#include "io/case_file.hpp"
+#include "params/case_schema.hpp"
+#include "params/input_error.hpp"
+
+namespace {
+
+template <int D>
+int build(const sph::CaseInput& in, const std::string& text, const std::vector<std::string>& sets,
+          const std::string& out) {
+  sph::BuildSummary sum;
+  sph::CaseData<D> cd = sph::build_case<D>(in, &sum);
+  cd.source = text;
+  cd.source_file = in.file;
+  for (const auto& s : sets) cd.overrides += s + "\n";
+  std::cout << fmt::format("sphgeom: {} ({}D) from {}\n", in["case"].str("name"), D, in.file) << sum.text();
+  const double bytes = 200.0 * cd.particles.size();
+  std::cout << fmt::format("estimated solver memory: {:.1f} MB\n", bytes / 1e6);
+  if (!out.empty()) {
+    const auto parent = std::filesystem::path(out).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    sph::write_case_file<D>(out, cd, in, sph::case_schema());
+    std::cout << "wrote " << out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphgeom: turn a case file (TOML) into particles for sphrun.\n"
+      "Walls, boxes and fluid regions are declared in the case file; see `sphgeom --describe`\n"
+      "for every parameter and pipelines/template.toml for an annotated template.",
+      "sphgeom"};
+  std::string case_file, out;
+  std::vector<std::string> sets;
+  bool describe = false, tmpl = false, dry = false;
+  app.add_option("case", case_file, "case file (TOML) to build");
+  app.add_option("-o,--output", out, "case file to write (HDF5), e.g. build/case.h5");
+  app.add_option("--set", sets, "override a parameter, section.key=value (repeatable), e.g. resolution.h=0.02");
+  app.add_flag("--describe", describe, "list every case-file section and parameter (unit, range, default, help)");
+  app.add_flag("--template", tmpl, "print the annotated case-file template (as in pipelines/template.toml)");
+  app.add_flag("--dry-run", dry, "build and print the summary without writing anything");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const auto& schema = sph::case_schema();
+  if (describe) {
+    std::cout << sph::describe_schema(schema);
+    return 0;
+  }
+  if (tmpl) {
+    std::cout << sph::template_toml(schema);
+    return 0;
+  }
+  if (case_file.empty()) {
+    std::cerr << "sphgeom: no case file given (see --help)\n";
+    return 2;
+  }
+  if (out.empty() && !dry) {
+    std::cerr << "sphgeom: no output given: use -o FILE.h5 or --dry-run\n";
+    return 2;
+  }
+  try {
+    sph::CaseInput in = sph::parse_case_file(case_file, schema);
+    for (const auto& s : sets) sph::apply_override(in, schema, s);
+    std::ifstream f(case_file);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string text = ss.str();
+    const std::string target = dry ? std::string() : out;
+    return in.dim == 2 ? build<2>(in, text, sets, target) : build<3>(in, text, sets, target);
+  } catch (const sph::InputError& e) {
+    std::cerr << "sphgeom: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sphgeom: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

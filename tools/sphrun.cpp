@@ -1,0 +1,140 @@
+// sphrun: run the SPH solver on a case file written by sphgeom.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "io/case_file.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "kernel/wendland_c2.hpp"
+#include "params/case_schema.hpp"
+#include "params/input_error.hpp"
+#include "solver/runner.hpp"
+#include "solver/setup.hpp"
+
+namespace {
+
+struct Cli {
+  std::string case_file, out_dir;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// Sections whose parameters may be changed at run time (the rest shape the particles).
+bool run_time_section(const std::string& s) {
+  return s.rfind("time.", 0) == 0 || s.rfind("output.", 0) == 0 || s.rfind("damping.", 0) == 0 ||
+         s.rfind("physics.alpha", 0) == 0 || s.rfind("physics.epsilon", 0) == 0 || s.rfind("physics.c=", 0) == 0 ||
+         s.rfind("physics.kernel", 0) == 0 || s.rfind("physics.g=", 0) == 0;
+}
+
+template <int D, class K>
+int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
+  namespace fs = std::filesystem;
+  auto prm = sph::solver_params<D>(in, cd);
+  sph::RunOptions opt = sph::run_options(in);
+  opt.out_dir = cli.out_dir;
+  opt.progress = !cli.quiet;
+  fs::create_directories(cli.out_dir);
+  // stale frames of an earlier run would mix with this one's
+  fs::remove_all(fs::path(cli.out_dir) / "frames");
+
+  sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags);
+  const std::size_t nf = sim.P.count(sph::Kind::Fluid), nb = sim.P.size() - nf;
+  std::string active = fmt::format("kernel {}; {} fluid + {} boundary particles; {} analytic walls", K::name, nf, nb,
+                                   sim.walls.size());
+  active += opt.damping ? fmt::format("; damping phase (alpha {:g}, {:g}-{:g} s)", opt.damp_alpha, opt.damp_min,
+                                      opt.damp_max)
+                        : "; no damping phase";
+  std::ofstream log(fs::path(cli.out_dir) / "run.log");
+  auto say = [&](const std::string& s) {
+    log << s << "\n";
+    log.flush();
+    if (!cli.quiet) std::cerr << s << "\n";
+  };
+  say(fmt::format("sphrun {} ({}D): {}", in["case"].str("name"), D, cli.case_file));
+  say(fmt::format("threads: {}", omp_get_max_threads()));
+  say("active: " + active);
+  say(fmt::format("h = {:g} m, dx = {:g} m, c = {:g} m/s, alpha = {:g}, epsilon = {:g}, D = {:g} m^2/s^2, r0 = {:g} m",
+                  prm.h, prm.dx, prm.c, prm.alpha, prm.epsilon, prm.D_rep, prm.r0));
+
+  std::ofstream energy(fs::path(cli.out_dir) / "energy.csv");
+  energy << "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles\n";
+  const double mass0 = sim.fluid_mass();
+  sph::RunHooks<D, K> hooks;
+  hooks.on_frame = [&](const sph::Simulation<D, K>& s) {
+    energy << fmt::format("{:.6f},{:.8e},{:.8e},{:.8e},{:.6e},{}\n", s.time, s.kinetic_energy(),
+                          s.potential_energy(), s.fluid_mass(), s.max_speed(), s.P.count(sph::Kind::Fluid));
+    energy.flush();
+  };
+  const sph::RunResult r = sph::run_case(sim, opt, hooks);
+  if (opt.damping)
+    say(fmt::format("damping phase: {:.3f} s in {} steps, RMS speed at its end {:.2e} m/s", r.damping_time,
+                    r.damping_steps, sim.rms_speed()));
+  if (!r.ok) {
+    say("error: numerical blow-up: " + r.error);
+    say(fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir));
+    return 4;
+  }
+  const double ps = static_cast<double>(r.steps) * sim.P.size() / std::max(r.wall, 1e-9);
+  say(fmt::format("done: {} steps to t = {:.4f} s, {} frames, wall {:.1f} s, {:.3g} particle-steps/s", r.steps,
+                  sim.time, r.frames, r.wall, ps));
+  say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s", sim.t_neigh,
+                  sim.t_force, sim.t_integrate));
+  say(fmt::format("fluid mass: initial {:.6e}, final {:.6e}", mass0, sim.fluid_mass()));
+  return 0;
+}
+
+template <int D>
+int run_dim(const Cli& cli) {
+  sph::CaseData<D> cd = sph::read_case_file<D>(cli.case_file);
+  const auto& schema = sph::case_schema();
+  sph::CaseInput in = sph::parse_case_text(cd.source, cd.source_file, schema);
+  std::istringstream ov(cd.overrides);
+  for (std::string line; std::getline(ov, line);)
+    if (!line.empty()) sph::apply_override(in, schema, line);
+  for (const auto& s : cli.sets) {
+    if (!run_time_section(s))
+      throw sph::InputError(fmt::format("--set '{}': only time.*, output.*, damping.* and physics.alpha, epsilon, "
+                                        "c, g, kernel can change at run time; re-run sphgeom for the rest", s));
+    sph::apply_override(in, schema, s);
+  }
+  if (in["physics"].str("kernel") == "wendland_c2") return run<D, sph::WendlandC2<D>>(cli, in, std::move(cd));
+  return run<D, sph::CubicSpline<D>>(cli, in, std::move(cd));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphrun: weakly-compressible SPH (Liang et al. 2010, eqs. 1-8) on a case file written by sphgeom.\n"
+      "Writes OUT/frames/frame_NNNNNN.h5 (one per output interval), OUT/energy.csv and OUT/run.log.\n"
+      "Exit status: 0 done, 1 bad input, 4 numerical blow-up (the last good frame is kept).",
+      "sphrun"};
+  Cli cli;
+  app.add_option("case", cli.case_file, "case file (HDF5) from sphgeom")->required();
+  app.add_option("-o,--output", cli.out_dir, "output directory")->required();
+  app.add_option("--set", cli.sets, "override a run-time parameter, section.key=value (repeatable), e.g. time.end=0.5");
+  app.add_option("-t,--threads", cli.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 1024));
+  app.add_flag("-q,--quiet", cli.quiet, "no progress line or log on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (cli.threads > 0) omp_set_num_threads(cli.threads);
+  try {
+    const int dim = sph::case_file_dim(cli.case_file);
+    return dim == 2 ? run_dim<2>(cli) : run_dim<3>(cli);
+  } catch (const sph::InputError& e) {
+    std::cerr << "sphrun: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sphrun: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
