@@ -27,6 +27,9 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(libsph)
 add_subdirectory(geometry)
+if(SPH_WITH_VTK)
+  add_subdirectory(post)
+endif()
 add_subdirectory(tools)
 
 include(CTest)

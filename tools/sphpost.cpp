@@ -8,6 +8,9 @@
 
 #include "io/frame.hpp"
 #include "params/input_error.hpp"
+#ifdef SPH_HAVE_VTK
+#include "frame_series.hpp"
+#endif
 
 namespace {
 
@@ -34,6 +37,18 @@ int main(int argc, char** argv) {
   auto* csv = app.add_subcommand("csv", "write one frame as CSV (one row per particle)");
   csv->add_option("frame", in, "frame file (HDF5) from sphrun")->required();
   csv->add_option("-o,--output", out, "CSV file to write")->required();
+#ifdef SPH_HAVE_VTK
+  std::string run_dir, vtk_dir;
+  bool fluid_only = false;
+  auto* vtk = app.add_subcommand(
+      "vtk",
+      "write every frame of a run as ParaView files: OUT_DIR/frame_NNNNNN.vtu (points with velocity, speed, "
+      "density, pressure, id, kind, tag) and OUT_DIR/series.pvd (open this one in ParaView)");
+  vtk->add_option("run_dir", run_dir, "sphrun output directory (the one holding frames/frame_*.h5)")
+      ->required();
+  vtk->add_option("-o,--output", vtk_dir, "directory for the .vtu files and series.pvd (default: RUN_DIR/vtk)");
+  vtk->add_flag("--fluid-only", fluid_only, "write only fluid particles (leave out boundary and body particles)");
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +56,14 @@ int main(int argc, char** argv) {
   }
   try {
     if (*csv) return frame_csv(in, out);
+#ifdef SPH_HAVE_VTK
+    if (*vtk) {
+      if (vtk_dir.empty()) vtk_dir = (std::filesystem::path(run_dir) / "vtk").string();
+      sph::post::export_vtk(run_dir, vtk_dir, fluid_only);
+      std::cerr << fmt::format("sphpost: wrote {}\n", (std::filesystem::path(vtk_dir) / "series.pvd").string());
+      return 0;
+    }
+#endif
   } catch (const sph::InputError& e) {
     std::cerr << "sphpost: error: " << e.what() << "\n";
     return 1;

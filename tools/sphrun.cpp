@@ -28,7 +28,7 @@ struct Cli {
 bool run_time_section(const std::string& s) {
   return s.rfind("time.", 0) == 0 || s.rfind("output.", 0) == 0 || s.rfind("damping.", 0) == 0 ||
          s.rfind("physics.alpha", 0) == 0 || s.rfind("physics.epsilon", 0) == 0 || s.rfind("physics.c=", 0) == 0 ||
-         s.rfind("physics.kernel", 0) == 0 || s.rfind("physics.g=", 0) == 0;
+         s.rfind("physics.kernel", 0) == 0 || s.rfind("physics.g=", 0) == 0 || s.rfind("physics.delta", 0) == 0;
 }
 
 template <int D, class K>
@@ -72,8 +72,8 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   };
   const sph::RunResult r = sph::run_case(sim, opt, hooks);
   if (opt.damping)
-    say(fmt::format("damping phase: {:.3f} s in {} steps, RMS speed at its end {:.2e} m/s", r.damping_time,
-                    r.damping_steps, sim.rms_speed()));
+    say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
+                    "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));
   if (!r.ok) {
     say("error: numerical blow-up: " + r.error);
     say(fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir));
@@ -84,6 +84,10 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                   sim.time, r.frames, r.wall, ps));
   say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s", sim.t_neigh,
                   sim.t_force, sim.t_integrate));
+  const double npp = static_cast<double>(sim.pair_count) / std::max<std::size_t>(nf, 1);
+  say(fmt::format("bench: particles {} neighbours_per_particle {:.1f} steps {} wall_s {:.3f} particle_steps_per_s {:.4g} "
+                  "pair_interactions_per_s {:.4g} bytes_per_particle {:.0f}",
+                  sim.P.size(), npp, r.steps, r.wall, ps, ps * npp, double(sim.memory_bytes()) / sim.P.size()));
   say(fmt::format("fluid mass: initial {:.6e}, final {:.6e}", mass0, sim.fluid_mass()));
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "mesh_import.hpp"
 
+#include "mesh_precheck.hpp"
 #include "mesh_topology.hpp"
 #include "params/input_error.hpp"
 
@@ -111,6 +112,8 @@ TriMesh load_mesh(const MeshPlacement& pl) {
   if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".off")
     throw InputError(fmt::format("{}: unsupported mesh format '{}' (use .stl, .obj, .ply or .off)",
                                  file, ext));
+
+  precheck_mesh_file(file, ext, fs::file_size(file, ec));
 
   Assimp::Importer imp;
   // Drop normals, colours, texture coordinates, ... so that JoinIdenticalVertices joins by

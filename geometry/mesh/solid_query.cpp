@@ -89,6 +89,8 @@ SolidQuery::SolidQuery(const TriMesh& m) : impl_(std::make_unique<Impl>()) {
   impl_->all_tree.emplace(faces(impl_->all).first, faces(impl_->all).second, impl_->all);
   impl_->all_tree->build();
   impl_->all_tree->accelerate_distance_queries();
+  // Force the lazily built search structure now, so that concurrent queries only read.
+  impl_->all_tree->squared_distance(CGAL::ORIGIN);
 }
 
 SolidQuery::~SolidQuery() = default;

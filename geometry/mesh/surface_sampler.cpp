@@ -89,6 +89,18 @@ SurfaceSamples sample_surface(const TriMesh& input, double spacing) {
     u.normalize();
     const Eigen::Vector3d v = n.cross(u);
     const Eigen::Vector3d origin = d * n;  // the world origin projected onto the plane
+    // Faces normal to a coordinate axis use the cell-centred lattice (i + 1/2, j + 1/2) so
+    // that boxes on multiples of the spacing are covered exactly. Other regions (curved
+    // surfaces are one region per triangle) get a lattice shifted by the R2 low-discrepancy
+    // sequence of the region number: deterministic, and the expected count of a triangle
+    // over the shifts is exactly its area / spacing^2, without bias from where the lattice
+    // anchor falls relative to the triangle.
+    Eigen::Vector2d shift(0.5, 0.5);
+    if (n.cwiseAbs().maxCoeff() < 1 - 1e-12) {
+      const double k = static_cast<double>(nregions);
+      shift = Eigen::Vector2d(0.5 + 0.7548776662466927 * k, 0.5 + 0.5698402909980532 * k);
+      shift -= shift.array().floor().matrix();
+    }
     const int part = m.tri_part[seed];
     taken.clear();
     for (int t : region) {
@@ -102,20 +114,22 @@ SurfaceSamples sample_surface(const TriMesh& input, double spacing) {
       if (std::abs(det) < 1e-300) continue;
       const Eigen::Vector2d bl = a.cwiseMin(p2[1]).cwiseMin(p2[2]);
       const Eigen::Vector2d tr = a.cwiseMax(p2[1]).cwiseMax(p2[2]);
-      // Lattice points sit at (i + 1/2, j + 1/2).
-      const long i0 = static_cast<long>(std::ceil(bl.x() - 0.5)), i1 = static_cast<long>(std::floor(tr.x() - 0.5));
-      const long j0 = static_cast<long>(std::ceil(bl.y() - 0.5)), j1 = static_cast<long>(std::floor(tr.y() - 0.5));
+      // Lattice points sit at (i + shift.x, j + shift.y).
+      const long i0 = static_cast<long>(std::ceil(bl.x() - shift.x()));
+      const long i1 = static_cast<long>(std::floor(tr.x() - shift.x()));
+      const long j0 = static_cast<long>(std::ceil(bl.y() - shift.y()));
+      const long j1 = static_cast<long>(std::floor(tr.y() - shift.y()));
       const double eps = 1e-9;
       for (long j = j0; j <= j1; ++j)
         for (long i = i0; i <= i1; ++i) {
-          const Eigen::Vector2d q(i + 0.5 - a.x(), j + 0.5 - a.y());
+          const Eigen::Vector2d q(i + shift.x() - a.x(), j + shift.y() - a.y());
           const double s = (q.x() * e2.y() - q.y() * e2.x()) / det;
           const double w = (e1.x() * q.y() - e1.y() * q.x()) / det;
           if (s < -eps || w < -eps || s + w > 1 + eps) continue;
           const std::uint64_t key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32 |
                                     static_cast<std::uint32_t>(j);
           if (!taken.insert(key).second) continue;
-          out.points.push_back(origin + spacing * ((i + 0.5) * u + (j + 0.5) * v));
+          out.points.push_back(origin + spacing * ((i + shift.x()) * u + (j + shift.y()) * v));
           out.normals.push_back(n);
           out.part.push_back(part);
         }

@@ -32,6 +32,9 @@ Schema build() {
       real("D", "m^2/s^2", 0.0, 0.0, 1e6,
            "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (Monaghan 1994)"),
       real("r0", "m", 0.0, 0.0, 10.0, "repulsive-force range r0 of eq. (6); 0 = dx (the initial spacing)"),
+      real("delta", "-", 0.0, 0.0, 1.0,
+           "density diffusion (delta-SPH, Molteni & Colagrossi 2009, with the hydrostatic correction of "
+           "Fourtakas et al. 2019) added to eq. (3); 0 = off, as in the paper; 0.1 is the usual value"),
       choice("initial_density", "uniform", {"uniform", "hydrostatic"},
              "initial density: uniform rho0 (the paper) or hydrostatic from each fluid block's top"),
   }});
@@ -52,6 +55,9 @@ Schema build() {
       real("min_time", "s", 0.2, 0.0, 1e4, "shortest damping phase"),
       real_pos("max_time", "s", 2.0, 1e4, "longest damping phase"),
       real_pos("v_tol", "m/s", 2e-3, 1e3, "the phase ends once the RMS fluid speed falls below this"),
+      real("relaxation", "1/s", 20.0, 0.0, 1e4,
+           "velocity relaxation rate in the damping phase, v *= exp(-rate dt) each step, which damps long "
+           "sloshing modes that the viscosity alone takes seconds to remove; 0 = viscosity only"),
   }});
 
   s.sections.push_back({"output", false, "What sphrun writes.", {

@@ -15,7 +15,7 @@ namespace sph {
 struct RunOptions {
   double t_end = 1.0, out_interval = 0.05;
   bool damping = true, damping_frames = false;
-  double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3;
+  double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
 };
@@ -23,7 +23,7 @@ struct RunOptions {
 struct RunResult {
   bool ok = true;
   std::string error;
-  double damping_time = 0;
+  double damping_time = 0, damp_end_rms = 0, damp_end_accel = 0;
   long long damping_steps = 0, steps = 0;
   int frames = 0;
   double wall = 0;
@@ -93,7 +93,9 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
         write();
         next += o.out_interval;
       }
-      sim.step(std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12));
+      const double dt = std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12);
+      sim.step(dt);
+      if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       ++res.damping_steps;
       if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
@@ -101,6 +103,8 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     res.damping_time = sim.time - t0;
     sim.alpha = alpha_normal;
     sim.compute_rates();  // rates with the normal viscosity
+    res.damp_end_rms = sim.rms_speed();
+    res.damp_end_accel = sim.max_accel();
   }
   sim.time = 0.0;
   double next_out = 0.0;

@@ -17,6 +17,7 @@ SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
   p.c = in["physics"].real("c");
   p.alpha = in["physics"].real("alpha");
   p.epsilon = in["physics"].real("epsilon");
+  p.delta = in["physics"].real("delta");
   p.D_rep = c.D_rep;
   p.r0 = c.r0;
   p.cfl = in["time"].real("cfl");
@@ -38,6 +39,7 @@ inline RunOptions run_options(const CaseInput& in) {
   o.damp_min = in["damping"].real("min_time");
   o.damp_max = in["damping"].real("max_time");
   o.damp_vtol = in["damping"].real("v_tol");
+  o.damp_relax = in["damping"].real("relaxation");
   return o;
 }
 

@@ -75,7 +75,10 @@ class Simulation {
     return std::min(dt_cfl, dt_f);
   }
 
-  // One leapfrog step of size dt: half kick, drift with the XSPH velocity, new rates, half kick.
+  // One step of size dt, a Stormer-Verlet (kick-drift-kick) leapfrog that is symplectic for
+  // the acoustic pair (v, rho): half kick of v with the old pressure; drift with the XSPH
+  // velocity (eq. 2); density advanced a full step by eq. (3) with the half-step velocities;
+  // new accelerations (eq. 1, 5, 6); second half kick.
   void step(double dt) {
     double t0 = omp_get_wtime();
     const std::size_t n = P.size();
@@ -83,38 +86,50 @@ class Simulation {
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
       for (int d = 0; d < D; ++d) {
-        const double vh = P.v[d][i] + 0.5 * dt * acc[d][i];
-        vhalf_[d][i] = vh;
-        P.x[d][i] += dt * (vh + xsph[d][i]);
-        P.v[d][i] = vh + 0.5 * dt * acc[d][i];  // predicted v(n+1) for the rates
+        P.v[d][i] += 0.5 * dt * acc[d][i];
+        P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
       }
-      rhohalf_[i] = P.rho[i] + 0.5 * dt * drho[i];
-      P.rho[i] = rhohalf_[i] + 0.5 * dt * drho[i];
-      P.p[i] = eos_.pressure(P.rho[i]);
     }
     t_integrate += omp_get_wtime() - t0;
     ++steps;
     time += dt;
     if (steps % prm.sort_interval == 0) sort_particles();
-    compute_rates();
+    t0 = omp_get_wtime();
+    cells_.build(P.x, P.size(), 2.0 * prm.h);
+    t_neigh += omp_get_wtime() - t0;
+    t0 = omp_get_wtime();
+    xsph_continuity_pass();
+    t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
-      for (int d = 0; d < D; ++d) P.v[d][i] = vhalf_[d][i] + 0.5 * dt * acc[d][i];
-      P.rho[i] = rhohalf_[i] + 0.5 * dt * drho[i];
+      P.rho[i] += dt * drho[i];
       P.p[i] = eos_.pressure(P.rho[i]);
+    }
+    std::swap(xsph, xsph_new_);
+    t_integrate += omp_get_wtime() - t0;
+    t0 = omp_get_wtime();
+    force_pass();
+    t_force += omp_get_wtime() - t0;
+    t0 = omp_get_wtime();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      for (int d = 0; d < D; ++d) P.v[d][i] += 0.5 * dt * acc[d][i];
     }
     t_integrate += omp_get_wtime() - t0;
   }
 
-  // Rebuild the neighbour grid and evaluate eqs. (1)-(3) and (6) at the current state.
+  // Rebuild the neighbour grid and evaluate the rates at the current state (start of a run,
+  // or after a change of viscosity).
   void compute_rates() {
     double t0 = omp_get_wtime();
     cells_.build(P.x, P.size(), 2.0 * prm.h);
     t_neigh += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-    xsph_pass();
+    xsph_continuity_pass();
+    std::swap(xsph, xsph_new_);
     force_pass();
     t_force += omp_get_wtime() - t0;
   }
@@ -133,11 +148,15 @@ class Simulation {
     for (int d = 0; d < D; ++d) {
       apply(acc[d]);
       apply(xsph[d]);
-      apply(vhalf_[d]);
     }
-    apply(drho);
-    apply(rhohalf_);
     t_neigh += omp_get_wtime() - t0;
+  }
+
+  // Multiply every fluid velocity by f (the relaxation of the damping phase).
+  void scale_fluid_velocity(double f) {
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i))
+        for (int d = 0; d < D; ++d) P.v[d][i] *= f;
   }
 
   // Diagnostics -----------------------------------------------------------------------------
@@ -164,6 +183,16 @@ class Simulation {
     for (std::size_t i = 0; i < P.size(); ++i)
       if (is_fluid(i)) v2 = std::max(v2, P.vel(i).squaredNorm());
     return std::sqrt(v2);
+  }
+  double max_accel() const {
+    double a2 = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) {
+        double s = 0;
+        for (int d = 0; d < D; ++d) s += acc[d][i] * acc[d][i];
+        a2 = std::max(a2, s);
+      }
+    return std::sqrt(a2);
   }
   double rms_speed() const {
     double v2 = 0;
@@ -214,7 +243,7 @@ class Simulation {
 
   std::size_t memory_bytes() const {
     std::size_t per = (4 * D + 3) * sizeof(double) + 1 + 4 + 8;  // particles
-    per += (3 * D + 2) * sizeof(double);                            // rates and half-step state
+    per += (3 * D + 1) * sizeof(double);                            // rates
     return per * P.size() + cells_.memory_bytes();
   }
 
@@ -223,46 +252,64 @@ class Simulation {
   LinearEOS eos_;
   RepulsiveForce rep_;
   CellList<D> cells_;
-  std::array<std::vector<double>, D> vhalf_;
-  std::vector<double> rhohalf_;
+  std::array<std::vector<double>, D> xsph_new_;
 
   void resize() {
     const std::size_t n = P.size();
     for (int d = 0; d < D; ++d) {
       acc[d].assign(n, 0.0);
       xsph[d].assign(n, 0.0);
-      vhalf_[d].assign(n, 0.0);
+      xsph_new_[d].assign(n, 0.0);
     }
     drho.assign(n, 0.0);
-    rhohalf_.assign(n, 0.0);
     tag_force.assign(tag_names.size(), Vec<D>::Zero());
   }
 
-  // XSPH correction of eq. (2): vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij.
-  void xsph_pass() {
+  // XSPH correction of eq. (2), vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij, into
+  // xsph_new_; and continuity, eq. (3), drho_i/dt = sum_j m_j (vbar_i - vbar_j) . grad_i W_ij,
+  // with the XSPH velocities of the last evaluation.
+  void xsph_continuity_pass() {
     const std::size_t n = P.size();
     const double h2max = 4.0 * prm.h * prm.h;
+    const double dcoef = 2.0 * prm.delta * prm.h * prm.c;                // delta-SPH
+    const double rho_h = prm.rho0 * prm.g / (prm.c * prm.c);              // hydrostatic density gradient
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
       const Vec<D> ri = P.pos(i), vi = P.vel(i);
+      const double rhoi = P.rho[i];
+      Vec<D> vbi;
+      for (int d = 0; d < D; ++d) vbi[d] = vi[d] + xsph[d][i];
       Vec<D> s = Vec<D>::Zero();
+      double dr = 0;
       cells_.for_each_candidate(i, [&](std::uint32_t j) {
         if (j == i || !is_fluid(j)) return;
-        double r2 = 0;
-        for (int d = 0; d < D; ++d) {
-          const double dd = ri[d] - P.x[d][j];
-          r2 += dd * dd;
-        }
+        Vec<D> rij;
+        for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
+        const double r2 = rij.squaredNorm();
         if (r2 >= h2max) return;
-        s += (P.m[j] * kernel_.W(std::sqrt(r2))) * (vi - P.vel(j));
+        const double r = std::sqrt(r2);
+        Vec<D> vij, vbij;
+        for (int d = 0; d < D; ++d) {
+          vij[d] = vi[d] - P.v[d][j];
+          vbij[d] = vbi[d] - (P.v[d][j] + xsph[d][j]);
+        }
+        s += (P.m[j] * kernel_.W(r)) * vij;
+        const double F = kernel_.dW_over_r(r);
+        dr += P.m[j] * F * vbij.dot(rij);
+        if (dcoef > 0) {  // psi_ij . grad_i W_ij with psi_ij = 2 (rho_j - rho_i - hydrostatic) r_ji / r^2
+          const double drho_ij = P.rho[j] - rhoi - rho_h * rij[up_axis<D>()];
+          dr -= dcoef * (P.m[j] / P.rho[j]) * drho_ij * F * r2 / (r2 + 0.01 * prm.h * prm.h);
+        }
       });
       s *= -prm.epsilon / P.rho[i];
-      for (int d = 0; d < D; ++d) xsph[d][i] = s[d];
+      for (int d = 0; d < D; ++d) xsph_new_[d][i] = s[d];
+      drho[i] = dr;
     }
   }
 
-  // Momentum (eq. 1, with eq. 5 and the repulsive force of eq. 6) and continuity (eq. 3).
+  // Momentum: eq. (1) with the viscosity of eq. (5) and the repulsive force of eq. (6); the
+  // reaction on each boundary group is eq. (8).
   void force_pass() {
     const std::size_t n = P.size();
     const double h2max = 4.0 * prm.h * prm.h;
@@ -279,11 +326,8 @@ class Simulation {
       for (std::size_t i = 0; i < n; ++i) {
         if (!is_fluid(i)) continue;
         const Vec<D> ri = P.pos(i), vi = P.vel(i);
-        Vec<D> vbi;
-        for (int d = 0; d < D; ++d) vbi[d] = vi[d] + xsph[d][i];
         const double rhoi = P.rho[i], pi_ = P.p[i] / (rhoi * rhoi);
         Vec<D> a = gvec;
-        double dr = 0;
         cells_.for_each_candidate(i, [&](std::uint32_t j) {
           if (j == i) return;
           Vec<D> rij;
@@ -294,15 +338,11 @@ class Simulation {
             ++pairs;
             const double r = std::sqrt(r2);
             const Vec<D> gradW = kernel_.dW_over_r(r) * rij;
-            Vec<D> vij, vbij;
-            for (int d = 0; d < D; ++d) {
-              vij[d] = vi[d] - P.v[d][j];
-              vbij[d] = vbi[d] - (P.v[d][j] + xsph[d][j]);
-            }
+            Vec<D> vij;
+            for (int d = 0; d < D; ++d) vij[d] = vi[d] - P.v[d][j];
             const double rhoj = P.rho[j];
             const double Pi = visc.pi(vij.dot(rij), r2, rhoi, rhoj);
             a -= (P.m[j] * (pi_ + P.p[j] / (rhoj * rhoj) + Pi)) * gradW;
-            dr += P.m[j] * vbij.dot(gradW);
           } else if (r2 < prm.r0 * prm.r0) {
             const double r = std::sqrt(r2);
             const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
@@ -320,7 +360,6 @@ class Simulation {
           if (w.tag >= 0) local[w.tag] -= P.m[i] * f;
         }
         for (int d = 0; d < D; ++d) acc[d][i] = a[d];
-        drho[i] = dr;
       }
 #pragma omp critical
       for (std::size_t t = 0; t < ntag; ++t) tf[t] += local[t];

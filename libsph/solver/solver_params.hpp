@@ -11,6 +11,7 @@ struct SolverParams {
   double h = 0.01, dx = 0.01;
   double g = 9.8, rho0 = 1000.0, c = 20.0;
   double alpha = 0.001, epsilon = 0.5;
+  double delta = 0.0;  // density diffusion coefficient (0 = off)
   double D_rep = 0.0, r0 = 0.01;  // eq. (6)
   double cfl = 0.25, force_factor = 0.25, dt_fixed = 0.0;
   int sort_interval = 20;

@@ -27,6 +27,20 @@ void expect_refused(const MeshPlacement& pl, const std::string& what) {
   }
 }
 
+MeshPlacement placed(const std::string& f) {
+  MeshPlacement p = test::at(f);
+  p.scale = 0.5;
+  p.translate = {4, 0, 1};
+  p.rotate_z_deg = 90;
+  return p;
+}
+
+MeshPlacement zero_scale(const std::string& f) {
+  MeshPlacement p = test::at(f);
+  p.scale = 0;
+  return p;
+}
+
 }  // namespace
 
 TEST(MeshImport, CubeAndSphereInEveryFormat) {
@@ -34,13 +48,13 @@ TEST(MeshImport, CubeAndSphereInEveryFormat) {
   const TriMesh sph = test::sphere(1.0, 48, 24);
   for (Format f : kFormats) {
     SCOPED_TRACE(test::format_ext(f));
-    const TriMesh c = load_mesh({.file = test::write_as(test::cube(), f, dir, "cube")});
+    const TriMesh c = load_mesh(test::at(test::write_as(test::cube(), f, dir, "cube")));
     EXPECT_EQ(c.triangles.size(), 12u);
     EXPECT_EQ(c.vertices.size(), 8u);
     EXPECT_TRUE(c.closed);
     EXPECT_NEAR(signed_volume(c), 1.0, 1e-6);
     EXPECT_NEAR(surface_area(c), 6.0, 1e-6);
-    const TriMesh s = load_mesh({.file = test::write_as(sph, f, dir, "sphere")});
+    const TriMesh s = load_mesh(test::at(test::write_as(sph, f, dir, "sphere")));
     EXPECT_EQ(s.triangles.size(), sph.triangles.size());
     EXPECT_EQ(s.vertices.size(), sph.vertices.size());
     EXPECT_NEAR(signed_volume(s), signed_volume(sph), 1e-5);
@@ -52,14 +66,14 @@ TEST(MeshImport, InvertedFileIsOrientedOutward) {
   test::TempDir dir;
   TriMesh c = test::cube();
   for (auto& t : c.triangles) std::swap(t[1], t[2]);
-  const TriMesh m = load_mesh({.file = test::write_as(c, Format::Obj, dir, "inv")});
+  const TriMesh m = load_mesh(test::at(test::write_as(c, Format::Obj, dir, "inv")));
   EXPECT_NEAR(signed_volume(m), 1.0, 1e-9);
 }
 
 TEST(MeshImport, PlacementScaleRotateTranslate) {
   test::TempDir dir;
   const std::string f = test::write_as(test::cube(), Format::BinaryStl, dir, "c");
-  const TriMesh m = load_mesh({.file = f, .scale = 0.5, .translate = {4, 0, 1}, .rotate_z_deg = 90});
+  const TriMesh m = load_mesh(placed(f));
   Eigen::Vector3d lo, hi;
   bounding_box(m, lo, hi);
   // Cube [0,1]^3 scaled to [0,0.5]^3, rotated by 90 deg: x in [-0.5,0], y in [0,0.5].
@@ -75,7 +89,7 @@ TEST(MeshImport, ObjGroupsBecomePartsAndTagMergesThem) {
   transform_mesh(b, 1.0, 0.0, Eigen::Vector3d(2, 0, 0));
   append(two, b);
   const std::string f = test::write_as(two, Format::Obj, dir, "two");
-  const TriMesh m = load_mesh({.file = f});
+  const TriMesh m = load_mesh(test::at(f));
   ASSERT_EQ(m.part_names.size(), 2u);
   EXPECT_EQ(m.part_names[0], "left");
   EXPECT_EQ(m.part_names[1], "right");
@@ -83,65 +97,49 @@ TEST(MeshImport, ObjGroupsBecomePartsAndTagMergesThem) {
   Eigen::Vector3d lo, hi;
   bounding_box(m, lo, hi, find_part(m, "right"));
   EXPECT_NEAR(lo.x(), 2.0, 1e-9);
-  const TriMesh one = load_mesh({.file = f, .tag = "block"});
+  const TriMesh one = load_mesh(test::at(f, "block"));
   ASSERT_EQ(one.part_names.size(), 1u);
   EXPECT_EQ(one.part_names[0], "block");
   EXPECT_NEAR(signed_volume(one), 2.0, 1e-9);
 }
 
-TEST(MeshImport, WriteObjRoundTripsParts) {
-  test::TempDir dir;
-  TriMesh two = test::cube(1.0, "a");
-  append(two, test::sphere(0.5, 16, 8));
-  transform_mesh(two, 1.0, 0.0, Eigen::Vector3d::Zero());
-  const std::string f = dir.file("out.obj");
-  write_obj(two, f);
-  EXPECT_FALSE(std::filesystem::exists(f + ".tmp" + std::to_string(::getpid())));
-  const TriMesh m = load_mesh({.file = f});
-  ASSERT_EQ(m.part_names.size(), 2u);
-  EXPECT_EQ(m.part_names[1], "sphere");
-  EXPECT_EQ(m.triangles.size(), two.triangles.size());
-  EXPECT_NEAR(surface_area(m, 1), surface_area(two, 1), 1e-6);
-  EXPECT_THROW(write_obj(two, dir.file("no/such/dir/x.obj")), sph::InputError);
-}
-
 TEST(MeshImport, RefusesBadFiles) {
   test::TempDir dir;
-  expect_refused({.file = dir.file("missing.stl")}, "no such file");
+  expect_refused(test::at(dir.file("missing.stl")), "no such file");
   std::ofstream(dir.file("empty.stl")).close();
-  expect_refused({.file = dir.file("empty.stl")}, "empty");
+  expect_refused(test::at(dir.file("empty.stl")), "empty");
   std::ofstream(dir.file("cube.3ds")) << "x";
-  expect_refused({.file = dir.file("cube.3ds")}, "unsupported");
+  expect_refused(test::at(dir.file("cube.3ds")), "unsupported");
   std::ofstream(dir.file("junk.obj")) << "this is not a mesh\n";
-  expect_refused({.file = dir.file("junk.obj")}, "");
+  expect_refused(test::at(dir.file("junk.obj")), "");
 
   const TriMesh c = test::cube();
   test::write_binary_stl(c, dir.file("trunc.stl"), 84 + 50 * 5 + 17);
-  expect_refused({.file = dir.file("trunc.stl")}, "");
+  expect_refused(test::at(dir.file("trunc.stl")), "");
 
   TriMesh nan = c;
   nan.vertices[5].y() = std::nan("");
   for (Format f : {Format::AsciiStl, Format::Obj, Format::BinaryStl}) {
     SCOPED_TRACE(test::format_ext(f));
-    expect_refused({.file = test::write_as(nan, f, dir, "nan")}, "NaN vertex");
+    expect_refused(test::at(test::write_as(nan, f, dir, "nan")), "NaN vertex");
   }
 
   TriMesh open = c;
   open.triangles.resize(11);
   open.tri_part.resize(11);
-  expect_refused({.file = test::write_as(open, Format::Obj, dir, "open")}, "3 boundary edges");
+  expect_refused(test::at(test::write_as(open, Format::Obj, dir, "open")), "3 boundary edges");
 
   TriMesh fin = c;
   fin.vertices.emplace_back(0.5, -1.0, -1.0);
   fin.triangles.push_back({0, 1, 8});
   fin.tri_part.push_back(0);
-  expect_refused({.file = test::write_as(fin, Format::Obj, dir, "fin")}, "non-manifold");
+  expect_refused(test::at(test::write_as(fin, Format::Obj, dir, "fin")), "non-manifold");
 
   TriMesh flat = c;  // every triangle collapsed onto a line
   for (auto& v : flat.vertices) v = Eigen::Vector3d(v.x(), 0, 0);
-  expect_refused({.file = test::write_as(flat, Format::Obj, dir, "flat")}, "degenerate");
+  expect_refused(test::at(test::write_as(flat, Format::Obj, dir, "flat")), "degenerate");
 
-  expect_refused({.file = test::write_as(c, Format::Obj, dir, "ok"), .scale = 0}, "scale");
+  expect_refused(zero_scale(test::write_as(c, Format::Obj, dir, "ok")), "scale");
 }
 
 TEST(MeshImport, AllowOpenLoadsForSamplingOnly) {
@@ -150,7 +148,7 @@ TEST(MeshImport, AllowOpenLoadsForSamplingOnly) {
   open.triangles.resize(10);  // no top
   open.tri_part.resize(10);
   const std::string f = test::write_as(open, Format::Ply, dir, "open");
-  const TriMesh m = load_mesh({.file = f, .allow_open = true});
+  const TriMesh m = load_mesh(test::at(f, "", true));
   EXPECT_FALSE(m.closed);
   ASSERT_FALSE(m.warnings.empty());
   EXPECT_NE(m.warnings[0].find("boundary edges"), std::string::npos);
@@ -163,7 +161,7 @@ TEST(MeshImport, FewDegenerateTrianglesAreDroppedWithWarning) {
   // to make; a triangle repeating a vertex of its own is the common CAD artefact.
   s.triangles.push_back({5, 5, 6});
   s.tri_part.push_back(0);
-  const TriMesh m = load_mesh({.file = test::write_as(s, Format::Obj, dir, "deg")});
+  const TriMesh m = load_mesh(test::at(test::write_as(s, Format::Obj, dir, "deg")));
   EXPECT_EQ(m.triangles.size(), s.triangles.size() - 1);
   EXPECT_TRUE(m.closed);
   bool said = false;

@@ -1,6 +1,7 @@
 #pragma once
 // Test shapes (cube, UV sphere) and writers for the formats load_mesh reads, so the tests do
 // not depend on files outside the repository.
+#include "mesh_import.hpp"
 #include "tri_mesh.hpp"
 
 #include <cmath>
@@ -52,6 +53,15 @@ inline TriMesh sphere(double r = 1.0, int nlon = 64, int nlat = 32) {
   for (int i = 0; i < nlon; ++i) m.triangles.push_back({top, id(nlat - 1, i), id(nlat - 1, i + 1)});
   m.tri_part.assign(m.triangles.size(), 0);
   return m;
+}
+
+// A placement of file with the given tag and open-mesh policy, defaults otherwise.
+inline MeshPlacement at(const std::string& file, const std::string& tag = "", bool allow_open = false) {
+  MeshPlacement p;
+  p.file = file;
+  p.tag = tag;
+  p.allow_open = allow_open;
+  return p;
 }
 
 // A fresh directory under the system temp dir, removed by the destructor.

@@ -27,7 +27,7 @@ TEST(SolidQuery, LoadedSphereAndParts) {
   TriMesh c = test::cube(1.0, "box");
   transform_mesh(c, 1.0, 0.0, Eigen::Vector3d(1.0, -0.5, -0.5));  // touches the sphere
   append(two, c);
-  const TriMesh m = load_mesh({.file = test::write_as(two, test::Format::Obj, dir, "two")});
+  const TriMesh m = load_mesh(test::at(test::write_as(two, test::Format::Obj, dir, "two")));
   const SolidQuery q(m);
   EXPECT_EQ(q.num_parts(), 2);
   EXPECT_TRUE(q.inside({0, 0, 0}));

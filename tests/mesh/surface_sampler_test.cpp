@@ -80,7 +80,7 @@ TEST(SurfaceSampler, LoadedFilesSampleLikeTheSource) {
   test::TempDir dir;
   const TriMesh sph = test::sphere(1.0, 48, 24);
   for (auto f : {test::Format::BinaryStl, test::Format::Ply}) {
-    const TriMesh m = load_mesh({.file = test::write_as(sph, f, dir, "s")});
+    const TriMesh m = load_mesh(test::at(test::write_as(sph, f, dir, "s")));
     const SurfaceSamples s = sample_surface(m, 0.1);
     EXPECT_NEAR(s.points.size() / (surface_area(m) / 0.01), 1.0, 0.05);
   }

@@ -1,0 +1,104 @@
+// Case files: parsing, defaults, and errors that name the file, line, key and allowed values.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "params/case_input.hpp"
+#include "params/case_schema.hpp"
+#include "params/input_error.hpp"
+
+namespace {
+
+const std::string base = R"([case]
+dim = 2
+[resolution]
+h = 0.01
+[time]
+end = 1.0
+[domain]
+min = [0, 0]
+max = [1, 1]
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    sph::parse_case_text(text, "bad.toml", sph::case_schema());
+  } catch (const sph::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CaseInput, DefaultsAndValues) {
+  const auto in = sph::parse_case_text(base + "[[fluid]]\nmin = [0, 0]\nmax = [0.5, 0.2]\n", "ok.toml",
+                                       sph::case_schema());
+  EXPECT_EQ(in.dim, 2);
+  EXPECT_DOUBLE_EQ(in["resolution"].real("h"), 0.01);
+  EXPECT_DOUBLE_EQ(in["physics"].real("c"), 20.0);  // the paper's defaults
+  EXPECT_DOUBLE_EQ(in["physics"].real("alpha"), 0.001);
+  EXPECT_DOUBLE_EQ(in["physics"].real("epsilon"), 0.5);
+  EXPECT_DOUBLE_EQ(in["physics"].real("rho0"), 1000.0);
+  EXPECT_EQ(in["physics"].str("kernel"), "cubic_spline");
+  ASSERT_EQ(in.list("fluid").size(), 1u);
+  EXPECT_DOUBLE_EQ(in.list("fluid")[0].vec<2>("max")[1], 0.2);
+}
+
+TEST(CaseInput, ErrorsNameFileLineKeyAndAllowedValues) {
+  auto e = error_of(base + "[physics]\nc = -3\n");
+  EXPECT_NE(e.find("bad.toml:11"), std::string::npos) << e;
+  EXPECT_NE(e.find("[physics] c"), std::string::npos) << e;
+  EXPECT_NE(e.find("(0, 10000]"), std::string::npos) << e;
+
+  e = error_of(base + "[physics]\nkernal = \"x\"\n");
+  EXPECT_NE(e.find("unknown key 'kernal'"), std::string::npos) << e;
+  EXPECT_NE(e.find("kernel"), std::string::npos) << e;  // lists the allowed keys
+
+  e = error_of(base + "[physics]\nkernel = \"gauss\"\n");
+  EXPECT_NE(e.find("\"cubic_spline\""), std::string::npos) << e;
+
+  e = error_of(base + "[physics]\nc = \"fast\"\n");
+  EXPECT_NE(e.find("expected number"), std::string::npos) << e;
+
+  e = error_of("[case]\ndim = 2\n[time]\nend = 1\n[domain]\nmin=[0,0]\nmax=[1,1]\n");
+  EXPECT_NE(e.find("missing required key 'h'"), std::string::npos) << e;
+
+  e = error_of(base + "[[fluid]]\nmin = [0, 0, 0]\nmax = [1, 1]\n");
+  EXPECT_NE(e.find("expected 2 numbers"), std::string::npos) << e;
+
+  e = error_of(base + "[resolution\n");
+  EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.toml:10"), std::string::npos) << e;
+
+  e = error_of(base + "[walls]\n");
+  EXPECT_NE(e.find("unknown section 'walls'"), std::string::npos) << e;
+
+  e = error_of(base.substr(0, base.find("[resolution]")) + "[resolution]\nh = 0\n" +
+               base.substr(base.find("[time]")));
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+}
+
+TEST(CaseInput, OverridesAreValidated) {
+  auto in = sph::parse_case_text(base, "ok.toml", sph::case_schema());
+  sph::apply_override(in, sph::case_schema(), "time.end=2.5");
+  EXPECT_DOUBLE_EQ(in["time"].real("end"), 2.5);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "time.end=-1"), sph::InputError);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "time.ned=1"), sph::InputError);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "nonsense"), sph::InputError);
+}
+
+// The annotated template in pipelines/ is the generated one: declarations and template agree.
+TEST(CaseInput, CommittedTemplateMatchesDeclarations) {
+  std::ifstream f(std::string(SPH_SOURCE_DIR) + "/pipelines/template.toml");
+  ASSERT_TRUE(f) << "pipelines/template.toml missing";
+  std::stringstream ss;
+  ss << f.rdbuf();
+  EXPECT_EQ(ss.str(), sph::template_toml(sph::case_schema()))
+      << "regenerate it: build/tools/sphgeom --template > pipelines/template.toml";
+  // every declared key appears in --describe
+  const std::string d = sph::describe_schema(sph::case_schema());
+  for (const auto& s : sph::case_schema().sections)
+    for (const auto& p : s.params) EXPECT_NE(d.find(p.key), std::string::npos) << p.key;
+}

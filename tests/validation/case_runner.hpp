@@ -1,0 +1,31 @@
+#pragma once
+// Test helper: build a case from TOML text and make a solver for it, in-process.
+#include <memory>
+#include <string>
+
+#include "case_builder.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "params/case_schema.hpp"
+#include "solver/runner.hpp"
+#include "solver/setup.hpp"
+
+namespace sph::test {
+
+template <int D>
+struct CaseRun {
+  CaseInput in;
+  CaseData<D> data;
+  std::unique_ptr<Simulation<D, CubicSpline<D>>> sim;
+  RunOptions opt;
+
+  explicit CaseRun(const std::string& toml) {
+    in = parse_case_text(toml, "test.toml", case_schema());
+    data = build_case<D>(in);
+    sim = std::make_unique<Simulation<D, CubicSpline<D>>>(data.particles, data.walls, solver_params<D>(in, data),
+                                                         data.tags);
+    opt = run_options(in);
+    opt.progress = false;
+  }
+};
+
+}  // namespace sph::test
