@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -11,6 +13,7 @@
 #include "params/input_error.hpp"
 #include "patch_sampler.hpp"
 #include "point_dedup.hpp"
+#include "solid_provider.hpp"
 
 namespace sph {
 
@@ -26,6 +29,7 @@ struct Builder {
   std::vector<Vec<D>> bpts;  // boundary particles
   std::vector<int> btag;
   std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
+  std::vector<std::unique_ptr<SolidProvider>> meshes;  // [[mesh]] solids (3D; fluid is kept out of them)
 
   explicit Builder(const CaseInput& i) : in(i) {
     h = in["resolution"].real("h");
@@ -102,9 +106,51 @@ struct Builder {
     }
   }
 
+  void add_meshes() {
+    const auto& list = in.list("mesh");
+    if (list.empty()) return;
+    if constexpr (D != 3) {
+      throw InputError(fmt::format("{}:{}: [[mesh]] is for 3D cases only; this case is {}D", list.front().file,
+                                   list.front().line, D));
+    } else {
+      const MeshLoader& load = mesh_loader();
+      if (!load)
+        throw InputError(list.front().where("file") +
+                         ": this program was built without mesh support (configure with SPH_WITH_MESH=ON)");
+      for (const ParamSet& m : list) {
+        namespace fs = std::filesystem;
+        fs::path file(m.str("file"));
+        if (file.empty()) throw InputError(m.where("file") + ": no mesh file given");
+        if (file.is_relative()) file = fs::path(in.file).parent_path() / file;
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec))
+          throw InputError(fmt::format("{}: mesh file '{}' not found", m.where("file"), file.string()));
+        MeshRequest req;
+        req.file = file.string();
+        req.where = m.where("file");
+        req.scale = m.real("scale");
+        req.translate = m.vec<3>("translate");
+        req.rotate_z_deg = m.real("rotate_z");
+        req.tag = m.str("tag");
+        req.solid = m.str("fill") == "solid";
+        req.allow_open = m.flag("allow_open");
+        req.spacing = ds;
+        auto solid = load(req);
+        std::vector<int> part_tag;
+        for (const auto& name : solid->part_names) part_tag.push_back(tag(name));
+        for (std::size_t k = 0; k < solid->points.size(); ++k) {
+          bpts.push_back(solid->points[k]);
+          btag.push_back(part_tag.at(solid->point_part[k]));
+        }
+        meshes.push_back(std::move(solid));
+      }
+    }
+  }
+
   CaseData<D> build(BuildSummary* sum) {
     add_walls();
     add_boxes();
+    add_meshes();
     // boundary particles: remove duplicates along shared edges
     const auto keep = unique_points<D>(bpts, 0.25 * ds);
     std::vector<Vec<D>> bp;
@@ -181,6 +227,9 @@ struct Builder {
       for (int d = 0; d < D; ++d) inside = inside && p[d] > lo[d] - keep_dist && p[d] < hi[d] + keep_dist;
       if (inside) return false;
     }
+    if constexpr (D == 3)
+      for (const auto& m : meshes)
+        if (m->blocks(p, keep_dist)) return false;
     bool near = false;
     bcells.for_each_near(p, [&](std::uint32_t j) {
       if (!near && (bp[j] - p).norm() < keep_dist) near = true;

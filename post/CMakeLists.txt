@@ -11,5 +11,4 @@ target_include_directories(sphpostlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphpostlib PUBLIC sph VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 vtk_module_autoinit(TARGETS sphpostlib MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
-# tests/CMakeLists.txt builds tests/post into test_post when a target named sphvtk exists.
-add_library(sphvtk ALIAS sphpostlib)
+# tests/CMakeLists.txt builds tests/post into test_post when this target exists.

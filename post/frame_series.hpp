@@ -3,12 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "io/frame_list.hpp"
+
 namespace sph::post {
 
-// The frame files RUN_DIR/frames/frame_*.h5 in frame order (by the number after "frame_";
-// "<name>.tmp" files of an interrupted write are not listed). Paths are RUN_DIR-based.
-// Throws sph::InputError naming the directory if it is missing or holds no frame file.
-std::vector<std::string> list_frames(const std::string& run_dir);
+using sph::list_frames;  // io/frame_list.hpp
 
 // Writes OUT_DIR/frame_NNNNNN.vtu for each frame of RUN_DIR (same stem as the .h5 file) and
 // OUT_DIR/series.pvd (the time series, for ParaView), creating OUT_DIR if needed. With

@@ -12,6 +12,9 @@
 #include "io/case_file.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#ifdef SPH_HAVE_MESH
+#include "mesh_solid_provider.hpp"
+#endif
 
 namespace {
 
@@ -40,7 +43,7 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
 int main(int argc, char** argv) {
   CLI::App app{
       "sphgeom: turn a case file (TOML) into particles for sphrun.\n"
-      "Walls, boxes and fluid regions are declared in the case file; see `sphgeom --describe`\n"
+      "Walls, boxes, CAD meshes and fluid regions are declared in the case file; see `sphgeom --describe`\n"
       "for every parameter and pipelines/template.toml for an annotated template.",
       "sphgeom"};
   std::string case_file, out;
@@ -57,6 +60,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+#ifdef SPH_HAVE_MESH
+  sph::mesh::register_mesh_loader();  // [[mesh]] entries (CAD solids)
+#endif
   const auto& schema = sph::case_schema();
   if (describe) {
     std::cout << sph::describe_schema(schema);

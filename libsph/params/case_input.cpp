@@ -201,6 +201,12 @@ CaseInput parse_case_text(const std::string& text, const std::string& file, cons
 
   const auto dot = dim_key.find('.');
   in.dim = static_cast<int>(in.single.at(dim_key.substr(0, dot)).integer(dim_key.substr(dot + 1)));
+  for (const auto& [name, list] : in.arrays) {
+    const SectionDecl& s = *schema.find(name);
+    if (s.only_dim && s.only_dim != in.dim && !list.empty())
+      fail(file, list.front().line,
+           fmt::format("[[{}]] is for {}D cases only; this case is {}D", name, s.only_dim, in.dim));
+  }
   for (auto& [name, ps] : in.single) check_dims(ps, *schema.find(name), in.dim);
   for (auto& [name, list] : in.arrays)
     for (auto& ps : list) check_dims(ps, *schema.find(name), in.dim);

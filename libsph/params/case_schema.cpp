@@ -88,6 +88,22 @@ Schema build() {
       text("tag", "box", "name of the boundary group (for force monitors)"),
   }});
 
+  s.sections.push_back({"mesh", true,
+      "3D only: a solid from a CAD mesh (STL, OBJ, PLY, OFF; e.g. meshes/house_traditional.obj) made of "
+      "boundary particles at the boundary spacing; fluid inside it or within r0 of its surface is removed. "
+      "Placement: scale, then rotate about z through the file origin, then translate.", {
+      text("file", "", "mesh file; a relative path is taken from the case file's directory", true),
+      real_pos("scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
+      vec("translate", "m", "translation applied last", false, "[0, 0, 0]"),
+      real("rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
+      text("tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
+                      "(a house gives front_wall, roof, floor, ...)"),
+      choice("fill", "surface", {"surface", "solid"},
+             "boundary particles on the surface only, or also on a lattice filling the inside"),
+      boolean("allow_open", false,
+              "accept an open (not watertight) surface: surface particles only, no inside test"),
+  }, 3});
+
   s.sections.push_back({"fluid", true,
       "A box filled with fluid on a lattice of spacing dx anchored at 'min'; particles within r0 of "
       "any boundary, or inside a solid, are removed.", {

@@ -34,6 +34,7 @@ struct SectionDecl {
   bool is_array = false;  // [[name]] (any number of entries) rather than [name]
   std::string help;
   std::vector<ParamDecl> params;
+  int only_dim = 0;  // [[array]] sections: 0 = any dimension; 2 or 3 = refused in cases of another dimension
   const ParamDecl* find(const std::string& key) const;
 };
 

@@ -31,7 +31,7 @@ std::vector<Point> reference(const std::string& source) {
 
 namespace {
 // Runs the dam break and checks |Z_sph - Z_ref| / Z_ref < tol for 0.5 <= T <= t_max.
-void dam_break(double tol, double t_max) {
+void dam_break(const std::string& source, double tol, double t_max) {
   const double a = 0.1, g = 9.8, h = 0.005;
   std::string toml = R"(
 [case]
@@ -66,8 +66,8 @@ max = [0.1, 0.2]
 )";
   sph::test::CaseRun<2> c(toml);
   auto& s = *c.sim;
-  const auto ref = reference("ko");
-  ASSERT_GE(ref.size(), 8u);
+  const auto ref = reference(source);
+  ASSERT_GE(ref.size(), 4u);
   // front: the largest x of the fluid particles in the bottom layer (z < 3 h)
   auto front = [&] {
     double xf = 0;
@@ -88,7 +88,8 @@ max = [0.1, 0.2]
     auto it = std::lower_bound(sim.begin(), sim.end(), std::make_pair(p.T, -1e9));
     ASSERT_NE(it, sim.end());
     const double rel = (it->second - p.Z) / p.Z;
-    std::printf("T = %.3f  Z_ref = %.3f  Z_sph = %.3f  (%+.1f %%)\n", p.T, p.Z, it->second, 100 * rel);
+    std::printf("%s T = %.3f  Z_ref = %.3f  Z_sph = %.3f  (%+.1f %%)\n", source.c_str(), p.T, p.Z, it->second,
+                100 * rel);
     worst = std::max(worst, std::abs(rel));
     EXPECT_LT(std::abs(rel), tol) << "T = " << p.T;
   }
@@ -96,10 +97,13 @@ max = [0.1, 0.2]
 }
 }  // namespace
 
-// The acceptance criterion of the foundation issue is 10 % up to T = 3 (the DISABLED_ test).
-// Measured at h = a/20: within 10 % up to T = 1.6, the front then runs ahead of the data by
-// up to 18 % at T = 2.7 (slip walls, alpha = 0.001: no bed friction). The enabled test guards
-// the measured figures against regression.
-TEST(DamBreak, SurgeFrontRegressionGuard) { dam_break(0.20, 3.0); }
-TEST(DamBreak, SurgeFrontEarlyWithinTenPercent) { dam_break(0.10, 1.6); }
-TEST(DamBreak, DISABLED_SurgeFrontWithinTenPercentToT3) { dam_break(0.10, 3.0); }
+// The foundation issue asks for the front within 10 % of Martin & Moyce (1952) or Koshizuka &
+// Oka (1996) for T <= 3 (the DISABLED_ tests). Measured at h = a/20: against Koshizuka & Oka
+// within 10 % up to T = 1.6, then up to 18 % ahead at T = 2.7; against Martin & Moyce 10-16 %
+// ahead (slip walls, alpha = 0.001, no bed friction, instant release). The enabled tests hold
+// what is met and guard the rest against regression (20 %).
+TEST(DamBreak, SurgeFrontWithinTenPercentOfKoshizukaOkaEarly) { dam_break("ko", 0.10, 1.6); }
+TEST(DamBreak, SurgeFrontRegressionGuardKoshizukaOka) { dam_break("ko", 0.20, 3.0); }
+TEST(DamBreak, SurgeFrontRegressionGuardMartinMoyce) { dam_break("mm", 0.20, 3.0); }
+TEST(DamBreak, DISABLED_SurgeFrontWithinTenPercentOfKoshizukaOkaToT3) { dam_break("ko", 0.10, 3.0); }
+TEST(DamBreak, DISABLED_SurgeFrontWithinTenPercentOfMartinMoyceToT3) { dam_break("mm", 0.10, 3.0); }

@@ -1,0 +1,70 @@
+#include "mesh_solid_provider.hpp"
+
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "mesh_import.hpp"
+#include "params/input_error.hpp"
+#include "solid_fill.hpp"
+#include "solid_query.hpp"
+#include "surface_sampler.hpp"
+
+namespace sph::mesh {
+
+namespace {
+
+struct MeshSolid final : SolidProvider {
+  std::optional<SolidQuery> query;  // none for an open mesh
+  Eigen::Vector3d lo, hi;           // bounding box of the mesh
+
+  bool blocks(const Vec<3>& p, double keep_dist) const override {
+    if (!query) return false;
+    for (int d = 0; d < 3; ++d)
+      if (p[d] < lo[d] - keep_dist || p[d] > hi[d] + keep_dist) return false;
+    return query->inside(p) || query->distance(p) < keep_dist;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
+  auto s = std::make_unique<MeshSolid>();
+  try {
+    MeshPlacement pl;
+    pl.file = req.file;
+    pl.scale = req.scale;
+    pl.translate = req.translate;
+    pl.rotate_z_deg = req.rotate_z_deg;
+    pl.tag = req.tag;
+    pl.allow_open = req.allow_open;
+    const TriMesh m = load_mesh(pl);
+    bounding_box(m, s->lo, s->hi);
+    s->part_names = m.part_names;
+    const SurfaceSamples ss = sample_surface(m, req.spacing);
+    s->points = ss.points;
+    s->point_part = ss.part;
+    if (m.closed) s->query.emplace(m);
+    if (req.solid) {
+      if (!s->query)
+        throw InputError(fmt::format("{}: fill = \"solid\" needs a closed mesh, and this one is open", req.file));
+      const int np = s->query->num_parts();
+      for (const auto& p : solid_fill(m, req.spacing)) {
+        // leave out interior points that would crowd the surface particles
+        if (s->query->distance(p) < 0.5 * req.spacing) continue;
+        int part = 0;
+        for (int k = 0; k < np; ++k)
+          if (s->query->inside_part(p, k)) { part = k; break; }
+        s->points.push_back(p);
+        s->point_part.push_back(part);
+      }
+    }
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", req.where, e.what()));
+  }
+  return s;
+}
+
+void register_mesh_loader() { set_mesh_loader(&load_mesh_solid); }
+
+}  // namespace sph::mesh

@@ -1,0 +1,174 @@
+// [[mesh]] entries in a case file: the case builder (sphgeometry) with the mesh loader of
+// sphmesh registered, as sphgeom does.
+#include "case_builder.hpp"
+#include "mesh_import.hpp"
+#include "mesh_solid_provider.hpp"
+#include "params/case_schema.hpp"
+#include "params/input_error.hpp"
+#include "solid_query.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+namespace {
+
+const std::string kHouse = std::string(SPH_SOURCE_DIR) + "/meshes/house_traditional.obj";
+
+// A flume of analytic walls, water 0.25 m deep, the house in the middle of it (x = 0.02 ... 0.38).
+std::string flume_case(const std::string& mesh_file, const std::string& extra = "") {
+  return R"([case]
+name = "house_in_flume"
+dim = 3
+[resolution]
+h = 0.02
+[time]
+end = 0.1
+[domain]
+min = [-0.4, -0.3, -0.1]
+max = [0.8, 0.3, 0.5]
+[[wall]]
+point = [0, 0, 0]
+normal = [0, 0, 1]
+tag = "bottom"
+[[wall]]
+point = [-0.3, 0, 0]
+normal = [1, 0, 0]
+tag = "inlet"
+[[wall]]
+point = [0.7, 0, 0]
+normal = [-1, 0, 0]
+tag = "outlet"
+[[wall]]
+point = [0, -0.25, 0]
+normal = [0, 1, 0]
+tag = "right"
+[[wall]]
+point = [0, 0.25, 0]
+normal = [0, -1, 0]
+tag = "left"
+[[fluid]]
+min = [-0.3, -0.25, 0]
+max = [0.7, 0.25, 0.25]
+[[mesh]]
+file = ")" + mesh_file + R"("
+translate = [0.02, 0, 0]
+)" + extra;
+}
+
+sph::CaseInput parse(const std::string& text, const std::string& file = "/tmp/mesh_case.toml") {
+  return sph::parse_case_text(text, file, sph::case_schema());
+}
+
+struct RegisterLoader {
+  RegisterLoader() { sph::mesh::register_mesh_loader(); }
+};
+const RegisterLoader register_once;
+
+}  // namespace
+
+TEST(MeshCase, HouseInFlume) {
+  sph::BuildSummary sum;
+  const auto cd = sph::build_case<3>(parse(flume_case(kHouse)), &sum);
+  const auto& P = cd.particles;
+
+  std::set<std::string> btags;
+  std::size_t nfluid = 0, nbound = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == static_cast<int>(sph::Kind::Fluid)) {
+      ++nfluid;
+    } else {
+      ++nbound;
+      btags.insert(cd.tags.at(P.tag[i]));
+    }
+  }
+  EXPECT_GT(nfluid, 1000u);
+  EXPECT_GT(nbound, 100u);
+  EXPECT_TRUE(btags.count("front_wall"));
+  EXPECT_TRUE(btags.count("roof"));
+  EXPECT_TRUE(btags.count("floor"));
+
+  // The summary lists each part with its count.
+  const std::string text = sum.text();
+  EXPECT_NE(text.find("front_wall"), std::string::npos);
+  EXPECT_NE(text.find("roof"), std::string::npos);
+
+  sph::mesh::MeshPlacement pl;
+  pl.file = kHouse;
+  pl.translate = Eigen::Vector3d(0.02, 0, 0);
+  const sph::mesh::SolidQuery q(sph::mesh::load_mesh(pl));
+  std::size_t inside = 0, near = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != static_cast<int>(sph::Kind::Fluid)) continue;
+    const Eigen::Vector3d p(P.x[0][i], P.x[1][i], P.x[2][i]);
+    if (q.inside(p)) ++inside;
+    if (q.distance(p) < cd.r0 * (1 - 1e-6)) ++near;
+  }
+  EXPECT_EQ(inside, 0u);
+  EXPECT_EQ(near, 0u);
+
+  // Deterministic: the same case gives the same particles.
+  const auto again = sph::build_case<3>(parse(flume_case(kHouse)));
+  ASSERT_EQ(again.particles.size(), P.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(again.particles.x[d][i], P.x[d][i]);
+}
+
+TEST(MeshCase, OneTagAndSolidFill) {
+  const auto surf = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\n")));
+  const auto solid = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\nfill = \"solid\"\n")));
+  auto count = [](const sph::CaseData<3>& cd, const std::string& tag) {
+    const auto it = std::find(cd.tags.begin(), cd.tags.end(), tag);
+    if (it == cd.tags.end()) return std::size_t{0};
+    const int t = static_cast<int>(it - cd.tags.begin());
+    return static_cast<std::size_t>(std::count(cd.particles.tag.begin(), cd.particles.tag.end(), t));
+  };
+  EXPECT_EQ(std::find(surf.tags.begin(), surf.tags.end(), "roof"), surf.tags.end());
+  EXPECT_GT(count(surf, "house"), 100u);
+  EXPECT_GT(count(solid, "house"), count(surf, "house"));
+}
+
+TEST(MeshCase, RelativePathFromCaseFileDirectory) {
+  const std::string dir = std::string(SPH_SOURCE_DIR) + "/meshes";
+  const auto cd = sph::build_case<3>(parse(flume_case("house_traditional.obj"), dir + "/case.toml"));
+  EXPECT_NE(std::find(cd.tags.begin(), cd.tags.end(), "roof"), cd.tags.end());
+}
+
+TEST(MeshCase, RefusedIn2D) {
+  const std::string text = R"([case]
+dim = 2
+[resolution]
+h = 0.02
+[time]
+end = 0.1
+[domain]
+min = [0, 0]
+max = [1, 1]
+[[fluid]]
+min = [0, 0]
+max = [0.5, 0.5]
+
+[[mesh]]
+file = ")" + kHouse + "\"\n";
+  try {
+    sph::build_case<2>(parse(text, "flat.toml"));
+    FAIL() << "expected an InputError";
+  } catch (const sph::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("flat.toml:14"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("3D"), std::string::npos) << msg;
+  }
+}
+
+TEST(MeshCase, MissingFileNamed) {
+  try {
+    sph::build_case<3>(parse(flume_case("no_such_house.obj"), "/tmp/flume.toml"));
+    FAIL() << "expected an InputError";
+  } catch (const sph::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("no_such_house.obj"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("/tmp/flume.toml:"), std::string::npos) << msg;
+  }
+}
