@@ -9,7 +9,10 @@ function(sph_test_folder folder)
   target_link_libraries(test_${folder} PRIVATE ${ARGN} GTest::gtest_main)
   target_compile_definitions(test_${folder} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(test_${folder} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
+  # one thread per test: ctest runs tests side by side, and OpenMP barriers stall when the
+  # second core is busy
+  gtest_discover_tests(test_${folder} PROPERTIES LABELS ${folder} ENVIRONMENT "OMP_NUM_THREADS=1"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 sph_test_folder(core sph)
