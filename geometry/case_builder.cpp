@@ -245,6 +245,7 @@ struct Builder {
 
   void summarize(const CaseData<D>& cd, BuildSummary& s) const {
     s = {};
+    s.dim = D;
     s.dx = dx; s.h = h; s.r0 = r0; s.D_rep = cd.D_rep; s.boundary_spacing = ds;
     const auto& P = cd.particles;
     std::map<std::pair<int, int>, PartSummary> parts;  // (kind, tag)
@@ -291,8 +292,8 @@ std::string BuildSummary::text() const {
     }
     out += fmt::format("{:<20} {:<20} {:>10}  {}\n", p.tag, p.kind, p.count, bb);
   }
-  out += fmt::format("total: {} fluid, {} boundary particles, {} analytic walls; fluid mass {:.4g} kg{}\n", fluid,
-                     boundary, walls, fluid_mass, "");
+  out += fmt::format("total: {} fluid, {} boundary particles, {} analytic walls; fluid mass {:.4g} {}\n", fluid,
+                     boundary, walls, fluid_mass, dim == 2 ? "kg/m (2D: per unit width)" : "kg");
   return out;
 }
 

@@ -20,7 +20,8 @@ struct BuildSummary {
   std::vector<PartSummary> parts;
   std::size_t fluid = 0, boundary = 0, walls = 0;
   double dx = 0, h = 0, r0 = 0, D_rep = 0, boundary_spacing = 0;
-  double fluid_mass = 0;
+  double fluid_mass = 0;  // kg (kg/m in 2D)
+  int dim = 3;
   std::string text() const;  // the report sphgeom prints
 };
 

@@ -9,6 +9,10 @@
 #include <fmt/format.h>
 
 #include "case_builder.hpp"
+#ifdef SPH_HAVE_VTK
+#include "io/frame.hpp"
+#include "vtu_writer.hpp"
+#endif
 #include "io/case_file.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
@@ -20,7 +24,7 @@ namespace {
 
 template <int D>
 int build(const sph::CaseInput& in, const std::string& text, const std::vector<std::string>& sets,
-          const std::string& out) {
+          const std::string& out, const std::string& preview) {
   sph::BuildSummary sum;
   sph::CaseData<D> cd = sph::build_case<D>(in, &sum);
   cd.source = text;
@@ -29,11 +33,39 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
   std::cout << fmt::format("sphgeom: {} ({}D) from {}\n", in["case"].str("name"), D, in.file) << sum.text();
   const double bytes = 200.0 * cd.particles.size();
   std::cout << fmt::format("estimated solver memory: {:.1f} MB\n", bytes / 1e6);
+  // cost: dt ~ cfl h / c (the CFL limit at rest), at about 1e6 particle-steps/s per core
+  // (measured: pipelines/bench/dambreak3d.toml, `make -f Makefile.cases bench`)
+  const double steps_per_s = in["physics"].real("c") / (in["time"].real("cfl") * in["resolution"].real("h"));
+  const double nfl = static_cast<double>(cd.particles.count(sph::Kind::Fluid));
+  std::cout << fmt::format("estimated cost: {:.0f} steps per simulated second, about {:.0f} s of wall time per "
+                           "simulated second on 2 cores\n", steps_per_s, nfl * steps_per_s / 2e6);
   if (!out.empty()) {
     const auto parent = std::filesystem::path(out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
     sph::write_case_file<D>(out, cd, in, sph::case_schema());
     std::cout << "wrote " << out << "\n";
+  }
+  if (!preview.empty()) {
+#ifdef SPH_HAVE_VTK
+    sph::Frame f;
+    f.dim = D;
+    const auto& P = cd.particles;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (int d = 0; d < D; ++d) {
+        f.x.push_back(P.x[d][i]);
+        f.v.push_back(P.v[d][i]);
+      }
+    f.rho = P.rho;
+    f.p.assign(P.size(), 0.0);
+    f.id = P.id;
+    f.kind = P.kind;
+    f.tag = P.tag;
+    f.tag_names = cd.tags;
+    sph::post::write_vtu(f, preview);
+    std::cout << "wrote preview " << preview << " (open in ParaView; colour by 'kind' or 'tag')\n";
+#else
+    throw sph::InputError("--preview: this sphgeom was built without VTK (SPH_WITH_VTK=OFF)");
+#endif
   }
   return 0;
 }
@@ -54,7 +86,10 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "override a parameter, section.key=value (repeatable), e.g. resolution.h=0.02");
   app.add_flag("--describe", describe, "list every case-file section and parameter (unit, range, default, help)");
   app.add_flag("--template", tmpl, "print the annotated case-file template (as in pipelines/template.toml)");
-  app.add_flag("--dry-run", dry, "build and print the summary without writing anything");
+  app.add_flag("--dry-run", dry, "build and print the summary without writing the case file");
+  std::string preview;
+  app.add_option("--preview", preview,
+                 "also write the particles (fluid and boundary) as a VTU file for ParaView, e.g. build/preview.vtu");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -88,7 +123,7 @@ int main(int argc, char** argv) {
     ss << f.rdbuf();
     const std::string text = ss.str();
     const std::string target = dry ? std::string() : out;
-    return in.dim == 2 ? build<2>(in, text, sets, target) : build<3>(in, text, sets, target);
+    return in.dim == 2 ? build<2>(in, text, sets, target, preview) : build<3>(in, text, sets, target, preview);
   } catch (const sph::InputError& e) {
     std::cerr << "sphgeom: error: " << e.what() << "\n";
     return 1;
