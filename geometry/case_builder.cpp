@@ -6,6 +6,8 @@
 #include <map>
 #include <memory>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "lattice_fill.hpp"
@@ -92,6 +94,38 @@ struct Builder {
     }
   }
 
+  std::vector<RigidBody<D>> bodies;
+  std::vector<std::pair<Vec<D>, std::int32_t>> body_pts;  // body particles (kept apart: kind Body)
+
+  // Rigid bodies (Section 2.3): boxes of boundary particles, kept out of the fluid like solids.
+  void add_bodies() {
+    const double two_h = 2.0 * h;
+    for (const ParamSet& e : in.list("body")) {
+      const Vec<D> lo = e.vec<D>("min"), hi = e.vec<D>("max");
+      for (int d = 0; d < D; ++d)
+        if (!(hi[d] > lo[d])) throw InputError(e.where("max") + ": must exceed 'min' in every coordinate");
+      if (tag_index.count(e.str("tag")))
+        throw InputError(fmt::format("{}: the tag '{}' is already used; a body needs a tag of its own",
+                                     e.where("tag"), e.str("tag")));
+      RigidBody<D> b;
+      b.name = e.str("tag");
+      b.tag = tag(b.name);
+      b.mass = D == 2 ? e.real("mass") / e.real("width") : e.real("mass");
+      const std::string motion = e.str("motion");
+      for (int d = 0; d < D; ++d)
+        b.free[d] = motion == "translation" || (motion == "vertical" && d == up_axis<D>());
+      b.pos = lo;
+      b.floor = e.real("floor");
+      b.stop_gap = e.real("stop_gap") > 0 ? e.real("stop_gap") : two_h;
+      if (lo[up_axis<D>()] - b.floor < b.stop_gap)
+        throw InputError(fmt::format("{}: the body's bottom is already within stop_gap = {:g} m of the floor",
+                                     e.where("min"), b.stop_gap));
+      bodies.push_back(b);
+      for (const auto& p : sample_box_surface<D>(lo, hi, ds)) body_pts.emplace_back(p, b.tag);
+      solids.emplace_back(lo, hi);
+    }
+  }
+
   void add_boxes() {
     for (const ParamSet& b : in.list("box")) {
       const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
@@ -147,12 +181,83 @@ struct Builder {
     }
   }
 
+  // Bytes per particle while building and running (positions, velocities, density, mass, kind,
+  // tag, id, cell lists, neighbour work arrays): the figure sphgeom also prints.
+  static constexpr double kBytesPerParticle = 200.0;
+
+  static double physical_memory_bytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  }
+
+  // Refuses, before anything is allocated, a case whose particles would not fit in half of
+  // the machine's memory (e.g. h = 1e-5 m in a 10 m box): the estimate counts the fluid
+  // lattice of every [[fluid]] box and the boundary particles of every [[box]] and particle
+  // patch; the error names the entry that contributes most.
+  void check_memory() const {
+    double total = 0, worst = -1;
+    std::string worst_where, worst_what;
+    auto account = [&](double n, const std::string& where, const std::string& what) {
+      total += n;
+      if (n > worst) { worst = n; worst_where = where; worst_what = what; }
+    };
+    for (const ParamSet& f : in.list("fluid")) {
+      const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
+      double n = 1;
+      for (int d = 0; d < D; ++d) n *= hi[d] > lo[d] ? std::floor((hi[d] - lo[d]) / dx + 1e-9) + 1 : 0;
+      account(n, f.where("min"),
+              fmt::format("the [[fluid]] box [{}] - [{}] at dx = {:g} m holds {:.3g} lattice particles", str(lo), str(hi),
+                          dx, n));
+    }
+    for (const std::string sec : {"box", "body"})
+    for (const ParamSet& b : in.list(sec)) {
+      const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+      double n = 0;
+      for (int axis = 0; axis < D; ++axis) {
+        double face = 1;
+        for (int d = 0; d < D; ++d)
+          if (d != axis) face *= std::ceil(std::abs(hi[d] - lo[d]) / ds) + 1;
+        n += 2 * face;
+      }
+      account(n, b.where("min"),
+              fmt::format("the [[{}]] [{}] - [{}] at a boundary spacing of {:g} m has {:.3g} surface particles",
+                          sec, str(lo), str(hi), ds, n));
+    }
+    for (const ParamSet& w : in.list("wall")) {
+      if (w.str("representation") != "particles") continue;
+      double n = 1;
+      for (const auto& e : w.get("edges").vecs) {
+        double l2 = 0;
+        for (double x : e) l2 += x * x;
+        n *= std::ceil(std::sqrt(l2) / ds) + 1;
+      }
+      account(n, w.where("edges"),
+              fmt::format("the [[wall]] patch at a boundary spacing of {:g} m has {:.3g} particles", ds, n));
+    }
+    const double mem = physical_memory_bytes();
+    if (mem <= 0) return;
+    const double limit = 0.5 * mem / kBytesPerParticle;
+    if (total > limit)
+      throw InputError(fmt::format(
+          "{}: too many particles: {}, {:.3g} particles in all, about {:.3g} GB at ~{:g} bytes/particle; "
+          "allowed: at most {:.3g} particles (half of this machine's {:.3g} GB of memory); "
+          "increase [resolution] h or make the boxes smaller",
+          worst_where, worst_what, total, total * kBytesPerParticle / 1e9, kBytesPerParticle, limit, mem / 1e9));
+  }
+
   CaseData<D> build(BuildSummary* sum) {
+    check_memory();
     add_walls();
     add_boxes();
+    add_bodies();
     add_meshes();
-    // boundary particles: remove duplicates along shared edges
-    const auto keep = unique_points<D>(bpts, 0.25 * ds);
+    // boundary particles: remove duplicates along shared edges (bodies kept apart)
+    const std::size_t nfixed = bpts.size();
+    for (const auto& [p, t] : body_pts) {
+      bpts.push_back(p);
+      btag.push_back(t);
+    }
+    auto keep = unique_points<D>(bpts, 0.25 * ds);
     std::vector<Vec<D>> bp;
     std::vector<int> bt;
     for (auto k : keep) {
@@ -211,7 +316,8 @@ struct Builder {
     auto& P = cd.particles;
     for (auto k : fkeep) P.push(fpts[k], fvel[k], mass, frho[k], Kind::Fluid, -1);
     for (std::size_t k = 0; k < bp.size(); ++k)
-      P.push(bp[k], Vec<D>::Zero(), mass, rho0, Kind::Boundary, bt[k]);
+      P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
+    cd.bodies = bodies;
     if (sum) summarize(cd, *sum);
     return cd;
   }
@@ -253,7 +359,7 @@ struct Builder {
       auto& ps = parts[{P.kind[i], P.tag[i]}];
       if (ps.count == 0) {
         ps.tag = P.tag[i] >= 0 ? tags[P.tag[i]] : "fluid";
-        ps.kind = P.kind[i] == 0 ? "fluid" : "boundary particles";
+        ps.kind = P.kind[i] == 0 ? "fluid" : P.kind[i] == 2 ? "rigid body" : "boundary particles";
         ps.lo.assign(D, 1e300);
         ps.hi.assign(D, -1e300);
       }

@@ -28,6 +28,8 @@ sph::Frame fluid_part(const sph::Frame& f) {
   r.time = f.time;
   r.step = f.step;
   r.tag_names = f.tag_names;
+  r.h = f.h;
+  r.dx = f.dx;
   const std::size_t D = static_cast<std::size_t>(f.dim);
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (f.kind[i] != 0) continue;
@@ -35,6 +37,7 @@ sph::Frame fluid_part(const sph::Frame& f) {
     r.v.insert(r.v.end(), f.v.begin() + i * D, f.v.begin() + (i + 1) * D);
     r.rho.push_back(f.rho[i]);
     r.p.push_back(f.p[i]);
+    r.m.push_back(f.m[i]);
     r.id.push_back(f.id[i]);
     r.kind.push_back(f.kind[i]);
     r.tag.push_back(f.tag[i]);

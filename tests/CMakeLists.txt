@@ -25,3 +25,8 @@ if(TARGET sphpostlib)
   sph_test_folder(post sphpostlib)
 endif()
 sph_test_folder(tools sph)
+
+# tests/tools/bad_input_test.cpp runs the three executables
+if(TARGET test_tools)
+  add_dependencies(test_tools sphgeom sphrun sphpost)
+endif()

@@ -57,6 +57,9 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
       }
     f.rho = P.rho;
     f.p.assign(P.size(), 0.0);
+    f.m = P.m;
+    f.h = in["resolution"].real("h");
+    f.dx = cd.dx;
     f.id = P.id;
     f.kind = P.kind;
     f.tag = P.tag;

@@ -7,7 +7,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "analysis/block_motion.hpp"
+#include "analysis/free_surface.hpp"
+#include "analysis/solitary_wave.hpp"
 #include "analysis/surge_front.hpp"
+#include "analysis/wave_tracking.hpp"
 #include "io/frame.hpp"
 #include "io/frame_list.hpp"
 #include "params/input_error.hpp"
@@ -48,6 +52,74 @@ int front_csv(const std::string& run_dir, const std::string& out, double a, doub
   return 0;
 }
 
+// Free-surface elevation along x of one frame (2D; in 3D along the line y = y0).
+int surface_csv(const std::string& frame, const std::string& out, double x0, double x1, double step, double y0) {
+  const sph::Frame f = sph::read_frame(frame);
+  sph::FreeSurface fs(f);
+  std::ofstream o(out + ".tmp");
+  o << "x_m,eta_m\n";
+  for (double x = x0; x <= x1 + 1e-12; x += step) {
+    const double xh[2] = {x, y0};
+    const double e = fs.eta(xh);
+    if (std::isfinite(e)) o << fmt::format("{:.5f},{:.6f}\n", x, e);
+  }
+  o.close();
+  std::filesystem::rename(out + ".tmp", out);
+  return 0;
+}
+
+// Crest position and amplitude per frame, with the window summary (A, celerity).
+int wave_csv(const std::string& run_dir, const std::string& out, double d, double x0, double x1, double w0,
+             double w1, double g, const std::string& summary) {
+  std::vector<sph::CrestSample> s;
+  for (const auto& path : sph::list_frames(run_dir)) {
+    const sph::Frame f = sph::read_frame(path);
+    if (f.time < 0) continue;
+    s.push_back(sph::find_crest(f, d, x0, x1, 0.25 * f.dx));
+  }
+  const sph::WaveSummary w = sph::summarize_wave(s, w0, w1, 0.05 * d);
+  std::ofstream o(out + ".tmp");
+  o << "time_s,crest_x_m,A_m,A_over_d\n";
+  for (const auto& c : w.samples) o << fmt::format("{:.5f},{:.5f},{:.6f},{:.5f}\n", c.time, c.x, c.A, c.A / d);
+  o.close();
+  std::filesystem::rename(out + ".tmp", out);
+  const double c10 = sph::solitary::celerity(w.A, d, g);
+  if (!summary.empty()) {
+    std::ofstream sm(summary + ".tmp");
+    sm << "A_m,A_over_d,A_std_m,frames,celerity_m_s,celerity_eq10_m_s\n";
+    sm << fmt::format("{:.5f},{:.4f},{:.5f},{},{:.4f},{:.4f}\n", w.A, w.A / d, w.A_std, w.frames_in_window,
+                      w.celerity, c10);
+    sm.close();
+    std::filesystem::rename(summary + ".tmp", summary);
+  }
+  std::cout << fmt::format("A = {:.4f} m (A/d = {:.3f}, std {:.4f} m over {} frames with the crest in [{:g}, {:g}] m); "
+                           "celerity {:.3f} m/s, eq. (10) gives {:.3f} m/s ({:+.1f} %)\n",
+                           w.A, w.A / d, w.A_std, w.frames_in_window, w0, w1, w.celerity, c10,
+                           100 * (w.celerity / c10 - 1));
+  return w.frames_in_window > 0 ? 0 : 5;
+}
+
+// Block motion against eq. (11), for Fig. 2.
+int block_csv(const std::string& run_dir, const std::string& out, const std::string& name, double d, double g,
+              double mass, double width, double L, double rho) {
+  const auto s = sph::read_block_motion((std::filesystem::path(run_dir) / "bodies.csv").string(), name, 0.0);
+  const double mpw = mass / width;
+  std::ofstream o(out + ".tmp");
+  o << "time_s,Z_m,V_m_s,Z_over_d,V_over_sqrt_gd,eq11_V_over_sqrt_gd\n";
+  const double sg = std::sqrt(g * d);
+  for (std::size_t k = 0; k < s.size(); k += 1) {
+    const auto& b = s[k];
+    o << fmt::format("{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f}\n", b.time, b.Z, b.V, b.Z / d, b.V / sg,
+                     sph::solitary::sinking_velocity(b.Z / d, mpw, rho, L));
+  }
+  o.close();
+  std::filesystem::rename(out + ".tmp", out);
+  std::cout << fmt::format("block: RMS of V/sqrt(gd) - eq. (11) = {:.4f} over 0.05 < Z/d < 1 ({} samples); "
+                           "peak V = {:.3f} m/s\n", sph::block_rms_deviation(s, d, g, mpw, rho, L), s.size(),
+                           [&] { double m = 0; for (const auto& b : s) m = std::max(m, b.V); return m; }());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,6 +139,44 @@ int main(int argc, char** argv) {
   front->add_option("--layer", layer, "height of the bottom layer whose particles define the front [m]")
       ->capture_default_str()->check(CLI::PositiveNumber);
   front->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str()->check(CLI::PositiveNumber);
+  std::string surf_frame;
+  double sx0 = 0, sx1 = 3, sstep = 0.005, sy0 = 0;
+  auto* surface = app.add_subcommand("surface", "free-surface elevation eta(x) of one frame, as CSV (x_m, eta_m); "
+                                                "eta is where the kernel-interpolated fluid fraction falls to 0.5");
+  surface->add_option("frame", surf_frame, "frame file (HDF5)")->required();
+  surface->add_option("-o,--output", out, "CSV file to write")->required();
+  surface->add_option("--x-min", sx0, "first x [m]")->capture_default_str();
+  surface->add_option("--x-max", sx1, "last x [m]")->capture_default_str();
+  surface->add_option("--step", sstep, "spacing of the x positions [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  surface->add_option("--y", sy0, "3D only: the line y = this [m]")->capture_default_str();
+
+  std::string wave_run;
+  double depth = 0.21, wx0 = 0.5, wx1 = 3.0, ww0 = 1.0, ww1 = 2.4;
+  auto* wave = app.add_subcommand("wave", "solitary-wave crest per frame (time_s, crest_x_m, A_m, A_over_d) and the "
+                                          "amplitude and celerity over a window of crest positions (Table 1, eq. 10)");
+  wave->add_option("run_dir", wave_run, "sphrun output directory")->required();
+  wave->add_option("-o,--output", out, "CSV file to write")->required();
+  wave->add_option("--depth", depth, "still-water depth d [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  wave->add_option("--x-min", wx0, "search the crest from this x [m] (leave out the block region)")->capture_default_str();
+  wave->add_option("--x-max", wx1, "search the crest up to this x [m]")->capture_default_str();
+  wave->add_option("--window-min", ww0, "average A over frames whose crest lies beyond this x [m]")->capture_default_str();
+  wave->add_option("--window-max", ww1, "... and before this x [m] (before the reflection)")->capture_default_str();
+  wave->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str();
+  std::string wave_summary;
+  wave->add_option("--summary", wave_summary, "also write A, A/d and the celerity (with eq. 10) to this CSV file");
+  std::string block_run, block_name;
+  double bmass = 38.2, bwidth = 0.4, blen = 0.3, brho = 1000;
+  auto* block = app.add_subcommand("block", "falling-block penetration Z(t) and speed V(t) from RUN/bodies.csv, "
+                                            "with eq. (11) (Fig. 2), as CSV");
+  block->add_option("run_dir", block_run, "sphrun output directory")->required();
+  block->add_option("-o,--output", out, "CSV file to write")->required();
+  block->add_option("--body", block_name, "body tag (default: the only body)");
+  block->add_option("--depth", depth, "still-water depth d [m]")->capture_default_str();
+  block->add_option("--mass", bmass, "block mass M [kg]")->capture_default_str();
+  block->add_option("--width", bwidth, "block (tank) width W [m]")->capture_default_str();
+  block->add_option("--length", blen, "block length L [m]")->capture_default_str();
+  block->add_option("--rho0", brho, "water density [kg/m^3]")->capture_default_str();
+  block->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str();
 #ifdef SPH_HAVE_VTK
   std::string run_dir, vtk_dir;
   bool fluid_only = false;
@@ -87,6 +197,9 @@ int main(int argc, char** argv) {
   try {
     if (*csv) return frame_csv(in, out);
     if (*front) return front_csv(front_run, out, width, layer, gravity);
+    if (*block) return block_csv(block_run, out, block_name, depth, gravity, bmass, bwidth, blen, brho);
+    if (*surface) return surface_csv(surf_frame, out, sx0, sx1, sstep, sy0);
+    if (*wave) return wave_csv(wave_run, out, depth, wx0, wx1, ww0, ww1, gravity, wave_summary);
 #ifdef SPH_HAVE_VTK
     if (*vtk) {
       if (vtk_dir.empty()) vtk_dir = (std::filesystem::path(run_dir) / "vtk").string();

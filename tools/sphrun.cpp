@@ -42,10 +42,13 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   // stale frames of an earlier run would mix with this one's
   fs::remove_all(fs::path(cli.out_dir) / "frames");
 
-  sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags);
+  sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies);
   const std::size_t nf = sim.P.count(sph::Kind::Fluid), nb = sim.P.size() - nf;
   std::string active = fmt::format("kernel {}; {} fluid + {} boundary particles; {} analytic walls", K::name, nf, nb,
                                    sim.walls.size());
+  for (const auto& b : sim.bodies)
+    active += fmt::format("; rigid body '{}' ({:g} {}, motion {})", b.name, b.mass, D == 2 ? "kg/m" : "kg",
+                          b.free[D - 1] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
   active += opt.damping ? fmt::format("; damping phase (alpha {:g}, {:g}-{:g} s)", opt.damp_alpha, opt.damp_min,
                                       opt.damp_max)
                         : "; no damping phase";
@@ -70,7 +73,26 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                           s.potential_energy(), s.fluid_mass(), s.max_speed(), s.P.count(sph::Kind::Fluid));
     energy.flush();
   };
+  std::ofstream bodies;
+  if (!sim.bodies.empty()) {
+    bodies.open(fs::path(cli.out_dir) / "bodies.csv");
+    bodies << "time_s,body";
+    const char* ax[] = {"x", "y", "z"};
+    for (const char* q : {"pos", "vel", "force"})
+      for (int d = 0; d < D; ++d) bodies << "," << q << "_" << ax[d];
+    bodies << ",stopped\n";
+  }
+  auto record_bodies = [&](const sph::Simulation<D, K>& s) {
+    for (const auto& b : s.bodies) {
+      bodies << fmt::format("{:.6f},{}", s.time, b.name);
+      for (const auto* v : {&b.pos, &b.vel, &b.force})
+        for (int d = 0; d < D; ++d) bodies << fmt::format(",{:.8e}", (*v)[d]);
+      bodies << ',' << (b.stopped ? 1 : 0) << '\n';
+    }
+  };
+  if (!sim.bodies.empty()) hooks.on_step = record_bodies;
   const sph::RunResult r = sph::run_case(sim, opt, hooks);
+  if (bodies.is_open()) bodies.flush();
   if (opt.damping)
     say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
                     "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));

@@ -87,6 +87,42 @@ void collect(const aiScene* sc, const aiNode* node, const aiMatrix4x4& parent,
     collect(sc, node->mChildren[c], xf, pl, stem, b, tri_no);
 }
 
+// The scene as the importer left it, before any post-processing: every face has vertex
+// indices within its mesh, every node refers to existing meshes.
+void check_node(const aiScene* sc, const aiNode* node, const std::string& file, int depth) {
+  if (!node || depth > 1000)
+    throw InputError(fmt::format("{}: corrupt scene graph (truncated or corrupt file)", file));
+  for (unsigned i = 0; i < node->mNumMeshes; ++i)
+    if (!node->mMeshes || node->mMeshes[i] >= sc->mNumMeshes)
+      throw InputError(fmt::format("{}: a node refers to a missing mesh (truncated or corrupt file)", file));
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    check_node(sc, node->mChildren ? node->mChildren[c] : nullptr, file, depth + 1);
+}
+
+void check_raw_scene(const aiScene* sc, const std::string& file) {
+  if (sc->mNumMeshes > 0 && !sc->mMeshes) throw InputError(fmt::format("{}: no mesh data (corrupt file)", file));
+  long face_no = 0;
+  for (unsigned m = 0; m < sc->mNumMeshes; ++m) {
+    const aiMesh* am = sc->mMeshes[m];
+    if (!am) throw InputError(fmt::format("{}: missing mesh data (corrupt file)", file));
+    if ((am->mNumVertices > 0 && !am->mVertices) || (am->mNumFaces > 0 && !am->mFaces))
+      throw InputError(fmt::format("{}: mesh {} has no vertex or face data (truncated or corrupt file)", file, m));
+    for (unsigned f = 0; f < am->mNumFaces; ++f, ++face_no) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        throw InputError(fmt::format("{}: face {} has no vertex index; a face needs at least 3 (corrupt file)",
+                                     file, face_no));
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw InputError(fmt::format("{}: face {} refers to vertex {}, but there are only {} vertices "
+                                       "(indices 0 to {}; corrupt file)",
+                                       file, face_no, face.mIndices[k], am->mNumVertices,
+                                       static_cast<long>(am->mNumVertices) - 1));
+    }
+  }
+  check_node(sc, sc->mRootNode, file, 0);
+}
+
 void warn(TriMesh& m, std::string msg) {
   std::cerr << "warning: " << msg << "\n";
   m.warnings.push_back(std::move(msg));
@@ -125,18 +161,27 @@ TriMesh load_mesh(const MeshPlacement& pl) {
                              aiComponent_CAMERAS);
   imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* sc = nullptr;
+  auto cannot_read = [&] {
+    std::string why = imp.GetErrorString();
+    if (why.empty()) why = "no mesh in the file";
+    return InputError(fmt::format("{}: cannot be read as a triangle mesh: {}", file, why));
+  };
   try {
-    sc = imp.ReadFile(file, aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                aiProcess_ValidateDataStructure);
+    // Read first, check what the importer made of the file, and only then post-process:
+    // assimp's post-processing steps crash on some scenes its importers produce from corrupt
+    // files (e.g. a PLY face with no vertex index; found by fuzz/mesh_loader_fuzz.cpp).
+    sc = imp.ReadFile(file, 0);
+    if (!sc || !sc->mRootNode || (sc->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) throw cannot_read();
+    check_raw_scene(sc, file);
+    sc = imp.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                 aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                 aiProcess_ValidateDataStructure);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(fmt::format("{}: cannot be read: {}", file, e.what()));
   }
-  if (!sc || !sc->mRootNode || (sc->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    std::string why = imp.GetErrorString();
-    if (why.empty()) why = "no mesh in the file";
-    throw InputError(fmt::format("{}: cannot be read as a triangle mesh: {}", file, why));
-  }
+  if (!sc || !sc->mRootNode || (sc->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) throw cannot_read();
 
   Builder b;
   b.mesh.source = file;

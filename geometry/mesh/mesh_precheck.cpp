@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -51,7 +52,7 @@ int ply_type_size(const std::string& t) {
       {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},  {"uint32", 4},
       {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto it = sizes.find(t);
-  return it == sizes.end() ? 1 : it->second;
+  return it == sizes.end() ? 0 : it->second;
 }
 
 void check_ply(const std::string& file, std::uintmax_t size) {
@@ -66,28 +67,61 @@ void check_ply(const std::string& file, std::uintmax_t size) {
   };
   std::vector<Element> elements;
   std::size_t header_bytes = line.size() + 1;
+  int line_no = 1;
   for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
     header_bytes += line.size() + 1;
+    ++line_no;
+    // The header is ASCII text up to an "end_header" line; assimp reads past the end of the
+    // file when that line is missing (found by fuzz/mesh_loader_fuzz.cpp), so it is checked here.
+    for (unsigned char ch : line)
+      if ((ch < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f)
+        throw InputError(fmt::format("{}: PLY header line {} has a byte {:#04x} that is not text; the "
+                                     "header must be text lines up to 'end_header' (corrupt file)",
+                                     file, line_no, static_cast<unsigned>(ch)));
     std::istringstream ls(line);
     std::string key;
     ls >> key;
     if (key == "format") {
       std::string f;
       ls >> f;
+      if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
+        throw InputError(fmt::format("{}: PLY header line {}: unknown format '{}'; allowed: ascii, "
+                                     "binary_little_endian, binary_big_endian",
+                                     file, line_no, f));
       ascii = f == "ascii";
     } else if (key == "element") {
       Element e;
-      ls >> e.name >> e.count;
-      if (!ls) return;
+      std::string count;
+      ls >> e.name >> count;
+      std::size_t used = 0;
+      try {
+        e.count = std::stod(count, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (e.name.empty() || used == 0 || used != count.size() || !(e.count >= 0) || e.count != std::floor(e.count))
+        throw InputError(fmt::format("{}: PLY header line {}: expected 'element NAME COUNT' with COUNT a "
+                                     "non-negative integer, got '{}' (corrupt file)",
+                                     file, line_no, line));
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
       std::string type;
       ls >> type;
+      auto check_type = [&](const std::string& t) {
+        if (!ply_type_size(t))
+          throw InputError(fmt::format("{}: PLY header line {}: unknown property type '{}'; allowed: char, uchar, "
+                                       "short, ushort, int, uint, float, double, int8, uint8, int16, uint16, "
+                                       "int32, uint32, float32, float64",
+                                       file, line_no, t));
+      };
       if (type == "list") {
-        std::string count_type;
-        ls >> count_type;
+        std::string count_type, item_type;
+        ls >> count_type >> item_type;
+        check_type(count_type);
+        check_type(item_type);
         elements.back().min_bytes += ascii ? 2 : ply_type_size(count_type);
       } else {
+        check_type(type);
         elements.back().min_bytes += ascii ? 2 : ply_type_size(type);
       }
     } else if (key == "end_header") {
@@ -104,6 +138,32 @@ void check_ply(const std::string& file, std::uintmax_t size) {
       return;
     }
   }
+  throw InputError(fmt::format("{}: PLY header has no 'end_header' line (truncated or corrupt file)", file));
+}
+
+// Binary STL: an 80-byte header, a uint32 triangle count, 50 bytes per triangle. A file that
+// does not start with "solid" is taken as binary (as assimp does), and its size must be the
+// one its count announces; otherwise assimp only says it cannot tell the format.
+void check_stl(const std::string& file, std::uintmax_t size) {
+  std::ifstream in(file, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof head);
+  const std::size_t got = static_cast<std::size_t>(in.gcount());
+  std::size_t i = 0;
+  while (i < got && (head[i] == ' ' || head[i] == '\t' || head[i] == '\r' || head[i] == '\n')) ++i;
+  if (got - i >= 5 && std::string(head + i, 5) == "solid") return;  // ASCII: assimp reports its errors
+  if (size < 84)
+    throw InputError(fmt::format("{}: not an STL file: {} bytes, shorter than the 84-byte header of a binary "
+                                 "STL, and no ASCII 'solid' line (truncated or corrupt file)",
+                                 file, size));
+  const auto* u = reinterpret_cast<const unsigned char*>(head + 80);
+  const std::uint64_t count = std::uint64_t(u[0]) | std::uint64_t(u[1]) << 8 | std::uint64_t(u[2]) << 16 |
+                              std::uint64_t(u[3]) << 24;
+  const std::uint64_t need = 84 + 50 * count;
+  if (need != size)
+    throw InputError(fmt::format("{}: binary STL header declares {} triangles, which need {} bytes "
+                                 "(84 + 50 per triangle), but the file has {} bytes ({})",
+                                 file, count, need, size, need > size ? "truncated file" : "corrupt file"));
 }
 
 }  // namespace
@@ -111,6 +171,7 @@ void check_ply(const std::string& file, std::uintmax_t size) {
 void precheck_mesh_file(const std::string& file, const std::string& ext, std::uintmax_t size) {
   if (ext == ".off") check_off(file, size);
   if (ext == ".ply") check_ply(file, size);
+  if (ext == ".stl") check_stl(file, size);
 }
 
 }  // namespace sph::mesh

@@ -3,6 +3,7 @@
 // tells them apart. Boundary particles only exert the repulsive force of eq. (6).
 #include <array>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -47,10 +48,11 @@ struct Particles {
     for (auto c : kind) n += (c == static_cast<std::uint8_t>(k));
     return n;
   }
-  // Apply a permutation: element i of the result is element perm[i] of the input.
+  // Gather: element i of the result is element perm[i] of the input. A permutation reorders;
+  // a shorter, increasing list of indices compacts (removes the others).
   void permute(const std::vector<std::uint32_t>& perm) {
     auto apply = [&](auto& a) {
-      auto tmp = a;
+      std::remove_reference_t<decltype(a)> tmp(perm.size());
       for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = a[perm[i]];
       a.swap(tmp);
     };

@@ -50,6 +50,29 @@ void write_case_file(const std::string& path, const CaseData<D>& c, const CaseIn
     f.write("/walls/normal", normal, D);
     f.write("/walls/edges", edges, (D - 1) * D);
     f.write("/walls/tag", tag);
+    std::vector<std::string> bname;
+    std::vector<std::int32_t> btag;
+    std::vector<double> bmass, bpos, bfloor, bgap;
+    std::vector<std::uint8_t> bfree;
+    for (const auto& b : c.bodies) {
+      bname.push_back(b.name);
+      btag.push_back(b.tag);
+      bmass.push_back(b.mass);
+      bfloor.push_back(b.floor);
+      bgap.push_back(b.stop_gap);
+      for (int d = 0; d < D; ++d) {
+        bfree.push_back(b.free[d] ? 1 : 0);
+        bpos.push_back(b.pos[d]);
+      }
+    }
+    f.group("/bodies");
+    f.write("/bodies/name", bname);
+    f.write("/bodies/tag", btag);
+    f.write("/bodies/mass", bmass);
+    f.write("/bodies/free", bfree, D);
+    f.write("/bodies/pos", bpos, D);
+    f.write("/bodies/floor", bfloor);
+    f.write("/bodies/stop_gap", bgap);
     f.write("/tags", c.tags);
     f.group("/parameters");
     for (const auto& s : schema.sections) {
@@ -150,6 +173,32 @@ CaseData<D> read_case_file(const std::string& path) {
       for (int d = 0; d < D; ++d) w.edges[e][d] = edges[(k * (D - 1) + e) * D + d];
     w.tag = wtag[k];
     c.walls.push_back(w);
+  }
+  if (f.exists("/bodies")) {
+    const auto bname = f.read_strings("/bodies/name");
+    const auto btag = f.read_int32("/bodies/tag");
+    const auto bmass = f.read_double("/bodies/mass");
+    const auto bfree = f.read_uint8("/bodies/free");
+    const auto bpos = f.read_double("/bodies/pos");
+    const auto bfloor = f.read_double("/bodies/floor");
+    const auto bgap = f.read_double("/bodies/stop_gap");
+    const std::size_t nb = bname.size();
+    if (btag.size() != nb || bmass.size() != nb || bfree.size() != nb * D || bpos.size() != nb * D ||
+        bfloor.size() != nb || bgap.size() != nb)
+      throw InputError(fmt::format("{}: inconsistent body arrays", path));
+    for (std::size_t k = 0; k < nb; ++k) {
+      RigidBody<D> b;
+      b.name = bname[k];
+      b.tag = btag[k];
+      b.mass = bmass[k];
+      b.floor = bfloor[k];
+      b.stop_gap = bgap[k];
+      for (int d = 0; d < D; ++d) {
+        b.free[d] = bfree[k * D + d] != 0;
+        b.pos[d] = bpos[k * D + d];
+      }
+      c.bodies.push_back(b);
+    }
   }
   c.tags = f.read_strings("/tags");
   return c;

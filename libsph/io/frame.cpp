@@ -14,6 +14,9 @@ void write_frame(const std::string& path, const Frame& f) {
     h.write("/particles/v", f.v, d);
     h.write("/particles/rho", f.rho);
     h.write("/particles/p", f.p);
+    h.write("/particles/mass", f.m);
+    h.attr("/", "h", f.h);
+    h.attr("/", "dx", f.dx);
     h.write("/particles/id", f.id);
     h.write("/particles/kind", f.kind);
     h.write("/particles/tag", f.tag);
@@ -39,13 +42,16 @@ Frame read_frame(const std::string& path) {
   f.v = h.read_double("/particles/v", &cv);
   f.rho = h.read_double("/particles/rho");
   f.p = h.read_double("/particles/p");
+  f.m = h.read_double("/particles/mass");
+  f.h = h.attr_double("/", "h");
+  f.dx = h.attr_double("/", "dx");
   f.id = h.read_int64("/particles/id");
   f.kind = h.read_uint8("/particles/kind");
   f.tag = h.read_int32("/particles/tag");
   f.tag_names = h.read_strings("/tags");
   const std::size_t n = f.rho.size();
   const bool ok = (n == 0 || (cx == static_cast<std::size_t>(f.dim) && cv == cx)) && f.x.size() == n * f.dim &&
-                  f.v.size() == n * f.dim && f.p.size() == n && f.id.size() == n && f.kind.size() == n &&
+                  f.v.size() == n * f.dim && f.p.size() == n && f.m.size() == n && f.id.size() == n && f.kind.size() == n &&
                   f.tag.size() == n;
   if (!ok) throw InputError(fmt::format("{}: inconsistent frame (array lengths differ)", path));
   return f;

@@ -62,8 +62,23 @@ ParamValue read_value(const ParamDecl& d, const toml::node& n, const std::string
     n.visit([&](auto&& el) { os << el; });
     std::ostringstream ty;
     ty << n.type();
-    fail(file, v.line, fmt::format("{}: expected {} ({}), got {} {}", ctx, type_name(d.type), d.range_text(),
-                                   ty.str(), os.str()));
+    std::string hint;
+    // a number written with its unit, h = "0.01 m": say how to write it
+    if (n.is_string() && (d.type == ParamType::Real || d.type == ParamType::Integer)) {
+      const std::string sv = n.value<std::string>().value_or("");
+      std::size_t used = 0;
+      double num = 0;
+      try {
+        num = std::stod(sv, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used > 0 && std::isfinite(num))
+        hint = fmt::format("; write the number without quotes or unit: {} = {:g}{}", d.key, num,
+                           d.unit == "-" ? "" : " (the unit is " + d.unit + ")");
+    }
+    fail(file, v.line, fmt::format("{}: expected {} ({}), got {} {}{}", ctx, type_name(d.type), d.range_text(),
+                                   ty.str(), os.str(), hint));
   };
   switch (d.type) {
     case ParamType::Real: {
@@ -225,10 +240,24 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
   const auto eq = a.find('=');
   const auto dot = a.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw InputError(fmt::format("--set '{}': expected section.key=value, e.g. time.end=1.5", a));
-  const std::string sec = a.substr(0, dot), key = a.substr(dot + 1, eq - dot - 1), val = a.substr(eq + 1);
+    throw InputError(fmt::format("--set '{}': expected section.key=value, e.g. time.end=1.5, or "
+                                 "section[N].key=value for the N-th (from 0) [[section]] entry", a));
+  std::string sec = a.substr(0, dot);
+  const std::string key = a.substr(dot + 1, eq - dot - 1), val = a.substr(eq + 1);
+  long index = -1;  // entry of an array section; -1: none given
+  if (const auto br = sec.find('['); br != std::string::npos) {
+    const auto close = sec.find(']', br);
+    try {
+      index = std::stol(sec.substr(br + 1, close - br - 1));
+    } catch (...) {
+      index = -2;
+    }
+    if (close == std::string::npos || index < 0)
+      throw InputError(fmt::format("--set '{}': expected section[N] with N a number from 0", a));
+    sec = sec.substr(0, br);
+  }
   const SectionDecl* s = schema.find(sec);
-  if (!s || s->is_array) throw InputError(fmt::format("--set '{}': no section [{}] that can be set", a, sec));
+  if (!s) throw InputError(fmt::format("--set '{}': no section [{}]", a, sec));
   const ParamDecl* d = s->find(key);
   if (!d) throw InputError(fmt::format("--set '{}': unknown key '{}' in [{}]; allowed keys: {}", a, key, sec,
                                        allowed_keys(*s)));
@@ -241,8 +270,23 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
   ParamValue v = read_value(*d, *t.get("v"), "--set", sec);
   v.line = 0;
   check_value(*d, v, "--set", sec);
-  in.single[sec].values[key] = v;
-  check_dims(in.single[sec], *s, in.dim);
+  if (!s->is_array) {
+    if (index >= 0) throw InputError(fmt::format("--set '{}': [{}] is not a [[list]] section", a, sec));
+    in.single[sec].values[key] = v;
+    check_dims(in.single[sec], *s, in.dim);
+    return;
+  }
+  auto& list = in.arrays[sec];
+  if (index < 0) {
+    if (list.size() != 1)
+      throw InputError(fmt::format("--set '{}': the case has {} [[{}]] entries; say which, e.g. {}[0].{}=...", a,
+                                   list.size(), sec, sec, key));
+    index = 0;
+  }
+  if (index >= static_cast<long>(list.size()))
+    throw InputError(fmt::format("--set '{}': the case has only {} [[{}]] entries", a, list.size(), sec));
+  list[index].values[key] = v;
+  check_dims(list[index], *s, in.dim);
 }
 
 std::string describe_schema(const Schema& schema) {

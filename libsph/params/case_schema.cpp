@@ -82,6 +82,22 @@ Schema build() {
       text("tag", "wall", "name of the boundary group (for force monitors)"),
   }});
 
+  s.sections.push_back({"body", true,
+      "A rigid body (Section 2.3): a box of boundary particles that moves under gravity and the fluid "
+      "force of eq. (8) by eq. (7); held fixed during the damping phase.", {
+      text("tag", "body", "name of the body and of its boundary group"),
+      vec("min", "m", "lower corner of the box"),
+      vec("max", "m", "upper corner of the box"),
+      real_pos("mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
+      real_pos("width", "m", 1.0, 1e3,
+               "2D only: the tank width W the mass is spread over; the 2D body has mass/width per metre"),
+      choice("motion", "vertical", {"vertical", "translation", "fixed"},
+             "allowed motion: vertical only (the paper's guide rails), any translation, or none"),
+      real("floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
+      real("stop_gap", "m", 0.0, 0.0, 1e3,
+           "the body stops when its bottom comes this close to the floor; 0 = 2h (the paper)"),
+  }});
+
   s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {
       vec("min", "m", "lower corner"),
       vec("max", "m", "upper corner"),

@@ -46,6 +46,9 @@ Frame to_frame(const Simulation<D, K>& s) {
     }
   f.rho = P.rho;
   f.p = P.p;
+  f.m = P.m;
+  f.h = s.prm.h;
+  f.dx = s.prm.dx;
   f.id = P.id;
   f.kind = P.kind;
   f.tag = P.tag;
@@ -106,6 +109,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     res.damp_end_rms = sim.rms_speed();
     res.damp_end_accel = sim.max_accel();
   }
+  sim.release_bodies();
   sim.time = 0.0;
   double next_out = 0.0;
   write();

@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "boundary/analytic_wall.hpp"
+#include "body/rigid_body.hpp"
 #include "boundary/repulsive_force.hpp"
 #include "core/particles.hpp"
 #include "fluid/artificial_viscosity.hpp"
@@ -23,10 +24,15 @@ namespace sph {
 template <int D, class Kernel>
 class Simulation {
  public:
+  // Below this many particles the loops run on one thread: the work per loop is then smaller
+  // than the cost of waking and joining threads (measured: 1600 particles ran 3x slower on 2
+  // threads than on 1 when the second core was busy).
+  static constexpr std::size_t kParallelMin = 4096;
   Particles<D> P;
   std::vector<AnalyticWall<D>> walls;
   SolverParams<D> prm;
   std::vector<std::string> tag_names;
+  std::vector<RigidBody<D>> bodies;
 
   double time = 0.0;       // simulated time [s]
   std::int64_t steps = 0;  // steps taken
@@ -41,8 +47,10 @@ class Simulation {
   // Wall-clock seconds per phase, accumulated.
   double t_neigh = 0, t_force = 0, t_integrate = 0;
 
-  Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w, SolverParams<D> p, std::vector<std::string> tags)
-      : P(std::move(particles)), walls(std::move(w)), prm(p), tag_names(std::move(tags)), alpha(p.alpha),
+  Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w, SolverParams<D> p, std::vector<std::string> tags,
+             std::vector<RigidBody<D>> b = {})
+      : P(std::move(particles)), walls(std::move(w)), prm(p), tag_names(std::move(tags)), bodies(std::move(b)),
+        alpha(p.alpha),
         kernel_(p.h), eos_(p.c, p.rho0), rep_{p.D_rep, p.r0} {
     resize();
     for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
@@ -59,7 +67,7 @@ class Simulation {
     if (prm.dt_fixed > 0) return prm.dt_fixed;
     double vmax2 = 0, amax2 = 0;
     const std::size_t n = P.size();
-#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static)
+#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
       double v2 = 0, a2 = 0;
@@ -82,14 +90,28 @@ class Simulation {
   void step(double dt) {
     double t0 = omp_get_wtime();
     const std::size_t n = P.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
-      for (int d = 0; d < D; ++d) {
-        P.v[d][i] += 0.5 * dt * acc[d][i];
-        P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
-      }
+      for (int d = 0; d < D; ++d) P.v[d][i] += 0.5 * dt * acc[d][i];
     }
+    for (auto& b : bodies)
+      if (b.moving()) b.vel += 0.5 * dt * b.accel(prm.g);
+    t_integrate += omp_get_wtime() - t0;
+    // XSPH and continuity at x(n) with v(n+1/2), on the neighbour grid of x(n)
+    t0 = omp_get_wtime();
+    xsph_continuity_pass();
+    std::swap(xsph, xsph_new_);
+    t_force += omp_get_wtime() - t0;
+    t0 = omp_get_wtime();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      P.rho[i] += dt * drho[i];
+      P.p[i] = eos_.pressure(P.rho[i]);
+      for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
+    }
+    move_bodies(dt);
     t_integrate += omp_get_wtime() - t0;
     ++steps;
     time += dt;
@@ -98,27 +120,54 @@ class Simulation {
     cells_.build(P.x, P.size(), 2.0 * prm.h);
     t_neigh += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-    xsph_continuity_pass();
-    t_force += omp_get_wtime() - t0;
-    t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
-      P.rho[i] += dt * drho[i];
-      P.p[i] = eos_.pressure(P.rho[i]);
-    }
-    std::swap(xsph, xsph_new_);
-    t_integrate += omp_get_wtime() - t0;
-    t0 = omp_get_wtime();
     force_pass();
     t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
       for (int d = 0; d < D; ++d) P.v[d][i] += 0.5 * dt * acc[d][i];
     }
+    for (auto& b : bodies) {
+      if (!b.moving()) continue;
+      b.vel += 0.5 * dt * b.accel(prm.g);
+      if (b.pos[up_axis<D>()] - b.floor < b.stop_gap) {  // Section 2.3: stop within 2h of the bottom
+        b.stopped = true;
+        b.vel.setZero();
+      }
+    }
+    set_body_particle_velocities();
     t_integrate += omp_get_wtime() - t0;
+  }
+
+  // Let the rigid bodies move (at the end of the damping phase).
+  void release_bodies() {
+    for (auto& b : bodies) b.held = false;
+  }
+
+  // Remove the fluid particles for which pred(i) is true (outflow); returns how many.
+  template <class Pred>
+  std::size_t remove_fluid_if(Pred&& pred) {
+    std::vector<std::uint32_t> keep;
+    keep.reserve(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (!is_fluid(i) || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
+    const std::size_t removed = P.size() - keep.size();
+    if (removed == 0) return 0;
+    P.permute(keep);  // permute() takes the kept indices in order: a compaction
+    auto compact = [&](std::vector<double>& a) {
+      std::vector<double> t(keep.size());
+      for (std::size_t k = 0; k < keep.size(); ++k) t[k] = a[keep[k]];
+      a.swap(t);
+    };
+    for (int d = 0; d < D; ++d) {
+      compact(acc[d]);
+      compact(xsph[d]);
+      xsph_new_[d].resize(keep.size());
+    }
+    compact(drho);
+    cells_.build(P.x, P.size(), 2.0 * prm.h);
+    return removed;
   }
 
   // Rebuild the neighbour grid and evaluate the rates at the current state (start of a run,
@@ -133,6 +182,31 @@ class Simulation {
     force_pass();
     t_force += omp_get_wtime() - t0;
   }
+
+ private:
+  // Drift of the rigid bodies and their particles by dt V(n+1/2).
+  void move_bodies(double dt) {
+    for (auto& b : bodies) {
+      if (!b.moving()) continue;
+      const Vec<D> dxb = dt * b.vel;
+      b.pos += dxb;
+      const std::size_t n = P.size();
+      for (std::size_t i = 0; i < n; ++i)
+        if (P.kind[i] == static_cast<std::uint8_t>(Kind::Body) && P.tag[i] == b.tag)
+          for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];
+    }
+  }
+  void set_body_particle_velocities() {
+    if (bodies.empty()) return;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != static_cast<std::uint8_t>(Kind::Body)) continue;
+      for (const auto& b : bodies)
+        if (P.tag[i] == b.tag)
+          for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
+    }
+  }
+
+ public:
 
   // Reorder the particle arrays by cell so that neighbours sit close in memory.
   void sort_particles() {
@@ -273,7 +347,7 @@ class Simulation {
     const double h2max = 4.0 * prm.h * prm.h;
     const double dcoef = 2.0 * prm.delta * prm.h * prm.c;                // delta-SPH
     const double rho_h = prm.rho0 * prm.g / (prm.c * prm.c);              // hydrostatic density gradient
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
       const Vec<D> ri = P.pos(i), vi = P.vel(i);
@@ -319,7 +393,7 @@ class Simulation {
     std::int64_t pairs = 0;
     Vec<D> gvec = Vec<D>::Zero();
     gvec[up_axis<D>()] = -prm.g;
-#pragma omp parallel reduction(+ : pairs)
+#pragma omp parallel reduction(+ : pairs) if (n > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
 #pragma omp for schedule(dynamic, 256)
@@ -366,6 +440,7 @@ class Simulation {
     }
     tag_force = tf;
     pair_count = pairs;
+    for (auto& b : bodies) b.force = b.tag >= 0 ? tf[b.tag] : Vec<D>::Zero();
   }
 };
 

@@ -22,6 +22,7 @@ sph::Frame sample(int dim, std::size_t n) {
     }
     f.rho.push_back(1000 + 0.1 * i);
     f.p.push_back(40.0 * i);
+    f.m.push_back(0.1);
     f.id.push_back(static_cast<std::int64_t>(n - i));
     f.kind.push_back(i % 2);
     f.tag.push_back(i % 2 ? 0 : -1);
@@ -47,6 +48,7 @@ TEST(Frame, RoundTrip) {
     EXPECT_EQ(g.v, f.v);
     EXPECT_EQ(g.rho, f.rho);
     EXPECT_EQ(g.p, f.p);
+    EXPECT_EQ(g.m, f.m);
     EXPECT_EQ(g.id, f.id);
     EXPECT_EQ(g.kind, f.kind);
     EXPECT_EQ(g.tag, f.tag);

@@ -102,3 +102,14 @@ TEST(CaseInput, CommittedTemplateMatchesDeclarations) {
   for (const auto& s : sph::case_schema().sections)
     for (const auto& p : s.params) EXPECT_NE(d.find(p.key), std::string::npos) << p.key;
 }
+
+TEST(CaseInput, OverridesOfListEntries) {
+  auto in = sph::parse_case_text(base + "[[fluid]]\nmin = [0, 0]\nmax = [0.5, 0.2]\n", "ok.toml", sph::case_schema());
+  sph::apply_override(in, sph::case_schema(), "fluid.max=[0.4, 0.3]");
+  EXPECT_DOUBLE_EQ(in.list("fluid")[0].vec<2>("max")[1], 0.3);
+  sph::apply_override(in, sph::case_schema(), "fluid[0].max=[0.4, 0.1]");
+  EXPECT_DOUBLE_EQ(in.list("fluid")[0].vec<2>("max")[1], 0.1);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "fluid[3].max=[1, 1]"), sph::InputError);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "fluid[x].max=[1, 1]"), sph::InputError);
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "wall.tag=\"a\""), sph::InputError);  // no entry
+}

@@ -1,0 +1,39 @@
+#pragma once
+// A rigid body made of boundary particles (Section 2.3): Newton's law, eq. (7),
+// M dV/dt = F_fluid + M g, with the fluid force of eq. (8) summed over its particles.
+// Translation only, with a mask of the free axes (the paper's block moves vertically only);
+// held fixed until released (after the damping phase); stopped for good once its bottom comes
+// within `stop_gap` of the floor.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/vec.hpp"
+
+namespace sph {
+
+template <int D>
+struct RigidBody {
+  std::string name;
+  std::int32_t tag = -1;
+  double mass = 1.0;                  // kg (kg/m in 2D)
+  std::array<bool, D> free{};         // translational degrees of freedom
+  Vec<D> pos = Vec<D>::Zero();        // reference point: the lowest corner of its box
+  Vec<D> vel = Vec<D>::Zero();
+  Vec<D> force = Vec<D>::Zero();      // fluid force of eq. (8) at the last evaluation [N, N/m in 2D]
+  double floor = 0.0, stop_gap = 0.0; // stop when pos[up] - floor < stop_gap
+  bool held = true, stopped = false;
+
+  bool moving() const { return !held && !stopped; }
+
+  // dV/dt along the free axes (eq. 7).
+  Vec<D> accel(double g) const {
+    Vec<D> a = force / mass;
+    a[up_axis<D>()] -= g;
+    for (int d = 0; d < D; ++d)
+      if (!free[d]) a[d] = 0.0;
+    return a;
+  }
+};
+
+}  // namespace sph

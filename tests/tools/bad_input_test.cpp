@@ -1,0 +1,291 @@
+// Bad input met with clear errors: every file of tests/bad_input/ (and a few wrong command
+// lines) given to the real executables. Each run must exit non-zero (not by a signal, not
+// with an "internal error"), name the file (and the line or field where there is one) and
+// say what is allowed, and leave no output behind (no case .h5, no frames, no .tmp).
+// tests/bad_input/README.md lists the files and the expected messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = std::string(SPH_BINARY_DIR) + "/tools/";
+const std::string kBad = std::string(SPH_SOURCE_DIR) + "/tests/bad_input/";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// 1-based line of the first line of `file` that starts with `prefix`
+int line_of(const std::string& file, const std::string& prefix) {
+  std::ifstream f(kBad + file);
+  int n = 0;
+  for (std::string l; std::getline(f, l);) {
+    ++n;
+    if (l.rfind(prefix, 0) == 0) return n;
+  }
+  ADD_FAILURE() << prefix << " not found in " << file;
+  return -1;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Result {
+  int code = -1;  // exit status; 128 + signal when killed by one
+  std::string err, out;
+};
+
+// A fresh temporary directory: OUT/ receives whatever the tool is told to write (and must stay
+// empty), the captured stdout/stderr lie beside it.
+class BadInput : public ::testing::Test {
+ protected:
+  fs::path tmp, out;
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "sph_bad_input_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
+    tmp = tmpl;
+    out = tmp / "out";
+    fs::create_directories(out);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+  }
+
+  Result run(const std::string& tool, const std::vector<std::string>& args) {
+    std::string cmd = "cd " + shell_quote(tmp.string()) + " && OMP_NUM_THREADS=1 timeout 60 " +
+                      shell_quote(kBin + tool);
+    for (const auto& a : args) cmd += " " + shell_quote(a);
+    cmd += " > " + shell_quote((tmp / "stdout").string()) + " 2> " + shell_quote((tmp / "stderr").string());
+    const int st = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    r.err = slurp(tmp / "stderr");
+    r.out = slurp(tmp / "stdout");
+    return r;
+  }
+
+  // Refused cleanly: non-zero exit (not a crash, not the 124 of `timeout`, not an internal
+  // error), every `expect` in the message, nothing written to OUT.
+  void expect_refused(const Result& r, const std::vector<std::string>& expect) {
+    EXPECT_NE(r.code, 0) << r.err;
+    EXPECT_LT(r.code, 124) << "crashed or hung: " << r.err;
+    EXPECT_NE(r.code, 3) << "internal error instead of a clear message: " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    for (const auto& e : expect) EXPECT_NE(r.err.find(e), std::string::npos) << "expected '" << e << "' in:\n" << r.err;
+    for (const auto& p : fs::recursive_directory_iterator(out))
+      ADD_FAILURE() << "output left behind: " << p.path();
+  }
+
+  // sphgeom CASE -o OUT/case.h5
+  void geom(const std::string& file, std::vector<std::string> expect) {
+    SCOPED_TRACE(file);
+    const Result r = run("sphgeom", {kBad + file, "-o", (out / "case.h5").string()});
+    expect.insert(expect.begin(), file);
+    expect_refused(r, expect);
+  }
+  std::string at(const std::string& file, const std::string& prefix) {
+    return file + ":" + std::to_string(line_of(file, prefix)) + ":";
+  }
+};
+
+// --- case files --------------------------------------------------------------------------
+
+TEST_F(BadInput, TomlSyntaxError) {
+  geom("toml_syntax.toml", {at("toml_syntax.toml", "end ="), "TOML syntax error"});
+}
+
+TEST_F(BadInput, MissingRequiredKey) {
+  geom("missing_h.toml", {at("missing_h.toml", "[resolution]"), "missing required key 'h'", "m"});
+}
+
+TEST_F(BadInput, WrongType) {
+  geom("wrong_type.toml", {at("wrong_type.toml", "end ="), "[time] end", "expected number", "[0, 1e+06]",
+                           "got string"});
+}
+
+TEST_F(BadInput, UnknownKey) {
+  geom("unknown_key.toml", {at("unknown_key.toml", "smoothing"), "unknown key 'smoothing' in [resolution]",
+                            "allowed keys: h, h_over_dx, boundary_spacing"});
+}
+
+TEST_F(BadInput, UnitTypo) {
+  geom("unit_typo.toml", {at("unit_typo.toml", "h ="), "[resolution] h", "expected number", "[1e-05, 10]",
+                          "write the number without quotes or unit: h = 0.01", "the unit is m"});
+}
+
+TEST_F(BadInput, NegativeH) {
+  geom("negative_h.toml", {at("negative_h.toml", "h ="), "[resolution] h = -0.01 is out of range",
+                           "allowed: [1e-05, 10] m"});
+}
+
+TEST_F(BadInput, ZeroH) {
+  geom("zero_h.toml", {at("zero_h.toml", "h ="), "[resolution] h = 0 is out of range", "allowed: [1e-05, 10] m"});
+}
+
+TEST_F(BadInput, WrongVectorLength) {
+  geom("wrong_vector_length.toml", {at("wrong_vector_length.toml", "min = [0.1, 0.1, 0.1]"), "[fluid] min",
+                                    "expected 2 numbers (the case is 2D), got 3"});
+}
+
+TEST_F(BadInput, FluidOutsideDomain) {
+  geom("fluid_outside_domain.toml", {at("fluid_outside_domain.toml", "min = [0.5"), "[fluid] min",
+                                     "is not inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, FluidInsideSolidBox) {
+  geom("fluid_inside_box.toml", {at("fluid_inside_box.toml", "min = [0.2"), "[fluid] min", "holds no particle"});
+}
+
+TEST_F(BadInput, TooManyParticlesRefusedBeforeAllocating) {
+  // h = 1e-5 m in a 10 m box: 1e12 particles. Refused at once (the run is limited to 60 s
+  // and must not grow: a build that started allocating would be killed or take minutes).
+  geom("too_many_particles.toml", {at("too_many_particles.toml", "min = [0, 0.001]"), "[fluid] min",
+                                   "too many particles", "1e+12", "GB", "allowed: at most",
+                                   "increase [resolution] h"});
+}
+
+TEST_F(BadInput, FuzzFoundCases) {
+  // inputs found by fuzz/case_parser_fuzz.cpp (see tests/bad_input/README.md)
+  for (const auto& e : fs::directory_iterator(kBad)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("fuzz_", 0) != 0 || e.path().extension() != ".toml") continue;
+    geom(name, {});
+  }
+}
+
+// --- meshes ------------------------------------------------------------------------------
+
+TEST_F(BadInput, MeshEmptyFile) {
+  geom("mesh_empty.toml", {at("mesh_empty.toml", "file ="), "[mesh] file", "empty.stl", "file is empty"});
+}
+
+TEST_F(BadInput, MeshTruncatedBinaryStl) {
+  geom("mesh_truncated.toml", {at("mesh_truncated.toml", "file ="), "[mesh] file", "truncated.stl",
+                               "binary STL header declares 12 triangles", "need 684 bytes", "has 184 bytes",
+                               "truncated"});
+}
+
+TEST_F(BadInput, MeshNanVertex) {
+  geom("mesh_nan.toml", {at("mesh_nan.toml", "file ="), "[mesh] file", "nan_vertex.obj", "NaN"});
+}
+
+TEST_F(BadInput, MeshNonManifold) {
+  geom("mesh_nonmanifold.toml", {at("mesh_nonmanifold.toml", "file ="), "[mesh] file", "nonmanifold.obj",
+                                 "non-manifold", "exactly two triangles"});
+}
+
+TEST_F(BadInput, MeshMissingFile) {
+  geom("mesh_missing.toml", {at("mesh_missing.toml", "file ="), "[mesh] file", "missing_mesh.stl", "not found"});
+}
+
+// Found by fuzz/mesh_loader_fuzz.cpp: binary PLY files with a broken header on which assimp
+// read past the end of its buffer (SEGV); geometry/mesh/mesh_precheck.cpp now refuses them.
+TEST_F(BadInput, FuzzPlyBadListType) {
+  geom("mesh_fuzz_ply_bad_list_type.toml", {at("mesh_fuzz_ply_bad_list_type.toml", "file ="), "[mesh] file",
+                                            "fuzz_ply_bad_list_type.ply", "PLY header line 9",
+                                            "unknown property type", "allowed: char, uchar"});
+}
+
+TEST_F(BadInput, FuzzPlyBadElementLine) {
+  geom("mesh_fuzz_ply_bad_element.toml", {at("mesh_fuzz_ply_bad_element.toml", "file ="), "[mesh] file",
+                                          "fuzz_ply_bad_element.ply", "PLY header line 9",
+                                          "expected 'element NAME COUNT'"});
+}
+
+// Found by fuzz/mesh_loader_fuzz.cpp: an ASCII PLY with faces of no vertex index, on which
+// assimp's post-processing crashed (SIGBUS); load_mesh now checks the scene before it.
+TEST_F(BadInput, FuzzPlyEmptyFace) {
+  geom("mesh_fuzz_ply_empty_face.toml", {at("mesh_fuzz_ply_empty_face.toml", "file ="), "[mesh] file",
+                                         "fuzz_ply_empty_face.ply", "has no vertex index",
+                                         "a face needs at least 3"});
+}
+
+TEST_F(BadInput, MeshPlyWithoutEndHeader) {
+  geom("mesh_ply_no_end_header.toml", {at("mesh_ply_no_end_header.toml", "file ="), "[mesh] file",
+                                       "no_end_header.ply", "PLY header has no 'end_header' line"});
+}
+
+// --- command lines -----------------------------------------------------------------------
+
+TEST_F(BadInput, SphgeomUnknownOption) {
+  expect_refused(run("sphgeom", {kBad + "negative_h.toml", "--bogus", "-o", (out / "case.h5").string()}),
+                 {"--bogus", "--help"});
+}
+
+TEST_F(BadInput, SphgeomMissingArgument) {
+  expect_refused(run("sphgeom", {kBad + "negative_h.toml", "-o"}), {"--output", "--help"});
+}
+
+TEST_F(BadInput, SphgeomNoOutput) {
+  expect_refused(run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml"}),
+                 {"-o FILE.h5", "--dry-run"});
+}
+
+TEST_F(BadInput, SphgeomNonexistentCaseFile) {
+  expect_refused(run("sphgeom", {"no_such_case.toml", "-o", (out / "case.h5").string()}),
+                 {"no_such_case.toml", "cannot open"});
+}
+
+TEST_F(BadInput, SphrunNotHdf5) {
+  expect_refused(run("sphrun", {kBad + "not_hdf5.h5", "-o", (out / "run").string()}),
+                 {"not_hdf5.h5", "not a readable HDF5 file"});
+}
+
+TEST_F(BadInput, SphrunCaseFileIsToml) {
+  expect_refused(run("sphrun", {kBad + "negative_h.toml", "-o", (out / "run").string()}),
+                 {"negative_h.toml", "HDF5"});
+}
+
+TEST_F(BadInput, SphrunNonexistentCaseFile) {
+  expect_refused(run("sphrun", {"no_such_case.h5", "-o", (out / "run").string()}), {"no_such_case.h5", "no such file"});
+}
+
+TEST_F(BadInput, SphrunMissingOutput) {
+  expect_refused(run("sphrun", {kBad + "not_hdf5.h5"}), {"--output", "required"});
+}
+
+TEST_F(BadInput, SphrunUnknownOption) {
+  expect_refused(run("sphrun", {kBad + "not_hdf5.h5", "-o", (out / "run").string(), "--frobnicate"}),
+                 {"--frobnicate", "--help"});
+}
+
+TEST_F(BadInput, SphpostFrontWithoutFrames) {
+  const fs::path empty = tmp / "empty_run";
+  fs::create_directories(empty);
+  expect_refused(run("sphpost", {"front", empty.string(), "-o", (out / "front.csv").string()}),
+                 {"empty_run/frames", "sphrun output directory"});
+}
+
+TEST_F(BadInput, SphpostVtkEmptyFramesDir) {
+  const fs::path run_dir = tmp / "run";
+  fs::create_directories(run_dir / "frames");
+  expect_refused(run("sphpost", {"vtk", run_dir.string(), "-o", (out / "vtk").string()}),
+                 {"run/frames", "no frame files (frame_*.h5)"});
+}
+
+TEST_F(BadInput, SphpostCsvNotHdf5) {
+  expect_refused(run("sphpost", {"csv", kBad + "not_hdf5.h5", "-o", (out / "frame.csv").string()}),
+                 {"not_hdf5.h5", "not a readable HDF5 file"});
+}
+
+TEST_F(BadInput, SphpostUnknownSubcommand) {
+  expect_refused(run("sphpost", {"plot", tmp.string()}), {"subcommand is required", "--help"});
+}
+
+}  // namespace
