@@ -63,6 +63,7 @@ struct Builder {
       if (n.norm() < 1e-12) throw InputError(w.where("normal") + ": the normal must not be zero");
       aw.normal = n.normalized();
       aw.tag = tag(w.str("tag"));
+      aw.gate = w.flag("gate");
       if (aw.type == AnalyticWall<D>::Type::Patch) {
         const auto e = w.vec_list<D>("edges");
         if (static_cast<int>(e.size()) != D - 1)
@@ -83,6 +84,8 @@ struct Builder {
       if (w.str("representation") == "analytic") {
         walls.push_back(aw);
       } else {
+        if (aw.gate)
+          throw InputError(w.where("gate") + ": a gate must be an analytic wall (representation = \"analytic\")");
         if (aw.type == AnalyticWall<D>::Type::Plane)
           throw InputError(w.where("representation") +
                            ": an infinite plane cannot be made of particles; use type = \"patch\" with 'edges'");

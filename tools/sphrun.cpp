@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 
 #include "io/case_file.hpp"
 #include "kernel/cubic_spline.hpp"
+#include "monitor/force_monitor.hpp"
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
@@ -90,7 +92,29 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
       bodies << ',' << (b.stopped ? 1 : 0) << '\n';
     }
   };
-  if (!sim.bodies.empty()) hooks.on_step = record_bodies;
+  std::vector<std::unique_ptr<sph::ForceMonitor<D>>> monitors;
+  if (!in.list("monitor").empty()) fs::create_directories(fs::path(cli.out_dir) / "monitors");
+  for (const auto& m : in.list("monitor")) {
+    monitors.push_back(std::make_unique<sph::ForceMonitor<D>>(
+        m.str("name"), sim.tag_names, m.str("tag"), m.real("interval"),
+        (fs::path(cli.out_dir) / "monitors" / (m.str("name") + ".csv")).string()));
+    say(fmt::format("monitor '{}': force on {} boundary group(s) matching '{}'", m.str("name"),
+                    monitors.back()->groups(), m.str("tag")));
+  }
+  for (const auto& o : opt.outflow) {
+    std::string lo, hi;
+    for (int d = 0; d < D; ++d) {
+      lo += fmt::format("{}{:g}", d ? ", " : "", o.first[d]);
+      hi += fmt::format("{}{:g}", d ? ", " : "", o.second[d]);
+    }
+    say(fmt::format("outflow region [{}] - [{}]", lo, hi));
+  }
+  for (const auto& w : sim.walls)
+    if (w.gate) say(fmt::format("gate '{}': removed at t = 0", sim.tag_label(w.tag)));
+  hooks.on_step = [&](const sph::Simulation<D, K>& s) {
+    if (!s.bodies.empty()) record_bodies(s);
+    for (auto& m : monitors) m->sample(s.time, s.tag_force);
+  };
   const sph::RunResult r = sph::run_case(sim, opt, hooks);
   if (bodies.is_open()) bodies.flush();
   if (opt.damping)
@@ -110,7 +134,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   say(fmt::format("bench: particles {} neighbours_per_particle {:.1f} steps {} wall_s {:.3f} particle_steps_per_s {:.4g} "
                   "pair_interactions_per_s {:.4g} bytes_per_particle {:.0f}",
                   sim.P.size(), npp, r.steps, r.wall, ps, ps * npp, double(sim.memory_bytes()) / sim.P.size()));
-  say(fmt::format("fluid mass: initial {:.6e}, final {:.6e}", mass0, sim.fluid_mass()));
+  say(fmt::format("fluid mass: initial {:.6e} = present {:.6e} + removed by outflow {:.6e} ({} particles); "
+                  "unaccounted {:.3e}", mass0, sim.fluid_mass(), r.removed_mass, r.removed,
+                  mass0 - sim.fluid_mass() - r.removed_mass));
   return 0;
 }
 

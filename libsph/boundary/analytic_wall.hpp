@@ -20,6 +20,7 @@ struct AnalyticWall {
   std::array<Vec<D>, D - 1> edges{};
   std::int32_t tag = -1;
   bool active = true;  // a gate is deactivated at t = 0
+  bool gate = false;
 
   // Closest point of the wall to p.
   Vec<D> closest(const Vec<D>& p) const {

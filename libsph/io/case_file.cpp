@@ -29,12 +29,13 @@ void write_case_file(const std::string& path, const CaseData<D>& c, const CaseIn
     f.write("/particles/id", P.id);
     f.write("/particles/kind", P.kind);
     f.write("/particles/tag", P.tag);
-    std::vector<std::uint8_t> type, active;
+    std::vector<std::uint8_t> type, active, gate;
     std::vector<double> point, normal, edges;
     std::vector<std::int32_t> tag;
     for (const auto& w : c.walls) {
       type.push_back(static_cast<std::uint8_t>(w.type));
       active.push_back(w.active ? 1 : 0);
+      gate.push_back(w.gate ? 1 : 0);
       for (int d = 0; d < D; ++d) {
         point.push_back(w.point[d]);
         normal.push_back(w.normal[d]);
@@ -46,6 +47,7 @@ void write_case_file(const std::string& path, const CaseData<D>& c, const CaseIn
     f.group("/walls");
     f.write("/walls/type", type);
     f.write("/walls/active", active);
+    f.write("/walls/gate", gate);
     f.write("/walls/point", point, D);
     f.write("/walls/normal", normal, D);
     f.write("/walls/edges", edges, (D - 1) * D);
@@ -153,18 +155,20 @@ CaseData<D> read_case_file(const std::string& path) {
   }
   const auto type = f.read_uint8("/walls/type");
   const auto active = f.read_uint8("/walls/active");
+  const auto gate = f.read_uint8("/walls/gate");
   const auto point = f.read_double("/walls/point");
   const auto normal = f.read_double("/walls/normal");
   const auto edges = f.read_double("/walls/edges");
   const auto wtag = f.read_int32("/walls/tag");
   const std::size_t nw = type.size();
   if (point.size() != nw * D || normal.size() != nw * D || edges.size() != nw * (D - 1) * D || wtag.size() != nw ||
-      active.size() != nw)
+      active.size() != nw || gate.size() != nw)
     throw InputError(fmt::format("{}: inconsistent wall arrays", path));
   for (std::size_t k = 0; k < nw; ++k) {
     AnalyticWall<D> w;
     w.type = static_cast<typename AnalyticWall<D>::Type>(type[k]);
     w.active = active[k] != 0;
+    w.gate = gate[k] != 0;
     for (int d = 0; d < D; ++d) {
       w.point[d] = point[k * D + d];
       w.normal[d] = normal[k * D + d];

@@ -3,7 +3,7 @@
 // boundary-group names, the case's TOML source and every parameter as an attribute with its
 // unit. Layout:
 //   /particles/{x,v} (N x dim), /particles/{rho,mass} (N), /particles/{id,kind,tag}
-//   /walls/{type,active} (uint8), /walls/{point,normal} (Nw x dim), /walls/edges (Nw x (dim-1)*dim), /walls/tag
+//   /walls/{type,active,gate} (uint8), /walls/{point,normal} (Nw x dim), /walls/edges (Nw x (dim-1)*dim), /walls/tag
 //   /bodies/{name (strings), tag, mass, free (N x dim uint8), pos (N x dim), floor, stop_gap}
 //   /tags (strings); /parameters: attributes "<section>.<key>" and "<section>.<key>.unit"
 //   root attributes: dim, dx, r0, D (resolved values), source (TOML text), source_file, overrides, format

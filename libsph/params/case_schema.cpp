@@ -80,6 +80,23 @@ Schema build() {
       vec("normal", "-", "normal pointing into the fluid (need not be unit length)"),
       vec_list("edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
       text("tag", "wall", "name of the boundary group (for force monitors)"),
+      boolean("gate", false, "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
+  }});
+
+  s.sections.push_back({"outflow", true,
+      "An outflow region: fluid particles that enter the box are removed and counted (mass ledger in "
+      "run.log).", {
+      vec("min", "m", "lower corner"),
+      vec("max", "m", "upper corner"),
+  }});
+
+  s.sections.push_back({"monitor", true,
+      "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group.", {
+      text("name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
+      choice("type", "force", {"force"}, "force: fluid force on the boundary groups matching 'tag'"),
+      text("tag", "", "boundary group name; a trailing * matches every group starting with the rest "
+                      "(e.g. \"front_*\")"),
+      real("interval", "s", 0.0, 0.0, 1e6, "time between samples; 0 = every step"),
   }});
 
   s.sections.push_back({"body", true,

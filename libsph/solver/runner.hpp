@@ -18,6 +18,7 @@ struct RunOptions {
   double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
 };
 
 struct RunResult {
@@ -27,6 +28,8 @@ struct RunResult {
   long long damping_steps = 0, steps = 0;
   int frames = 0;
   double wall = 0;
+  std::size_t removed = 0;    // fluid particles removed by outflow
+  double removed_mass = 0.0;
 };
 
 template <int D, class K>
@@ -110,6 +113,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     res.damp_end_accel = sim.max_accel();
   }
   sim.release_bodies();
+  sim.open_gates();
   sim.time = 0.0;
   double next_out = 0.0;
   write();
@@ -119,6 +123,21 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     double dt = sim.stable_dt();
     if (sim.time + dt > next_out) dt = std::max(next_out - sim.time, 1e-12);  // land on output times
     sim.step(dt);
+    if (!o.outflow.empty()) {
+      double mass = 0;
+      res.removed += sim.remove_fluid_if([&](std::size_t i) {
+        for (const auto& [lo, hi] : o.outflow) {
+          bool in = true;
+          for (int d = 0; d < D; ++d) in = in && sim.P.x[d][i] >= lo[d] && sim.P.x[d][i] <= hi[d];
+          if (in) {
+            mass += sim.P.m[i];
+            return true;
+          }
+        }
+        return false;
+      });
+      res.removed_mass += mass;
+    }
     if (auto bad = sim.check_state()) return fail(*bad);
     if (hooks.on_step) hooks.on_step(sim);
     if (sim.time >= next_out - 1e-12) {

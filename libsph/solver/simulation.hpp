@@ -140,9 +140,13 @@ class Simulation {
     t_integrate += omp_get_wtime() - t0;
   }
 
-  // Let the rigid bodies move (at the end of the damping phase).
+  // Let the rigid bodies move and open the gates (at the end of the damping phase).
   void release_bodies() {
     for (auto& b : bodies) b.held = false;
+  }
+  void open_gates() {
+    for (auto& w : walls)
+      if (w.gate) w.active = false;
   }
 
   // Remove the fluid particles for which pred(i) is true (outflow); returns how many.

@@ -67,9 +67,11 @@ class BadInput : public ::testing::Test {
     fs::remove_all(tmp, ec);
   }
 
-  Result run(const std::string& tool, const std::vector<std::string>& args) {
-    std::string cmd = "cd " + shell_quote(tmp.string()) + " && OMP_NUM_THREADS=1 timeout 60 " +
-                      shell_quote(kBin + tool);
+  // mem_kb > 0: run under `ulimit -v mem_kb` (address space), to show a refusal allocates nothing large
+  Result run(const std::string& tool, const std::vector<std::string>& args, long mem_kb = 0) {
+    std::string cmd = "cd " + shell_quote(tmp.string()) + " && " +
+                      (mem_kb > 0 ? "ulimit -v " + std::to_string(mem_kb) + " && " : std::string()) +
+                      "OMP_NUM_THREADS=1 timeout 60 " + shell_quote(kBin + tool);
     for (const auto& a : args) cmd += " " + shell_quote(a);
     cmd += " > " + shell_quote((tmp / "stdout").string()) + " 2> " + shell_quote((tmp / "stderr").string());
     const int st = std::system(cmd.c_str());
@@ -93,9 +95,9 @@ class BadInput : public ::testing::Test {
   }
 
   // sphgeom CASE -o OUT/case.h5
-  void geom(const std::string& file, std::vector<std::string> expect) {
+  void geom(const std::string& file, std::vector<std::string> expect, long mem_kb = 0) {
     SCOPED_TRACE(file);
-    const Result r = run("sphgeom", {kBad + file, "-o", (out / "case.h5").string()});
+    const Result r = run("sphgeom", {kBad + file, "-o", (out / "case.h5").string()}, mem_kb);
     expect.insert(expect.begin(), file);
     expect_refused(r, expect);
   }
@@ -153,11 +155,12 @@ TEST_F(BadInput, FluidInsideSolidBox) {
 }
 
 TEST_F(BadInput, TooManyParticlesRefusedBeforeAllocating) {
-  // h = 1e-5 m in a 10 m box: 1e12 particles. Refused at once (the run is limited to 60 s
-  // and must not grow: a build that started allocating would be killed or take minutes).
+  // h = 1e-5 m in a 10 m box: 1e12 particles. Refused before anything is allocated: the run
+  // gets 2 GB of address space (sphgeom with its libraries needs well under that), and a build
+  // that started on the lattice would fail with an internal error (bad_alloc) instead.
   geom("too_many_particles.toml", {at("too_many_particles.toml", "min = [0, 0.001]"), "[fluid] min",
                                    "too many particles", "1e+12", "GB", "allowed: at most",
-                                   "increase [resolution] h"});
+                                   "increase [resolution] h"}, 2L << 20);
 }
 
 TEST_F(BadInput, FuzzFoundCases) {

@@ -18,11 +18,20 @@ struct CaseRun {
   std::unique_ptr<Simulation<D, CubicSpline<D>>> sim;
   RunOptions opt;
 
-  explicit CaseRun(const std::string& toml) {
-    in = parse_case_text(toml, "test.toml", case_schema());
+  explicit CaseRun(const std::string& toml) : CaseRun(parse_case_text(toml, "test.toml", case_schema())) {}
+
+  // A case file of the repository with --set style overrides.
+  CaseRun(const std::string& file, const std::vector<std::string>& overrides)
+      : CaseRun([&] {
+          CaseInput i = parse_case_file(file, case_schema());
+          for (const auto& o : overrides) apply_override(i, case_schema(), o);
+          return i;
+        }()) {}
+
+  explicit CaseRun(CaseInput input) : in(std::move(input)) {
     data = build_case<D>(in);
     sim = std::make_unique<Simulation<D, CubicSpline<D>>>(data.particles, data.walls, solver_params<D>(in, data),
-                                                         data.tags);
+                                                         data.tags, data.bodies);
     opt = run_options(in);
     opt.progress = false;
   }
