@@ -31,6 +31,7 @@ struct Builder {
   std::vector<Vec<D>> bpts;  // boundary particles
   std::vector<int> btag;
   std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
+  std::vector<AnalyticWall<D>> ground;            // patches with solid ground behind them
   std::vector<std::unique_ptr<SolidProvider>> meshes;  // [[mesh]] solids (3D; fluid is kept out of them)
 
   explicit Builder(const CaseInput& i) : in(i) {
@@ -80,6 +81,11 @@ struct Builder {
             throw InputError(w.where("edges") + ": the two edges of a patch must be perpendicular");
       } else if (w.has("edges") && !w.vec_list<D>("edges").empty()) {
         throw InputError(w.where("edges") + ": 'edges' is for type = \"patch\" only");
+      }
+      if (w.flag("solid_behind")) {
+        if (aw.type != AnalyticWall<D>::Type::Patch)
+          throw InputError(w.where("solid_behind") + ": only a patch can have solid ground behind it");
+        ground.push_back(aw);
       }
       if (w.str("representation") == "analytic") {
         walls.push_back(aw);
@@ -174,7 +180,7 @@ struct Builder {
         req.spacing = ds;
         auto solid = load(req);
         std::vector<int> part_tag;
-        for (const auto& name : solid->part_names) part_tag.push_back(tag(name));
+        for (const auto& name : solid->part_names) part_tag.push_back(tag(m.str("prefix") + name));
         for (std::size_t k = 0; k < solid->points.size(); ++k) {
           bpts.push_back(solid->points[k]);
           btag.push_back(part_tag.at(solid->point_part[k]));
@@ -330,6 +336,15 @@ struct Builder {
     for (const auto& w : walls) {
       Vec<D> n;
       if (w.distance(p, n) < keep_dist) return false;
+    }
+    for (const auto& w : ground) {  // behind the patch and within its outline
+      const Vec<D> rel = p - w.point;
+      bool within = rel.dot(w.normal) < 0;
+      for (const auto& e : w.edges) {
+        const double s = rel.dot(e) / e.squaredNorm();
+        within = within && s >= 0 && s <= 1;
+      }
+      if (within) return false;
     }
     for (const auto& [lo, hi] : solids) {
       bool inside = true;

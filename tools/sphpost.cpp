@@ -1,4 +1,5 @@
 // sphpost: analyses and ParaView output from sphrun's frames.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +121,33 @@ int block_csv(const std::string& run_dir, const std::string& out, const std::str
   return 0;
 }
 
+// The monitor CSVs of a run (RUN/monitors/*.csv): rows, time range and columns of each.
+int list_monitors(const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(run_dir) / "monitors";
+  if (!fs::is_directory(dir)) throw sph::InputError(fmt::format("{}: no monitors/ folder (the case has no [[monitor]])",
+                                                                run_dir));
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::cout << fmt::format("{:<24} {:>8} {:>11} {:>11}  {}\n", "monitor", "rows", "t_first_s", "t_last_s", "columns");
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::string header, line, first, last;
+    std::getline(in, header);
+    long rows = 0;
+    while (std::getline(in, line))
+      if (!line.empty()) {
+        if (rows++ == 0) first = line;
+        last = line;
+      }
+    auto t = [](const std::string& l) { return l.empty() ? std::string("-") : l.substr(0, l.find(',')); };
+    std::cout << fmt::format("{:<24} {:>8} {:>11} {:>11}  {}\n", f.stem().string(), rows, t(first), t(last), header);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,6 +205,10 @@ int main(int argc, char** argv) {
   block->add_option("--length", blen, "block length L [m]")->capture_default_str();
   block->add_option("--rho0", brho, "water density [kg/m^3]")->capture_default_str();
   block->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str();
+  std::string mon_run;
+  auto* monitors = app.add_subcommand("monitors", "list the monitor CSVs of a run (RUN/monitors/NAME.csv, already "
+                                                  "the export format): rows, first and last time, columns");
+  monitors->add_option("run_dir", mon_run, "sphrun output directory")->required();
 #ifdef SPH_HAVE_VTK
   std::string run_dir, vtk_dir;
   bool fluid_only = false;
@@ -196,6 +228,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*csv) return frame_csv(in, out);
+    if (*monitors) return list_monitors(mon_run);
     if (*front) return front_csv(front_run, out, width, layer, gravity);
     if (*block) return block_csv(block_run, out, block_name, depth, gravity, bmass, bwidth, blen, brho);
     if (*surface) return surface_csv(surf_frame, out, sx0, sx1, sstep, sy0);

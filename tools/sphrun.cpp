@@ -10,7 +10,7 @@
 
 #include "io/case_file.hpp"
 #include "kernel/cubic_spline.hpp"
-#include "monitor/force_monitor.hpp"
+#include "monitor/monitors.hpp"
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
@@ -92,15 +92,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
       bodies << ',' << (b.stopped ? 1 : 0) << '\n';
     }
   };
-  std::vector<std::unique_ptr<sph::ForceMonitor<D>>> monitors;
   if (!in.list("monitor").empty()) fs::create_directories(fs::path(cli.out_dir) / "monitors");
-  for (const auto& m : in.list("monitor")) {
-    monitors.push_back(std::make_unique<sph::ForceMonitor<D>>(
-        m.str("name"), sim.tag_names, m.str("tag"), m.real("interval"),
-        (fs::path(cli.out_dir) / "monitors" / (m.str("name") + ".csv")).string()));
-    say(fmt::format("monitor '{}': force on {} boundary group(s) matching '{}'", m.str("name"),
-                    monitors.back()->groups(), m.str("tag")));
-  }
+  auto monitors = sph::make_monitors<D, K>(in, sim, (fs::path(cli.out_dir) / "monitors").string(), opt.out_interval);
+  for (const auto& m : monitors) say(m->describe());
   for (const auto& o : opt.outflow) {
     std::string lo, hi;
     for (int d = 0; d < D; ++d) {
@@ -113,7 +107,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     if (w.gate) say(fmt::format("gate '{}': removed at t = 0", sim.tag_label(w.tag)));
   hooks.on_step = [&](const sph::Simulation<D, K>& s) {
     if (!s.bodies.empty()) record_bodies(s);
-    for (auto& m : monitors) m->sample(s.time, s.tag_force);
+    for (auto& m : monitors) m->sample(s);
   };
   const sph::RunResult r = sph::run_case(sim, opt, hooks);
   if (bodies.is_open()) bodies.flush();

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -44,6 +45,76 @@ void check_off(const std::string& file, std::uintmax_t size) {
     throw InputError(fmt::format("{}: OFF header declares {:.0f} vertices and {:.0f} faces, which "
                                  "cannot fit in its {} bytes (truncated or corrupt file)",
                                  file, counts[0], counts[1], size));
+}
+
+// A whole token as a finite number (integer: no fraction, >= 0).
+bool read_number(const std::string& t, double& x) {
+  char* end = nullptr;
+  x = std::strtod(t.c_str(), &end);
+  return !t.empty() && end == t.c_str() + t.size() && std::isfinite(x);
+}
+bool read_count(const std::string& t, double& x) { return read_number(t, x) && x >= 0 && x == std::floor(x); }
+
+// The body of an ASCII OFF file, line by line as assimp reads it: the header, the counts,
+// one vertex per line (at least x y z), one face per line (n >= 3, then n indices below the
+// vertex count). assimp 5.2's OFF importer reads out of bounds on some files that break this
+// layout (found by fuzz/mesh_loader_fuzz.cpp), so they are refused here with the line.
+void check_off_body(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> t;
+  auto next_line = [&] {
+    while (std::getline(in, line)) {
+      ++line_no;
+      std::istringstream ls(line);
+      t.clear();
+      for (std::string w; ls >> w;) {
+        if (w[0] == '#') break;
+        t.push_back(w);
+      }
+      if (!t.empty()) return true;
+    }
+    return false;
+  };
+  auto bad = [&](const std::string& what) {
+    std::string shown;
+    for (unsigned char c : line.substr(0, 60)) shown += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+    throw InputError(fmt::format("{}: OFF line {}: {}, got '{}' (corrupt file)", file, line_no, what, shown));
+  };
+  if (!next_line()) throw InputError(fmt::format("{}: OFF file has no header (corrupt file)", file));
+  const auto off = t[0].find("OFF");
+  if (off == std::string::npos) bad("expected the header 'OFF'");
+  if (t[0].find("BINARY") != std::string::npos || (t.size() > 1 && t[1] == "BINARY"))
+    bad("binary OFF is not supported; use ASCII OFF, STL, OBJ or PLY");
+  const std::string rest = t[0].substr(off + 3);
+  t.erase(t.begin());
+  if (!rest.empty()) t.insert(t.begin(), rest);
+  if (t.empty() && !next_line()) bad("the file ends before the counts 'VERTICES FACES EDGES'");
+  double nv = 0, nf = 0;
+  if (t.size() < 2 || !read_count(t[0], nv) || !read_count(t[1], nf))
+    bad("expected the counts 'VERTICES FACES EDGES' (non-negative integers)");
+  for (double v = 0; v < nv; ++v) {
+    if (!next_line())
+      throw InputError(fmt::format("{}: OFF file ends after {:.0f} of its {:.0f} vertices (truncated file)", file,
+                                   v, nv));
+    double x;
+    if (t.size() < 3 || !read_number(t[0], x) || !read_number(t[1], x) || !read_number(t[2], x))
+      bad(fmt::format("expected vertex {:.0f} as 'x y z' (finite numbers)", v));
+  }
+  for (double f = 0; f < nf; ++f) {
+    if (!next_line())
+      throw InputError(fmt::format("{}: OFF file ends after {:.0f} of its {:.0f} faces (truncated file)", file, f,
+                                   nf));
+    double n = 0, idx = 0;
+    if (!read_count(t[0], n) || n < 3)
+      bad(fmt::format("expected face {:.0f} as 'N i1 ... iN' with N >= 3 vertex indices", f));
+    if (static_cast<double>(t.size()) < n + 1)
+      bad(fmt::format("face {:.0f} announces {:.0f} vertex indices but has {}", f, n, t.size() - 1));
+    for (std::size_t k = 1; k <= static_cast<std::size_t>(n); ++k)
+      if (!read_count(t[k], idx) || idx >= nv)
+        bad(fmt::format("face {:.0f}: vertex index '{}' is not one of 0 to {:.0f}", f, t[k], nv - 1));
+  }
 }
 
 int ply_type_size(const std::string& t) {
@@ -169,7 +240,10 @@ void check_stl(const std::string& file, std::uintmax_t size) {
 }  // namespace
 
 void precheck_mesh_file(const std::string& file, const std::string& ext, std::uintmax_t size) {
-  if (ext == ".off") check_off(file, size);
+  if (ext == ".off") {
+    check_off(file, size);
+    check_off_body(file);
+  }
   if (ext == ".ply") check_ply(file, size);
   if (ext == ".stl") check_stl(file, size);
 }

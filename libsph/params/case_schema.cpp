@@ -81,6 +81,9 @@ Schema build() {
       vec_list("edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
       text("tag", "wall", "name of the boundary group (for force monitors)"),
       boolean("gate", false, "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
+      boolean("solid_behind", false,
+              "patch only: the region behind the patch (against its normal, within its outline) is solid "
+              "ground, and no fluid is placed there (a ramp, a plain)"),
   }});
 
   s.sections.push_back({"outflow", true,
@@ -91,12 +94,21 @@ Schema build() {
   }});
 
   s.sections.push_back({"monitor", true,
-      "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group.", {
+      "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
+      "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]) or a water-level gauge "
+      "(time_s,eta_m). A probe or gauge with no fluid near writes nan.", {
       text("name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
-      choice("type", "force", {"force"}, "force: fluid force on the boundary groups matching 'tag'"),
-      text("tag", "", "boundary group name; a trailing * matches every group starting with the rest "
+      choice("type", "force", {"force", "probe", "gauge"},
+             "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
+             "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
+             "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface)"),
+      text("tag", "", "force only: boundary group name; a trailing * matches every group starting with the rest "
                       "(e.g. \"front_*\")"),
-      real("interval", "s", 0.0, 0.0, 1e6, "time between samples; 0 = every step"),
+      vec("point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
+                        "coordinates only", false, ""),
+      real("interval", "s", 0.0, 0.0, 1e6,
+           "time between samples; 0 = every step for a force monitor, the output interval for a probe or "
+           "gauge (each sample of those loops over all fluid particles)"),
   }});
 
   s.sections.push_back({"body", true,
@@ -131,6 +143,8 @@ Schema build() {
       real("rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
       text("tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
                       "(a house gives front_wall, roof, floor, ...)"),
+      text("prefix", "", "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
+                         "house_front_wall, ..., so that the monitor tag \"house_*\" is the whole house)"),
       choice("fill", "surface", {"surface", "solid"},
              "boundary particles on the surface only, or also on a lattice filling the inside"),
       boolean("allow_open", false,

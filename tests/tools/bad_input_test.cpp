@@ -219,6 +219,13 @@ TEST_F(BadInput, FuzzPlyEmptyFace) {
                                          "a face needs at least 3"});
 }
 
+// Found by fuzz/mesh_loader_fuzz.cpp: an OFF cube with garbled vertex lines, on which assimp's
+// OFF importer read out of bounds (SEGV); mesh_precheck.cpp now checks the OFF layout.
+TEST_F(BadInput, FuzzOffGarbled) {
+  geom("mesh_fuzz_off_garbled.toml", {at("mesh_fuzz_off_garbled.toml", "file ="), "[mesh] file",
+                                      "fuzz_off_garbled.off", "OFF line 5", "expected vertex 2 as 'x y z'"});
+}
+
 TEST_F(BadInput, MeshPlyWithoutEndHeader) {
   geom("mesh_ply_no_end_header.toml", {at("mesh_ply_no_end_header.toml", "file ="), "[mesh] file",
                                        "no_end_header.ply", "PLY header has no 'end_header' line"});

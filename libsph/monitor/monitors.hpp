@@ -1,0 +1,146 @@
+#pragma once
+// The [[monitor]] list of a run: one interface for the three types (force on a boundary
+// group, velocity probe, water-level gauge), each appending rows to RUN/monitors/NAME.csv
+// (flushed after every row, so a killed run leaves only complete rows). sphrun holds a list of
+// them and calls sample() after every step of the main phase.
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "monitor/force_monitor.hpp"
+#include "monitor/velocity_probe.hpp"
+#include "monitor/water_gauge.hpp"
+#include "params/case_input.hpp"
+#include "params/input_error.hpp"
+#include "solver/simulation.hpp"
+
+namespace sph {
+
+template <int D, class K>
+class Monitor {
+ public:
+  virtual ~Monitor() = default;
+  virtual void sample(const Simulation<D, K>& s) = 0;  // after a step; samples when the interval has passed
+  virtual std::string describe() const = 0;            // one line for run.log
+  const std::string& name() const { return name_; }
+
+ protected:
+  explicit Monitor(std::string name) : name_(std::move(name)) {}
+  std::string name_;
+};
+
+// A value or "nan" (a dry probe or gauge).
+inline std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.6e}", v) : "nan"; }
+
+template <int D, class K>
+class ForceMonitorEntry final : public Monitor<D, K> {
+ public:
+  ForceMonitorEntry(const std::string& name, const std::vector<std::string>& tags, const std::string& pattern,
+                    double interval, const std::string& path)
+      : Monitor<D, K>(name), m_(name, tags, pattern, interval, path), pattern_(pattern) {}
+  void sample(const Simulation<D, K>& s) override { m_.sample(s.time, s.tag_force); }
+  std::string describe() const override {
+    return fmt::format("monitor '{}': force on {} boundary group(s) matching '{}'", this->name_, m_.groups(), pattern_);
+  }
+
+ private:
+  ForceMonitor<D> m_;
+  std::string pattern_;
+};
+
+// Probe and gauge: sampled on the grid t = k * interval (the runner lands on output times, so
+// with the output interval the samples fall on the frames).
+template <int D, class K>
+class PointMonitor : public Monitor<D, K> {
+ public:
+  PointMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path,
+               const std::string& header)
+      : Monitor<D, K>(name), point_(point), interval_(interval), out_(path) {
+    if (!out_) throw InputError(fmt::format("[[monitor]] '{}': cannot write {}", name, path));
+    out_ << header << '\n';
+  }
+  void sample(const Simulation<D, K>& s) override {
+    if (s.time + 1e-12 < next_) return;
+    next_ = interval_ > 0 ? (std::floor(s.time / interval_ + 1e-9) + 1.0) * interval_ : s.time;
+    out_ << fmt::format("{:.6f}", s.time);
+    for (double v : values(s)) out_ << ',' << csv_number(v);
+    out_ << '\n';
+    out_.flush();
+  }
+
+ protected:
+  virtual std::vector<double> values(const Simulation<D, K>& s) const = 0;
+  std::string where() const {
+    std::string p;
+    for (int d = 0; d < D; ++d) p += fmt::format("{}{:g}", d ? ", " : "", point_[d]);
+    return fmt::format("({}), every {:g} s", p, interval_);
+  }
+  Vec<D> point_;
+  double interval_, next_ = -1e300;
+  std::ofstream out_;
+};
+
+template <int D, class K>
+class ProbeMonitor final : public PointMonitor<D, K> {
+ public:
+  ProbeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path)
+      : PointMonitor<D, K>(name, point, interval, path,
+                           D == 2 ? "time_s,vx_m_s,vy_m_s" : "time_s,vx_m_s,vy_m_s,vz_m_s") {}
+  std::string describe() const override {
+    return fmt::format("monitor '{}': velocity probe at {}", this->name_, this->where());
+  }
+
+ private:
+  std::vector<double> values(const Simulation<D, K>& s) const override {
+    const Vec<D> v = probe_velocity<D>(s.P, s.kernel(), s.prm.h, this->point_);
+    return std::vector<double>(v.data(), v.data() + D);
+  }
+};
+
+template <int D, class K>
+class GaugeMonitor final : public PointMonitor<D, K> {
+ public:
+  GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path)
+      : PointMonitor<D, K>(name, point, interval, path, "time_s,eta_m") {}
+  std::string describe() const override {
+    return fmt::format("monitor '{}': water-level gauge at {}", this->name_, this->where());
+  }
+
+ private:
+  std::vector<double> values(const Simulation<D, K>& s) const override {
+    return {gauge_level<D>(s.P, s.prm.h, s.prm.dx, this->point_.data())};
+  }
+};
+
+// The monitors of a case, writing to dir/NAME.csv. A probe or gauge with interval 0 samples at
+// out_interval. Throws InputError naming the monitor for a probe or gauge without a 'point'.
+template <int D, class K>
+std::vector<std::unique_ptr<Monitor<D, K>>> make_monitors(const CaseInput& in, const Simulation<D, K>& sim,
+                                                         const std::string& dir, double out_interval) {
+  std::vector<std::unique_ptr<Monitor<D, K>>> out;
+  for (const ParamSet& m : in.list("monitor")) {
+    const std::string name = m.str("name"), type = m.str("type");
+    const std::string path = dir + "/" + name + ".csv";
+    if (type == "force") {
+      out.push_back(std::make_unique<ForceMonitorEntry<D, K>>(name, sim.tag_names, m.str("tag"), m.real("interval"),
+                                                              path));
+      continue;
+    }
+    if (!m.has("point"))
+      throw InputError(fmt::format("{}: [[monitor]] '{}' of type \"{}\" needs 'point' (the sampling position, {} "
+                                   "coordinates)", m.where("type"), name, type, D));
+    const double interval = m.real("interval") > 0 ? m.real("interval") : out_interval;
+    const Vec<D> p = m.vec<D>("point");
+    if (type == "probe")
+      out.push_back(std::make_unique<ProbeMonitor<D, K>>(name, p, interval, path));
+    else
+      out.push_back(std::make_unique<GaugeMonitor<D, K>>(name, p, interval, path));
+  }
+  return out;
+}
+
+}  // namespace sph

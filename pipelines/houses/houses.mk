@@ -1,0 +1,29 @@
+# Section 6: solitary-wave impact on the three house designs (the main job).
+#   make -f Makefile.cases houses            quick resolution (h = 0.02 m)
+#   make -f Makefile.cases houses RES=paper  the paper's h = 0.01 m
+# The three designs are independent targets (houses-traditional, houses-original,
+# houses-modified): `make -j3` runs them side by side.
+HO        = $(RESULTS)/houses
+RES      ?= quick
+HOUSE_H_quick = 0.02
+HOUSE_H_paper = 0.01
+HOUSE_H   = $(HOUSE_H_$(RES))
+DESIGNS   = traditional original modified
+HOUSE_THREADS ?= 1
+.PHONY: houses $(addprefix houses-,$(DESIGNS))
+.PRECIOUS: $(HO)/%/done
+
+$(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
+	@test -n "$(HOUSE_H)" || { echo "RES must be quick or paper"; exit 2; }
+	@mkdir -p $(@D)
+	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
+	  --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt
+	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
+	$(BIN)/sphpost vtk $(@D)/run -o $(@D)/vtk
+	@touch $@
+
+$(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done
+
+houses: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
+	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)
+	@cat $(HO)/report.md

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Ties the three house runs together: Fig. 10 (forces on front wall and roof), peaks.csv,
+# the momentum estimate of Section 6, Froude scaling, Fig. 9-style side views, report.md.
+# Usage: report.sh RESULTS_DIR BIN_DIR "traditional original modified" H
+set -euo pipefail
+HO=$1; BIN=$2; DESIGNS=$3; H=$4
+here=$(dirname "$0")
+
+# Fig. 10 data: time, design, front-wall Fx, roof Fz (N, model scale)
+echo "design,time_s,front_wall_Fx_N,roof_Fz_N" > "$HO/fig10.csv"
+for d in $DESIGNS; do
+  paste -d, "$HO/$d/run/monitors/front_wall.csv" "$HO/$d/run/monitors/roof.csv" |
+    awk -F, -v d="$d" 'NR > 1 { printf "%s,%s,%s,%s\n", d, $1, $2, $8 }' >> "$HO/fig10.csv"
+done
+
+# peaks: front wall horizontal (max Fx), roof uplift (max Fz), whole house (max Fx)
+echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks.csv"
+for part in front_wall:2 roof:4 house:2; do
+  name=${part%%:*}; col=${part##*:}
+  ref=""
+  for d in $DESIGNS; do
+    read -r peak t < <(awk -F, -v c="$col" 'NR > 1 && ($c + 0 > m || NR == 2) { m = $c + 0; t = $1 } END { print m, t }' \
+      "$HO/$d/run/monitors/$name.csv")
+    [ -z "$ref" ] && ref=$peak
+    awk -v d="$d" -v n="$name" -v p="$peak" -v t="$t" -v r="$ref" \
+      'BEGIN { printf "%s,%s,%.3f,%.4f,%.3f\n", d, n, p, t, (r > 0 ? p / r : 0) }' >> "$HO/peaks.csv"
+  done
+done
+
+gnuplot -e "in='$HO/fig10.csv'; out='$HO/fig10.png'" "$here/fig10.gp"
+
+# Fig. 9-style side views: particles in the middle slab of the house (y = 0.15-0.25 m)
+for d in $DESIGNS; do
+  for t in 1.2 1.4 1.6 1.8; do
+    f=$(awk -v t="$t" 'BEGIN { printf "%06d", t / 0.05 + 0.5 }')
+    fr="$HO/$d/run/frames/frame_$f.h5"
+    [ -f "$fr" ] || continue
+    "$BIN/sphpost" csv "$fr" -o "$HO/$d/side_t$t.csv"
+    gnuplot -e "in='$HO/$d/side_t$t.csv'; out='$HO/$d/side_t$t.png'; ttl='$d, t = $t s'" "$here/side_view.gp"
+  done
+done
+
+# report
+trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$HO/peaks.csv")
+{
+  echo "# Solitary-wave impact on three house designs (Liang et al. 2010, Section 6)"
+  echo
+  echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8)."
+  echo "Prototype (Froude scaling, 1/25): velocities x 5, pressures x 25, forces x 15625."
+  echo
+  echo "| design | part | peak (N) | at t (s) | / traditional | prototype (kN) |"
+  echo "|---|---|---|---|---|---|"
+  awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f | %.0f |\n", $1, $2, $3, $4, $5, $3 * 15625 / 1000 }' "$HO/peaks.csv"
+  echo
+  echo "Paper (Section 6): traditional front-wall peak about 32 N; modified/traditional about 1/3 for"
+  echo "front wall and roof; the original design has the smallest roof uplift; about 0.1 s between the"
+  echo "rise of the horizontal and of the lift force."
+  echo
+  if [ -f "$HO/traditional/run/monitors/gauge_upstream.csv" ] && [ -f "$HO/traditional/run/monitors/probe_upstream.csv" ]; then
+    # front depth and speed just upstream of the house when the front-wall force peaks
+    tp=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $4 }' "$HO/peaks.csv")
+    depth=$(awk -F, -v t="$tp" 'NR > 1 && $1 <= t && $2 != "" && $2 != "nan" { e = $2 } END { print e - 0.23 }' \
+      "$HO/traditional/run/monitors/gauge_upstream.csv")
+    speed=$(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0 } END { print m }' \
+      "$HO/traditional/run/monitors/probe_upstream.csv")
+    awk -v h="$depth" -v u="$speed" -v F="$trad_front" 'BEGIN {
+      hs = 1000 * 9.8 * h / 2 * (0.2 * h); mf = 1000 * u * u * (0.2 * h);
+      printf "Momentum estimate (Section 6): front depth %.3f m, speed %.2f m/s upstream of the house:\n", h, u;
+      printf "hydrostatic %.1f N + momentum flux %.1f N = %.1f N, against the simulated traditional front-wall peak %.1f N\n", hs, mf, hs + mf, F;
+      printf "(paper: 0.08 m, 1.0 m/s, 6.3 + 16.0 = 22.3 N, about 10 N below its simulated peak).\n" }'
+  else
+    echo "Momentum estimate: needs the upstream gauge and probe monitors (gauge_upstream, probe_upstream)."
+  fi
+  echo
+  echo "Files: fig10.png / fig10.csv (front-wall Fx and roof Fz, three designs), peaks.csv, <design>/side_t*.png"
+  echo "(Fig. 9-style side views), <design>/vtk/series.pvd (ParaView), <design>/run/monitors/*.csv."
+} > "$HO/report.md"
