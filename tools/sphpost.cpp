@@ -73,30 +73,33 @@ int surface_csv(const std::string& frame, const std::string& out, double x0, dou
 int wave_csv(const std::string& run_dir, const std::string& out, double d, double x0, double x1, double w0,
              double w1, double g, const std::string& summary) {
   std::vector<sph::CrestSample> s;
+  double level = std::nan("");  // still-water level measured at t = 0 (before the wave)
   for (const auto& path : sph::list_frames(run_dir)) {
     const sph::Frame f = sph::read_frame(path);
     if (f.time < 0) continue;
-    s.push_back(sph::find_crest(f, d, x0, x1, 0.25 * f.dx));
+    if (!std::isfinite(level)) level = sph::still_level(f, x0, x1, f.dx);
+    s.push_back(sph::find_crest(f, level, x0, x1, 0.25 * f.dx));
   }
   const sph::WaveSummary w = sph::summarize_wave(s, w0, w1, 0.05 * d);
   std::ofstream o(out + ".tmp");
-  o << "time_s,crest_x_m,A_m,A_over_d\n";
+  o << "time_s,crest_x_m,A_m,A_over_d\n";  // A above the still level measured at t = 0
   for (const auto& c : w.samples) o << fmt::format("{:.5f},{:.5f},{:.6f},{:.5f}\n", c.time, c.x, c.A, c.A / d);
   o.close();
   std::filesystem::rename(out + ".tmp", out);
   const double c10 = sph::solitary::celerity(w.A, d, g);
   if (!summary.empty()) {
     std::ofstream sm(summary + ".tmp");
-    sm << "A_m,A_over_d,A_std_m,frames,celerity_m_s,celerity_eq10_m_s\n";
-    sm << fmt::format("{:.5f},{:.4f},{:.5f},{},{:.4f},{:.4f}\n", w.A, w.A / d, w.A_std, w.frames_in_window,
-                      w.celerity, c10);
+    sm << "A_m,A_over_d,A_std_m,frames,celerity_m_s,celerity_eq10_m_s,still_level_m,A_above_nominal_d_over_d\n";
+    sm << fmt::format("{:.5f},{:.4f},{:.5f},{},{:.4f},{:.4f},{:.5f},{:.4f}\n", w.A, w.A / d, w.A_std,
+                      w.frames_in_window, w.celerity, c10, level, (w.A + level - d) / d);
     sm.close();
     std::filesystem::rename(summary + ".tmp", summary);
   }
-  std::cout << fmt::format("A = {:.4f} m (A/d = {:.3f}, std {:.4f} m over {} frames with the crest in [{:g}, {:g}] m); "
+  std::cout << fmt::format("A = {:.4f} m above the still level {:.4f} m measured at t = 0 (A/d = {:.3f}; above the "
+                           "nominal d = {:g} m: {:.3f}), std {:.4f} m over {} frames with the crest in [{:g}, {:g}] m; "
                            "celerity {:.3f} m/s, eq. (10) gives {:.3f} m/s ({:+.1f} %)\n",
-                           w.A, w.A / d, w.A_std, w.frames_in_window, w0, w1, w.celerity, c10,
-                           100 * (w.celerity / c10 - 1));
+                           w.A, level, w.A / d, d, (w.A + level - d) / d, w.A_std, w.frames_in_window, w0, w1,
+                           w.celerity, c10, 100 * (w.celerity / c10 - 1));
   return w.frames_in_window > 0 ? 0 : 5;
 }
 

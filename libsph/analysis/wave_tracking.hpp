@@ -26,6 +26,23 @@ struct WaveSummary {
   int frames_in_window = 0;
 };
 
+// Mean free-surface height over [x_min, x_max] (the still-water level as the free-surface
+// method sees it: the particle set's surface lies about dx/2 above the nominal depth, since
+// the first row sits r0 = dx above the bed).
+inline double still_level(const Frame& f, double x_min, double x_max, double step) {
+  FreeSurface fs(f);
+  double s = 0;
+  int n = 0;
+  for (double x = x_min; x <= x_max + 1e-12; x += step) {
+    const double e = fs.eta_x(x);
+    if (std::isfinite(e)) {
+      s += e;
+      ++n;
+    }
+  }
+  return n ? s / n : std::nan("");
+}
+
 inline CrestSample find_crest(const Frame& f, double d, double x_min, double x_max, double step) {
   FreeSurface fs(f);
   CrestSample c;

@@ -10,7 +10,8 @@ FW_H   ?= 0.02
 FW_END ?= 2.0
 REF    ?= ../shared/reference/yeh-petroff
 FW_DIR  = $(FW)/h_$(FW_H)
-FW_BED  = $(if $(filter 0.02,$(FW_H)),--set 'fluid[1].max=[1.6, 0.61, 0.02]',)
+FW_BED_COARSE = --set 'fluid[1].max=[1.6, 0.61, 0.02]'
+FW_BED  = $(if $(filter 0.02,$(FW_H)),$(FW_BED_COARSE))
 FW_SNAP = 0.3 0.6 0.9 1.2
 .PHONY: floodwave
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "analysis/solitary_wave.hpp"
 #include "analysis/wave_tracking.hpp"
 #include "case_runner.hpp"
 
