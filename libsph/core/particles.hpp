@@ -12,6 +12,15 @@ namespace sph {
 
 enum class Kind : std::uint8_t { Fluid = 0, Boundary = 1, Body = 2 };
 
+// Gather: element i of the result is element idx[i] of a. A permutation reorders; a shorter,
+// increasing list of indices compacts (removes the others).
+template <class T>
+void gather(std::vector<T>& a, const std::vector<std::uint32_t>& idx) {
+  std::vector<T> tmp(idx.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) tmp[i] = a[idx[i]];
+  a.swap(tmp);
+}
+
 template <int D>
 struct Particles {
   std::array<std::vector<double>, D> x, v;  // position [m], velocity [m/s]
@@ -48,19 +57,13 @@ struct Particles {
     for (auto c : kind) n += (c == static_cast<std::uint8_t>(k));
     return n;
   }
-  // Gather: element i of the result is element perm[i] of the input. A permutation reorders;
-  // a shorter, increasing list of indices compacts (removes the others).
+  // Reorder or compact every array (see gather()).
   void permute(const std::vector<std::uint32_t>& perm) {
-    auto apply = [&](auto& a) {
-      std::remove_reference_t<decltype(a)> tmp(perm.size());
-      for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = a[perm[i]];
-      a.swap(tmp);
-    };
     for (int d = 0; d < D; ++d) {
-      apply(x[d]);
-      apply(v[d]);
+      gather(x[d], perm);
+      gather(v[d], perm);
     }
-    apply(rho); apply(p); apply(m); apply(kind); apply(tag); apply(id);
+    gather(rho, perm); gather(p, perm); gather(m, perm); gather(kind, perm); gather(tag, perm); gather(id, perm);
   }
 };
 

@@ -158,18 +158,13 @@ class Simulation {
       if (!is_fluid(i) || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
     const std::size_t removed = P.size() - keep.size();
     if (removed == 0) return 0;
-    P.permute(keep);  // permute() takes the kept indices in order: a compaction
-    auto compact = [&](std::vector<double>& a) {
-      std::vector<double> t(keep.size());
-      for (std::size_t k = 0; k < keep.size(); ++k) t[k] = a[keep[k]];
-      a.swap(t);
-    };
+    P.permute(keep);  // the kept indices in order: a compaction
     for (int d = 0; d < D; ++d) {
-      compact(acc[d]);
-      compact(xsph[d]);
+      gather(acc[d], keep);
+      gather(xsph[d], keep);
       xsph_new_[d].resize(keep.size());
     }
-    compact(drho);
+    gather(drho, keep);
     cells_.build(P.x, P.size(), 2.0 * prm.h);
     return removed;
   }
@@ -218,14 +213,9 @@ class Simulation {
     cells_.build(P.x, P.size(), 2.0 * prm.h);
     const auto& order = cells_.order();
     P.permute(order);
-    auto apply = [&](std::vector<double>& a) {
-      std::vector<double> tmp(a.size());
-      for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = a[order[i]];
-      a.swap(tmp);
-    };
     for (int d = 0; d < D; ++d) {
-      apply(acc[d]);
-      apply(xsph[d]);
+      gather(acc[d], order);
+      gather(xsph[d], order);
     }
     t_neigh += omp_get_wtime() - t0;
   }

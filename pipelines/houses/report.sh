@@ -13,17 +13,33 @@ for d in $DESIGNS; do
     awk -F, -v d="$d" 'NR > 1 { printf "%s,%s,%s,%s\n", d, $1, $2, $8 }' >> "$HO/fig10.csv"
 done
 
-# peaks: front wall horizontal (max Fx), roof uplift (max Fz), whole house (max Fx)
+# peaks: front wall horizontal (Fx), roof uplift (Fz), whole house (Fx). The monitors sample the
+# force of eq. (8) every step; its step-to-step spikes (single particles entering r0 of the
+# wall) are not a load a structure feels, so peak_N is the peak of a 0.02 s moving average
+# (peaks_raw.csv has the unsmoothed maxima).
+SMOOTH=0.02
+peak_of() {  # file column -> "peak time" of the moving average, and the raw maximum
+  awk -F, -v c="$2" -v w="$SMOOTH" 'NR > 1 { n++; t[n] = $1; f[n] = $c + 0 }
+    END { lo = 1; hi = 0; s = 0; best = -1e30; bt = 0; raw = -1e30; rt = 0
+      for (i = 1; i <= n; i++) {
+        while (hi < n && t[hi + 1] <= t[i] + w / 2) { hi++; s += f[hi] }
+        while (t[lo] < t[i] - w / 2) { s -= f[lo]; lo++ }
+        m = s / (hi - lo + 1); if (m > best) { best = m; bt = t[i] }
+        if (f[i] > raw) { raw = f[i]; rt = t[i] } }
+      print best, bt, raw, rt }' "$1"
+}
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks.csv"
+echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks_raw.csv"
 for part in front_wall:2 roof:4 house:2; do
   name=${part%%:*}; col=${part##*:}
-  ref=""
+  ref=""; rref=""
   for d in $DESIGNS; do
-    read -r peak t < <(awk -F, -v c="$col" 'NR > 1 && ($c + 0 > m || NR == 2) { m = $c + 0; t = $1 } END { print m, t }' \
-      "$HO/$d/run/monitors/$name.csv")
-    [ -z "$ref" ] && ref=$peak
+    read -r peak t raw rt < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col")
+    [ -z "$ref" ] && ref=$peak && rref=$raw
     awk -v d="$d" -v n="$name" -v p="$peak" -v t="$t" -v r="$ref" \
       'BEGIN { printf "%s,%s,%.3f,%.4f,%.3f\n", d, n, p, t, (r > 0 ? p / r : 0) }' >> "$HO/peaks.csv"
+    awk -v d="$d" -v n="$name" -v p="$raw" -v t="$rt" -v r="$rref" \
+      'BEGIN { printf "%s,%s,%.3f,%.4f,%.3f\n", d, n, p, t, (r > 0 ? p / r : 0) }' >> "$HO/peaks_raw.csv"
   done
 done
 
@@ -45,7 +61,8 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
 {
   echo "# Solitary-wave impact on three house designs (Liang et al. 2010, Section 6)"
   echo
-  echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8)."
+  echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8); peaks of a"
+  echo "${SMOOTH} s moving average (unsmoothed maxima in peaks_raw.csv)."
   echo "Prototype (Froude scaling, 1/25): velocities x 5, pressures x 25, forces x 15625."
   echo
   echo "| design | part | peak (N) | at t (s) | / traditional | prototype (kN) |"
@@ -71,6 +88,12 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   else
     echo "Momentum estimate: needs the upstream gauge and probe monitors (gauge_upstream, probe_upstream)."
   fi
+  echo
+  echo "Unsmoothed maxima:"
+  echo
+  echo "| design | part | raw peak (N) | at t (s) | / traditional |"
+  echo "|---|---|---|---|---|"
+  awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5 }' "$HO/peaks_raw.csv"
   echo
   echo "Files: fig10.png / fig10.csv (front-wall Fx and roof Fz, three designs), peaks.csv, <design>/side_t*.png"
   echo "(Fig. 9-style side views), <design>/vtk/series.pvd (ParaView), <design>/run/monitors/*.csv."
