@@ -74,12 +74,16 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "rise of the horizontal and of the lift force."
   echo
   if [ -f "$HO/traditional/run/monitors/gauge_upstream.csv" ] && [ -f "$HO/traditional/run/monitors/probe_upstream.csv" ]; then
-    # front depth and speed just upstream of the house when the front-wall force peaks
-    tp=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $4 }' "$HO/peaks.csv")
-    depth=$(awk -F, -v t="$tp" 'NR > 1 && $1 <= t && $2 != "" && $2 != "nan" { e = $2 } END { print e - 0.23 }' \
-      "$HO/traditional/run/monitors/gauge_upstream.csv")
-    speed=$(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0 } END { print m }' \
+    # the incoming front just upstream of the house: its largest speed at the probe, and the
+    # depth at the gauge at that moment (before the reflection off the wall piles water up)
+    read -r speed ts < <(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0; t = $1 } END { print m, t }' \
       "$HO/traditional/run/monitors/probe_upstream.csv")
+    depth=$(awk -F, -v t="$ts" 'NR > 1 && $1 <= t + 1e-9 && $2 != "" && $2 != "nan" { e = $2 } END { print e - 0.23 }' \
+      "$HO/traditional/run/monitors/gauge_upstream.csv")
+    dmax=$(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0 } END { print m - 0.23 }' \
+      "$HO/traditional/run/monitors/gauge_upstream.csv")
+    echo "Upstream probe/gauge (x = 4.0 m, centreline): largest speed ${speed} m/s at t = ${ts} s, depth then ${depth} m (largest depth there ${dmax} m, with the reflection)."
+    echo
     awk -v h="$depth" -v u="$speed" -v F="$trad_front" 'BEGIN {
       hs = 1000 * 9.8 * h / 2 * (0.2 * h); mf = 1000 * u * u * (0.2 * h);
       printf "Momentum estimate (Section 6): front depth %.3f m, speed %.2f m/s upstream of the house:\n", h, u;
