@@ -11,6 +11,13 @@
 
 namespace sph::test {
 
+// TOML of the three analytic walls of a 2D tank: the bed y = 0 and end walls x = 0 and x = length.
+inline std::string tank_walls_2d(double length) {
+  return "[[wall]]\npoint = [0, 0]\nnormal = [0, 1]\ntag = \"bottom\"\n"
+         "[[wall]]\npoint = [0, 0]\nnormal = [1, 0]\ntag = \"left\"\n"
+         "[[wall]]\npoint = [" + std::to_string(length) + ", 0]\nnormal = [-1, 0]\ntag = \"right\"\n";
+}
+
 template <int D>
 struct CaseRun {
   CaseInput in;

@@ -48,23 +48,11 @@ enabled = false
 [domain]
 min = [-0.05, -0.05]
 max = [0.65, 0.5]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-tag = "bottom"
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-tag = "left"
-[[wall]]
-point = [0.6, 0]
-normal = [-1, 0]
-tag = "right"
 [[fluid]]
 min = [0, 0]
 max = [0.1, 0.2]
 )";
-  sph::test::CaseRun<2> c(toml);
+  sph::test::CaseRun<2> c(toml + sph::test::tank_walls_2d(0.6));
   auto& s = *c.sim;
   const auto ref = reference(source);
   ASSERT_GE(ref.size(), 4u);

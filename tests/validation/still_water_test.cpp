@@ -9,16 +9,13 @@
 namespace {
 
 std::string tank(int dim, double h, double end) {
-  const char* v = dim == 2 ? "" : ", 0.0";
   std::string s = "[case]\nname = \"still\"\ndim = " + std::to_string(dim) + "\n";
   s += "[resolution]\nh = " + std::to_string(h) + "\n";
   s += "[time]\nend = " + std::to_string(end) + "\n[output]\ninterval = 0.25\n";
   s += "[damping]\nmax_time = 2.0\n";
   if (dim == 2) {
     s += "[domain]\nmin = [-0.1, -0.1]\nmax = [0.5, 0.5]\n";
-    s += "[[wall]]\npoint = [0, 0]\nnormal = [0, 1]\ntag = \"bottom\"\n";
-    s += "[[wall]]\npoint = [0, 0]\nnormal = [1, 0]\ntag = \"left\"\n";
-    s += "[[wall]]\npoint = [0.4, 0]\nnormal = [-1, 0]\ntag = \"right\"\n";
+    s += sph::test::tank_walls_2d(0.4);
     s += "[[fluid]]\nmin = [0, 0]\nmax = [0.4, 0.21]\n";
   } else {
     s += "[domain]\nmin = [-0.1, -0.1, -0.1]\nmax = [0.3, 0.2, 0.4]\n";
@@ -29,7 +26,6 @@ std::string tank(int dim, double h, double end) {
     s += "[[wall]]\npoint = [0, 0.1, 0]\nnormal = [0, -1, 0]\ntag = \"back\"\n";
     s += "[[fluid]]\nmin = [0, 0, 0]\nmax = [0.2, 0.1, 0.21]\n";
   }
-  (void)v;
   return s;
 }
 
