@@ -65,7 +65,7 @@ FluidCloud fluid_cloud(const Particles<D>& P, double h, double dx, const double*
 class FreeSurface {
  public:
   explicit FreeSurface(const Frame& f) : FreeSurface(fluid_cloud(f)) {}
-  explicit FreeSurface(FluidCloud c) : c_(std::move(c)), D_(c_.dim), h_(c_.h) {}
+  explicit FreeSurface(FluidCloud c) : c_(std::move(c)), D_(c_.dim), h_(c_.h), w2_(h_), w3_(h_) {}
 
   // Surface height at horizontal position xh (x in 2D; (x, y) in 3D). NaN where there is no fluid.
   double eta(const double* xh) const {
@@ -100,6 +100,8 @@ class FreeSurface {
   FluidCloud c_;
   int D_;
   double h_;
+  CubicSpline<2> w2_;  // built once: fraction() is the inner loop of the vertical scan
+  CubicSpline<3> w3_;
 
   double fraction(const double* xh, double z, const std::vector<std::size_t>& near) const {
     double c = 0;
@@ -108,7 +110,7 @@ class FreeSurface {
       for (int d = 0; d < D_ - 1; ++d) r2 += (c_.x[i * D_ + d] - xh[d]) * (c_.x[i * D_ + d] - xh[d]);
       r2 += (c_.x[i * D_ + D_ - 1] - z) * (c_.x[i * D_ + D_ - 1] - z);
       const double r = std::sqrt(r2);
-      const double w = D_ == 2 ? CubicSpline<2>(h_).W(r) : CubicSpline<3>(h_).W(r);
+      const double w = D_ == 2 ? w2_.W(r) : w3_.W(r);
       c += c_.vol[i] * w;
     }
     return c;

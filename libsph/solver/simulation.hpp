@@ -152,12 +152,15 @@ class Simulation {
   // Remove the fluid particles for which pred(i) is true (outflow); returns how many.
   template <class Pred>
   std::size_t remove_fluid_if(Pred&& pred) {
-    std::vector<std::uint32_t> keep;
-    keep.reserve(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i)
+    // called every step with an outflow: allocate nothing unless a particle goes
+    std::size_t first = 0;
+    while (first < P.size() && (!is_fluid(first) || !pred(first))) ++first;
+    if (first == P.size()) return 0;
+    std::vector<std::uint32_t> keep(first);
+    for (std::size_t i = 0; i < first; ++i) keep[i] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = first + 1; i < P.size(); ++i)
       if (!is_fluid(i) || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
     const std::size_t removed = P.size() - keep.size();
-    if (removed == 0) return 0;
     P.permute(keep);  // the kept indices in order: a compaction
     for (int d = 0; d < D; ++d) {
       gather(acc[d], keep);
