@@ -13,6 +13,8 @@ option(SPH_WITH_MESH "Build CAD import (assimp) and voxelising (CGAL)" ON)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+  # sqrt without errno: lets the pair loops use vector square roots (no other effect)
+  add_compile_options(-fno-math-errno)
   if(SPH_NATIVE)
     add_compile_options(-march=native)
   endif()

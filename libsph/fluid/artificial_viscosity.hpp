@@ -6,8 +6,9 @@ namespace sph {
 struct ArtificialViscosity {
   double alpha, c, h;
   double pi(double vr, double r2, double rho_i, double rho_j) const {
-    if (vr >= 0.0) return 0.0;
-    return -alpha * c * h * vr / (0.5 * (rho_i + rho_j) * (r2 + 0.01 * h * h));
+    // branch-free (a select), so that pair loops vectorise
+    const double pi = -alpha * c * h * vr / (0.5 * (rho_i + rho_j) * (r2 + 0.01 * h * h));
+    return vr < 0.0 ? pi : 0.0;
   }
 };
 

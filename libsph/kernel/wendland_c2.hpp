@@ -1,6 +1,7 @@
 #pragma once
 // Wendland C2 kernel (Wendland 1995), support 2h: an alternative to the paper's cubic spline
 // that does not suffer from pairing instability.
+#include <algorithm>
 #include <numbers>
 
 namespace sph {
@@ -17,15 +18,13 @@ struct WendlandC2 {
 
   double W(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(1.0 - 0.5 * q, 0.0);  // branch-free: zero for r >= 2h
     return norm * t * t * t * t * (2.0 * q + 1.0);
   }
   // W = n (1-q/2)^4 (2q+1); dW/dq = -5 n q (1-q/2)^3; dW/dr / r = -5 n (1-q/2)^3 / h^2
   double dW_over_r(double r) const {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
+    const double t = std::max(1.0 - 0.5 * q, 0.0);
     return -5.0 * norm * t * t * t * inv_h * inv_h;
   }
 };

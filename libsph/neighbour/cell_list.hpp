@@ -16,14 +16,19 @@ template <int D>
 class CellList {
  public:
   // Build from coordinate arrays x[d][0..n). `cell` is the cell edge (>= search radius).
-  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell) {
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell) { build(x, 0, n, cell); }
+
+  // Build from the particles first..last) only; the indices passed to f stay absolute.
+  void build(const std::array<std::vector<double>, D>& x, std::size_t first, std::size_t last, double cell) {
+    const std::size_t n = last - first;
+    first_ = first;
     cell_ = cell;
     inv_ = 1.0 / cell;
     std::array<double, D> lo, hi;
     lo.fill(std::numeric_limits<double>::max());
     hi.fill(std::numeric_limits<double>::lowest());
     for (int d = 0; d < D; ++d)
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = first; i < last; ++i) {
         lo[d] = std::min(lo[d], x[d][i]);
         hi[d] = std::max(hi[d], x[d][i]);
       }
@@ -41,7 +46,7 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) {
       std::int64_t c = 0;
       for (int d = D - 1; d >= 0; --d) {
-        std::int64_t k = static_cast<std::int64_t>((x[d][i] - origin_[d]) * inv_);
+        std::int64_t k = static_cast<std::int64_t>((x[d][first + i] - origin_[d]) * inv_);
         k = std::clamp<std::int64_t>(k, 0, dims_[d] - 1);
         c = c * dims_[d] + k;
       }
@@ -51,7 +56,7 @@ class CellList {
     for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
     order_.resize(n);
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(first + i);
   }
 
   // Calls f(j) for every particle j in the 3^D cells around particle i (i itself included);
@@ -59,7 +64,7 @@ class CellList {
   template <class F>
   void for_each_candidate(std::size_t i, F&& f) const {
     std::array<std::int64_t, D> k;
-    std::int64_t c = cell_of_[i];
+    std::int64_t c = cell_of_[i - first_];
     for (int d = 0; d < D; ++d) {
       k[d] = c % dims_[d];
       c /= dims_[d];
@@ -105,6 +110,7 @@ class CellList {
     }
   }
 
+  std::size_t first_ = 0;
   double cell_ = 1.0, inv_ = 1.0;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};

@@ -44,7 +44,6 @@ Schema build() {
       real_pos("cfl", "-", 0.25, 2.0, "dt <= cfl * h / (c + max|v|)"),
       real_pos("force_factor", "-", 0.25, 2.0, "dt <= force_factor * sqrt(h / max|a|)"),
       real("dt", "s", 0.0, 0.0, 1.0, "fixed time step; 0 = adaptive from the two conditions above"),
-      integer("sort_interval", 20, 1, 1e6, "steps between reorderings of the particle arrays by cell"),
   }});
 
   s.sections.push_back({"damping", false,

@@ -23,7 +23,6 @@ SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
   p.cfl = in["time"].real("cfl");
   p.force_factor = in["time"].real("force_factor");
   p.dt_fixed = in["time"].real("dt");
-  p.sort_interval = static_cast<int>(in["time"].integer("sort_interval"));
   p.dom_min = in["domain"].vec<D>("min");
   p.dom_max = in["domain"].vec<D>("max");
   return p;

@@ -3,6 +3,7 @@
 // (kick-drift-kick) time stepping, on particles sorted by cell. One template for 2D and 3D,
 // and for any kernel with W(r) and dW_over_r(r).
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "fluid/artificial_viscosity.hpp"
 #include "fluid/linear_eos.hpp"
 #include "neighbour/cell_list.hpp"
+#include "neighbour/neighbour_filter.hpp"
+#include "neighbour/sorted_cells.hpp"
 #include "solver/solver_params.hpp"
 
 namespace sph {
@@ -28,6 +31,11 @@ class Simulation {
   // than the cost of waking and joining threads (measured: 1600 particles ran 3x slower on 2
   // threads than on 1 when the second core was busy).
   static constexpr std::size_t kParallelMin = 4096;
+  // Fluid cells per 2h along x (sorted_cells.hpp): 4 gives 25 % fewer candidates to filter
+  // than 1; on the 3D dam break the two ran equally fast within the noise of this machine.
+  static constexpr int kCellSub = 4;
+  // Fluid particles first, [0, fluid_count()), kept in cell order (re-sorted every step);
+  // boundary and body particles after them.
   Particles<D> P;
   std::vector<AnalyticWall<D>> walls;
   SolverParams<D> prm;
@@ -38,11 +46,12 @@ class Simulation {
   std::int64_t steps = 0;  // steps taken
   double alpha;            // current viscosity coefficient (raised in the damping phase)
 
-  // Rates at the current state.
-  std::array<std::vector<double>, D> acc, xsph;  // dv/dt (eq. 1), XSPH correction (eq. 2)
-  std::vector<double> drho;                      // drho/dt (eq. 3)
-  std::vector<Vec<D>> tag_force;                 // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
-  std::int64_t pair_count = 0;                   // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
+  // Rates at the current state, of the fluid particles only (index i < fluid_count()). Single
+  // precision: they are sums accumulated in double and only ever multiplied by dt.
+  std::array<std::vector<float>, D> acc, xsph;  // dv/dt (eq. 1), XSPH correction (eq. 2)
+  std::vector<float> drho;                      // drho/dt (eq. 3)
+  std::vector<Vec<D>> tag_force;                // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
+  std::int64_t pair_count = 0;                  // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
 
   // Wall-clock seconds per phase, accumulated.
   double t_neigh = 0, t_force = 0, t_integrate = 0;
@@ -52,13 +61,15 @@ class Simulation {
       : P(std::move(particles)), walls(std::move(w)), prm(p), tag_names(std::move(tags)), bodies(std::move(b)),
         alpha(p.alpha),
         kernel_(p.h), eos_(p.c, p.rho0), rep_{p.D_rep, p.r0} {
+    fluid_first();
     resize();
     for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
-    sort_particles();
+    build_boundary_grid();
     compute_rates();
   }
 
   bool is_fluid(std::size_t i) const { return P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid); }
+  std::size_t fluid_count() const { return nf_; }
   const Kernel& kernel() const { return kernel_; }
   const LinearEOS& eos() const { return eos_; }
 
@@ -66,14 +77,13 @@ class Simulation {
   double stable_dt() const {
     if (prm.dt_fixed > 0) return prm.dt_fixed;
     double vmax2 = 0, amax2 = 0;
-    const std::size_t n = P.size();
+    const std::size_t n = nf_;
 #pragma omp parallel for reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
       double v2 = 0, a2 = 0;
       for (int d = 0; d < D; ++d) {
         v2 += P.v[d][i] * P.v[d][i];
-        a2 += acc[d][i] * acc[d][i];
+        a2 += double(acc[d][i]) * acc[d][i];
       }
       vmax2 = std::max(vmax2, v2);
       amax2 = std::max(amax2, a2);
@@ -89,12 +99,8 @@ class Simulation {
   // new accelerations (eq. 1, 5, 6); second half kick.
   void step(double dt) {
     double t0 = omp_get_wtime();
-    const std::size_t n = P.size();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
-      for (int d = 0; d < D; ++d) P.v[d][i] += 0.5 * dt * acc[d][i];
-    }
+    const std::size_t n = nf_;
+    kick(0.5 * dt);
     for (auto& b : bodies)
       if (b.moving()) b.vel += 0.5 * dt * b.accel(prm.g);
     t_integrate += omp_get_wtime() - t0;
@@ -106,7 +112,6 @@ class Simulation {
     t0 = omp_get_wtime();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
       P.rho[i] += dt * drho[i];
       P.p[i] = eos_.pressure(P.rho[i]);
       for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
@@ -115,19 +120,12 @@ class Simulation {
     t_integrate += omp_get_wtime() - t0;
     ++steps;
     time += dt;
-    if (steps % prm.sort_interval == 0) sort_particles();
-    t0 = omp_get_wtime();
-    cells_.build(P.x, P.size(), 2.0 * prm.h);
-    t_neigh += omp_get_wtime() - t0;
+    sort_particles();
     t0 = omp_get_wtime();
     force_pass();
     t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
-      for (int d = 0; d < D; ++d) P.v[d][i] += 0.5 * dt * acc[d][i];
-    }
+    kick(0.5 * dt);
     for (auto& b : bodies) {
       if (!b.moving()) continue;
       b.vel += 0.5 * dt * b.accel(prm.g);
@@ -154,80 +152,122 @@ class Simulation {
   std::size_t remove_fluid_if(Pred&& pred) {
     // called every step with an outflow: allocate nothing unless a particle goes
     std::size_t first = 0;
-    while (first < P.size() && (!is_fluid(first) || !pred(first))) ++first;
-    if (first == P.size()) return 0;
+    while (first < nf_ && !pred(first)) ++first;
+    if (first == nf_) return 0;
     std::vector<std::uint32_t> keep(first);
     for (std::size_t i = 0; i < first; ++i) keep[i] = static_cast<std::uint32_t>(i);
     for (std::size_t i = first + 1; i < P.size(); ++i)
-      if (!is_fluid(i) || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
+      if (i >= nf_ || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
     const std::size_t removed = P.size() - keep.size();
-    P.permute(keep);  // the kept indices in order: a compaction
+    P.permute(keep);  // the kept indices in order: a compaction; the fluid stays in cell order
+    nf_ -= removed;
+    keep.resize(nf_);
     for (int d = 0; d < D; ++d) {
       gather(acc[d], keep);
       gather(xsph[d], keep);
-      xsph_new_[d].resize(keep.size());
+      xsph_new_[d].resize(nf_);
     }
     gather(drho, keep);
-    cells_.build(P.x, P.size(), 2.0 * prm.h);
+    sort_particles();
+    build_boundary_grid();
     return removed;
   }
 
-  // Rebuild the neighbour grid and evaluate the rates at the current state (start of a run,
-  // or after a change of viscosity).
+  // Evaluate the rates at the current state (start of a run, or after a change of viscosity).
   void compute_rates() {
-    double t0 = omp_get_wtime();
-    cells_.build(P.x, P.size(), 2.0 * prm.h);
-    t_neigh += omp_get_wtime() - t0;
-    t0 = omp_get_wtime();
+    sort_particles();
+    const double t0 = omp_get_wtime();
     xsph_continuity_pass();
     std::swap(xsph, xsph_new_);
     force_pass();
     t_force += omp_get_wtime() - t0;
   }
 
+  // Re-bucket the fluid by cell and reorder its arrays (stable: a particle that stays in its
+  // cell keeps its place), so that the particles of a grid row are contiguous in memory.
+  void sort_particles() {
+    const double t0 = omp_get_wtime();
+    grid_.build(P.x, nf_, 2.0 * prm.h, kCellSub);
+    if (!grid_.identity()) {
+      const auto& order = grid_.order();
+      for (int d = 0; d < D; ++d) {
+        gather_prefix(P.x[d], order);
+        gather_prefix(P.v[d], order);
+        gather_prefix(xsph[d], order);  // the XSPH velocities of the last evaluation (eq. 3)
+      }
+      gather_prefix(P.rho, order);
+      gather_prefix(P.p, order);
+      gather_prefix(P.m, order);
+      gather_prefix(P.id, order);
+    }
+    t_neigh += omp_get_wtime() - t0;
+  }
+
  private:
   // Drift of the rigid bodies and their particles by dt V(n+1/2).
   void move_bodies(double dt) {
+    bool moved = false;
     for (auto& b : bodies) {
       if (!b.moving()) continue;
+      moved = true;
       const Vec<D> dxb = dt * b.vel;
       b.pos += dxb;
       const std::size_t n = P.size();
-      for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t i = nf_; i < n; ++i)
         if (P.kind[i] == static_cast<std::uint8_t>(Kind::Body) && P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];
     }
+    if (moved) build_boundary_grid();
   }
   void set_body_particle_velocities() {
     if (bodies.empty()) return;
-    for (std::size_t i = 0; i < P.size(); ++i) {
+    for (std::size_t i = nf_; i < P.size(); ++i) {
       if (P.kind[i] != static_cast<std::uint8_t>(Kind::Body)) continue;
       for (const auto& b : bodies)
         if (P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
     }
   }
-
- public:
-
-  // Reorder the particle arrays by cell so that neighbours sit close in memory.
-  void sort_particles() {
+  void kick(double h) {
+    const std::size_t n = nf_;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) P.v[d][i] += h * acc[d][i];
+  }
+  // Stable partition: fluid particles first.
+  void fluid_first() {
+    std::vector<std::uint32_t> perm;
+    perm.reserve(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(i)) perm.push_back(static_cast<std::uint32_t>(i));
+    nf_ = perm.size();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (!is_fluid(i)) perm.push_back(static_cast<std::uint32_t>(i));
+    P.permute(perm);
+  }
+  void build_boundary_grid() {
     const double t0 = omp_get_wtime();
-    cells_.build(P.x, P.size(), 2.0 * prm.h);
-    const auto& order = cells_.order();
-    P.permute(order);
-    for (int d = 0; d < D; ++d) {
-      gather(acc[d], order);
-      gather(xsph[d], order);
-    }
+    if (P.size() > nf_) bgrid_.build(P.x, nf_, P.size(), std::max(prm.r0, 1e-6));
     t_neigh += omp_get_wtime() - t0;
   }
+  // a[0, order.size()) = a[order[...]], through a scratch buffer kept between calls
+  template <class T>
+  void gather_prefix(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+    const std::size_t n = order.size();
+    if (scratch_.size() < n * sizeof(T)) scratch_.resize(n * sizeof(T));
+    T* tmp = reinterpret_cast<T*>(scratch_.data());
+    const T* src = a.data();
+    const std::uint32_t* o = order.data();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) tmp[i] = src[o[i]];
+    std::memcpy(a.data(), tmp, n * sizeof(T));
+  }
 
+ public:
   // Multiply every fluid velocity by f (the relaxation of the damping phase).
   void scale_fluid_velocity(double f) {
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i))
-        for (int d = 0; d < D; ++d) P.v[d][i] *= f;
+    for (std::size_t i = 0; i < nf_; ++i)
+      for (int d = 0; d < D; ++d) P.v[d][i] *= f;
   }
 
   // Diagnostics -----------------------------------------------------------------------------
@@ -312,125 +352,191 @@ class Simulation {
     return s;
   }
 
+  // Bytes held by the particle arrays, the rates and the neighbour grids.
   std::size_t memory_bytes() const {
-    std::size_t per = (4 * D + 3) * sizeof(double) + 1 + 4 + 8;  // particles
-    per += (3 * D + 1) * sizeof(double);                            // rates
-    return per * P.size() + cells_.memory_bytes();
+    std::size_t b = 0;
+    auto add = [&](const auto& v) { b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+    for (int d = 0; d < D; ++d) {
+      add(P.x[d]); add(P.v[d]); add(acc[d]); add(xsph[d]); add(xsph_new_[d]);
+    }
+    add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(drho);
+    return b + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes();
   }
 
  private:
   Kernel kernel_;
   LinearEOS eos_;
   RepulsiveForce rep_;
-  CellList<D> cells_;
-  std::array<std::vector<double>, D> xsph_new_;
+  SortedCells<D> grid_;   // fluid particles, which are kept in its cell order
+  CellList<D> bgrid_;     // boundary and body particles (cell edge r0)
+  std::array<std::vector<float>, D> xsph_new_;
+  std::vector<std::byte> scratch_;  // for reordering, kept between steps
+  std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
 
   void resize() {
-    const std::size_t n = P.size();
     for (int d = 0; d < D; ++d) {
-      acc[d].assign(n, 0.0);
-      xsph[d].assign(n, 0.0);
-      xsph_new_[d].assign(n, 0.0);
+      acc[d].assign(nf_, 0.0f);
+      xsph[d].assign(nf_, 0.0f);
+      xsph_new_[d].assign(nf_, 0.0f);
     }
-    drho.assign(n, 0.0);
+    drho.assign(nf_, 0.0f);
     tag_force.assign(tag_names.size(), Vec<D>::Zero());
   }
 
+  // The pair loops below run, for each fluid particle i of a cell, over the contiguous ranges
+  // of the grid rows around it (particles sorted by cell), including i itself (whose terms are
+  // zero: r_ij = 0, v_ij = 0) and candidates beyond 2h (the kernel and its gradient are exactly
+  // zero there). Branch-free bodies, so that the compiler vectorises them (omp simd).
+
   // XSPH correction of eq. (2), vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij, into
   // xsph_new_; and continuity, eq. (3), drho_i/dt = sum_j m_j (vbar_i - vbar_j) . grad_i W_ij,
-  // with the XSPH velocities of the last evaluation.
+  // with the XSPH velocities of the last evaluation; plus, if physics.delta > 0, the density
+  // diffusion of delta-SPH.
   void xsph_continuity_pass() {
-    const std::size_t n = P.size();
+    if (prm.delta > 0)
+      xsph_continuity<true>();
+    else
+      xsph_continuity<false>();
+  }
+
+  template <bool Delta>
+  void xsph_continuity() {
+    constexpr int up = up_axis<D>();
+    const double dcoef = 2.0 * prm.delta * prm.h * prm.c;    // delta-SPH
+    const double rho_h = prm.rho0 * prm.g / (prm.c * prm.c);  // hydrostatic density gradient
+    const double eta2 = 0.01 * prm.h * prm.h;
+    const double* X0 = P.x[0].data(); const double* X1 = P.x[1].data(); const double* X2 = P.x[D - 1].data();
+    const double* V0 = P.v[0].data(); const double* V1 = P.v[1].data(); const double* V2 = P.v[D - 1].data();
+    const float* W0 = xsph[0].data(); const float* W1 = xsph[1].data(); const float* W2 = xsph[D - 1].data();
+    const double* R = P.rho.data();
+    const double* M = P.m.data();
+    float* O0 = xsph_new_[0].data(); float* O1 = xsph_new_[1].data(); float* O2 = xsph_new_[D - 1].data();
+    float* DR = drho.data();
+    const Kernel K = kernel_;
+    const double eps = prm.epsilon;
+    const std::size_t nc = grid_.cells();
+    const double* const X[3] = {X0, X1, X2};
     const double h2max = 4.0 * prm.h * prm.h;
-    const double dcoef = 2.0 * prm.delta * prm.h * prm.c;                // delta-SPH
-    const double rho_h = prm.rho0 * prm.g / (prm.c * prm.c);              // hydrostatic density gradient
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
-      const Vec<D> ri = P.pos(i), vi = P.vel(i);
-      const double rhoi = P.rho[i];
-      Vec<D> vbi;
-      for (int d = 0; d < D; ++d) vbi[d] = vi[d] + xsph[d][i];
-      Vec<D> s = Vec<D>::Zero();
-      double dr = 0;
-      cells_.for_each_candidate(i, [&](std::uint32_t j) {
-        if (j == i || !is_fluid(j)) return;
-        Vec<D> rij;
-        for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
-        const double r2 = rij.squaredNorm();
-        if (r2 >= h2max) return;
-        const double r = std::sqrt(r2);
-        Vec<D> vij, vbij;
-        for (int d = 0; d < D; ++d) {
-          vij[d] = vi[d] - P.v[d][j];
-          vbij[d] = vbi[d] - (P.v[d][j] + xsph[d][j]);
-        }
-        s += (P.m[j] * kernel_.W(r)) * vij;
-        const double F = kernel_.dW_over_r(r);
-        dr += P.m[j] * F * vbij.dot(rij);
-        if (dcoef > 0) {  // psi_ij . grad_i W_ij with psi_ij = 2 (rho_j - rho_i - hydrostatic) r_ji / r^2
-          const double drho_ij = P.rho[j] - rhoi - rho_h * rij[up_axis<D>()];
-          dr -= dcoef * (P.m[j] / P.rho[j]) * drho_ij * F * r2 / (r2 + 0.01 * prm.h * prm.h);
-        }
-      });
-      s *= -prm.epsilon / P.rho[i];
-      for (int d = 0; d < D; ++d) xsph_new_[d][i] = s[d];
-      drho[i] = dr;
+#pragma omp parallel if (nf_ > kParallelMin)
+    {
+    NeighbourFilter<D> near;
+#pragma omp for schedule(dynamic, 64)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
+      if (b == e) continue;
+      const auto rows = grid_.neighbour_rows(c);
+      for (std::uint32_t i = b; i < e; ++i) {
+        const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+        const double xi[3] = {xi0, xi1, xi2};
+        const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+        const double bi0 = vi0 + W0[i], bi1 = vi1 + W1[i], bi2 = vi2 + W2[i];
+        const double rhoi = R[i];
+        alignas(64) double s0[kLanes] = {}, s1[kLanes] = {}, s2[kLanes] = {}, dr[kLanes] = {};
+        near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+          const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
+          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+          const double r = std::sqrt(r2);
+          const double mw = M[j] * K.W(r);
+          const double mF = M[j] * K.dW_over_r(r);
+          s0[l] += mw * (vi0 - V0[j]);
+          s1[l] += mw * (vi1 - V1[j]);
+          if constexpr (D == 3) s2[l] += mw * (vi2 - V2[j]);
+          double vb = (bi0 - V0[j] - W0[j]) * d0 + (bi1 - V1[j] - W1[j]) * d1;
+          if constexpr (D == 3) vb += (bi2 - V2[j] - W2[j]) * d2;
+          double sum = mF * vb;
+          if constexpr (Delta) {  // psi_ij . grad_i W_ij, psi_ij = 2 (rho_j - rho_i - hydrostatic) r_ji / r^2
+            const double drho_ij = R[j] - rhoi - rho_h * (up == 2 ? d2 : d1);
+            sum -= dcoef * (mF / R[j]) * drho_ij * r2 / (r2 + eta2);
+          }
+          dr[l] += sum;
+        });
+        const double f = -eps / rhoi;
+        O0[i] = static_cast<float>(f * lane_sum(s0));
+        O1[i] = static_cast<float>(f * lane_sum(s1));
+        if constexpr (D == 3) O2[i] = static_cast<float>(f * lane_sum(s2));
+        DR[i] = static_cast<float>(lane_sum(dr));
+      }
+    }
     }
   }
 
-  // Momentum: eq. (1) with the viscosity of eq. (5) and the repulsive force of eq. (6); the
-  // reaction on each boundary group is eq. (8).
+  // Momentum: eq. (1) with the viscosity of eq. (5) and the repulsive force of eq. (6) from
+  // boundary particles and analytic walls; the reaction on each boundary group is eq. (8).
   void force_pass() {
-    const std::size_t n = P.size();
+    constexpr int up = up_axis<D>();
     const double h2max = 4.0 * prm.h * prm.h;
+    const double r02 = prm.r0 * prm.r0;
     const ArtificialViscosity visc{alpha, prm.c, prm.h};
     const std::size_t ntag = tag_names.size();
     std::vector<Vec<D>> tf(ntag, Vec<D>::Zero());
     std::int64_t pairs = 0;
-    Vec<D> gvec = Vec<D>::Zero();
-    gvec[up_axis<D>()] = -prm.g;
-#pragma omp parallel reduction(+ : pairs) if (n > kParallelMin)
+    const double* X0 = P.x[0].data(); const double* X1 = P.x[1].data(); const double* X2 = P.x[D - 1].data();
+    const double* V0 = P.v[0].data(); const double* V1 = P.v[1].data(); const double* V2 = P.v[D - 1].data();
+    const double* R = P.rho.data();
+    const double* Pp = P.p.data();
+    const double* M = P.m.data();
+    const Kernel K = kernel_;
+    const bool boundary = P.size() > nf_;
+    const std::size_t nc = grid_.cells();
+#pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
-#pragma omp for schedule(dynamic, 256)
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!is_fluid(i)) continue;
-        const Vec<D> ri = P.pos(i), vi = P.vel(i);
-        const double rhoi = P.rho[i], pi_ = P.p[i] / (rhoi * rhoi);
-        Vec<D> a = gvec;
-        cells_.for_each_candidate(i, [&](std::uint32_t j) {
-          if (j == i) return;
-          Vec<D> rij;
-          for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
-          const double r2 = rij.squaredNorm();
-          if (r2 >= h2max) return;
-          if (is_fluid(j)) {
-            ++pairs;
+      NeighbourFilter<D> near;
+      const double* const X[3] = {X0, X1, X2};
+#pragma omp for schedule(dynamic, 64)
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
+        if (b == e) continue;
+        const auto rows = grid_.neighbour_rows(c);
+        for (std::uint32_t i = b; i < e; ++i) {
+          const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+          const double xi[3] = {xi0, xi1, xi2};
+          const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+          const double rhoi = R[i], pi_ = Pp[i] / (rhoi * rhoi);
+          alignas(64) double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {};
+          const std::size_t found = near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+            const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
+            const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
             const double r = std::sqrt(r2);
-            const Vec<D> gradW = kernel_.dW_over_r(r) * rij;
-            Vec<D> vij;
-            for (int d = 0; d < D; ++d) vij[d] = vi[d] - P.v[d][j];
-            const double rhoj = P.rho[j];
-            const double Pi = visc.pi(vij.dot(rij), r2, rhoi, rhoj);
-            a -= (P.m[j] * (pi_ + P.p[j] / (rhoj * rhoj) + Pi)) * gradW;
-          } else if (r2 < prm.r0 * prm.r0) {
-            const double r = std::sqrt(r2);
-            const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
+            const double F = K.dW_over_r(r);
+            double vr = (vi0 - V0[j]) * d0 + (vi1 - V1[j]) * d1;
+            if constexpr (D == 3) vr += (vi2 - V2[j]) * d2;
+            const double rhoj = R[j];
+            const double Pi = visc.pi(vr, r2, rhoi, rhoj);  // eq. (5)
+            const double coef = M[j] * (pi_ + Pp[j] / (rhoj * rhoj) + Pi) * F;
+            a0[l] -= coef * d0;
+            a1[l] -= coef * d1;
+            if constexpr (D == 3) a2[l] -= coef * d2;
+          });
+          pairs += static_cast<std::int64_t>(found) - 1;  // not i itself
+          Vec<D> a;
+          a[0] = lane_sum(a0);
+          a[1] = lane_sum(a1);
+          if constexpr (D == 3) a[2] = lane_sum(a2);
+          a[up] -= prm.g;
+          const Vec<D> ri = P.pos(i);
+          if (boundary)
+            bgrid_.for_each_near(ri, [&](std::uint32_t j) {
+              Vec<D> rij;
+              for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
+              const double r2 = rij.squaredNorm();
+              if (r2 >= r02) return;
+              const double r = std::sqrt(r2);
+              const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
+              a += f;
+              if (P.tag[j] >= 0) local[P.tag[j]] -= M[i] * f;  // eq. (8)
+            });
+          for (const auto& w : walls) {
+            if (!w.active) continue;
+            Vec<D> nrm;
+            const double dist = w.distance(ri, nrm);
+            if (dist >= prm.r0) continue;
+            const Vec<D> f = rep_.magnitude(dist) * nrm;
             a += f;
-            if (P.tag[j] >= 0) local[P.tag[j]] -= P.m[i] * f;  // eq. (8)
+            if (w.tag >= 0) local[w.tag] -= M[i] * f;
           }
-        });
-        for (const auto& w : walls) {
-          if (!w.active) continue;
-          Vec<D> nrm;
-          const double dist = w.distance(ri, nrm);
-          if (dist >= prm.r0) continue;
-          const Vec<D> f = rep_.magnitude(dist) * nrm;
-          a += f;
-          if (w.tag >= 0) local[w.tag] -= P.m[i] * f;
+          for (int d = 0; d < D; ++d) acc[d][i] = static_cast<float>(a[d]);
         }
-        for (int d = 0; d < D; ++d) acc[d][i] = a[d];
       }
 #pragma omp critical
       for (std::size_t t = 0; t < ntag; ++t) tf[t] += local[t];

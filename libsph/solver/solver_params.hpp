@@ -14,7 +14,6 @@ struct SolverParams {
   double delta = 0.0;  // density diffusion coefficient (0 = off)
   double D_rep = 0.0, r0 = 0.01;  // eq. (6)
   double cfl = 0.25, force_factor = 0.25, dt_fixed = 0.0;
-  int sort_interval = 20;
   Vec<D> dom_min = Vec<D>::Constant(-1e30), dom_max = Vec<D>::Constant(1e30);
 };
 

@@ -1,0 +1,130 @@
+#pragma once
+// Cell grid over particles that are stored in cell order: after build() the caller reorders
+// its arrays by order(); the particles of cell c are then the contiguous index range
+// [begin(c), end(c)), and the 3 cells of a grid row around a cell are one contiguous range
+// too. The inner pair loops run over such ranges without indirection, which the compiler
+// vectorises. One implementation for 2D and 3D.
+//
+// The cells are `sub` times thinner along x than the interaction radius R (their other edges
+// are R): the row around a particle then spans 2 sub + 1 cells, (2 + 1/sub) R along x instead
+// of 3 R, and holds fewer candidates (sub = 4: 25 % fewer) for the same number of rows.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class SortedCells {
+ public:
+  static constexpr int kRows = D == 2 ? 3 : 9;  // grid rows (of 3 cells) around a cell
+  struct Range {
+    std::uint32_t begin, end;
+  };
+
+  // Bucket the particles 0..n) by a counting sort (stable: particles already in order stay
+  // in order). `cell` is the interaction radius, `sub` the number of cells per radius along x.
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub = 1) {
+    sub_ = sub;
+    std::array<double, D> lo, hi;
+    lo.fill(std::numeric_limits<double>::max());
+    hi.fill(std::numeric_limits<double>::lowest());
+    for (int d = 0; d < D; ++d) {
+      const double* xd = x[d].data();
+      double l = lo[d], u = hi[d];
+#pragma omp simd reduction(min : l) reduction(max : u)
+      for (std::size_t i = 0; i < n; ++i) {
+        l = std::min(l, xd[i]);
+        u = std::max(u, xd[i]);
+      }
+      lo[d] = n ? l : 0.0;
+      hi[d] = n ? u : 0.0;
+    }
+    std::size_t total = 1;
+    for (int d = 0; d < D; ++d) {
+      inv_[d] = (d == 0 ? sub : 1) / cell;
+      origin_[d] = lo[d];
+      dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * inv_[d])) + 1;
+      total *= static_cast<std::size_t>(dims_[d]);
+    }
+    if (total > std::max<std::size_t>(64 * n + 1024, 1u << 20))
+      throw std::runtime_error("cell grid: particle cloud too sparse for a uniform grid (particles far outside the domain?)");
+    cell_of_.resize(n);
+    start_.assign(total + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::int64_t c = 0;
+      for (int d = D - 1; d >= 0; --d) {
+        std::int64_t k = static_cast<std::int64_t>((x[d][i] - origin_[d]) * inv_[d]);
+        k = std::clamp<std::int64_t>(k, 0, dims_[d] - 1);
+        c = c * dims_[d] + k;
+      }
+      cell_of_[i] = static_cast<std::uint32_t>(c);
+      ++start_[c + 1];
+    }
+    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+    order_.resize(n);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    identity_ = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t q = fill_[cell_of_[i]]++;
+      order_[q] = static_cast<std::uint32_t>(i);
+      identity_ = identity_ && q == i;
+    }
+  }
+
+  // The permutation that puts the particles in cell order (position q holds particle order()[q]).
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  // True when the particles were already in cell order (no reordering needed).
+  bool identity() const { return identity_; }
+
+  std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::uint32_t begin(std::size_t c) const { return start_[c]; }
+  std::uint32_t end(std::size_t c) const { return start_[c + 1]; }
+
+  // The kRows ranges of sorted particles in the cells around cell c that can hold a particle
+  // within the interaction radius (clipped at the grid edge; rows outside the grid are empty).
+  std::array<Range, kRows> neighbour_rows(std::size_t c) const {
+    std::array<std::int64_t, D> k;
+    std::int64_t cc = static_cast<std::int64_t>(c);
+    for (int d = 0; d < D; ++d) {
+      k[d] = cc % dims_[d];
+      cc /= dims_[d];
+    }
+    const std::int64_t a0 = std::max<std::int64_t>(k[0] - sub_, 0), a1 = std::min<std::int64_t>(k[0] + sub_, dims_[0] - 1);
+    std::array<Range, kRows> rows;
+    int r = 0;
+    auto row = [&](std::int64_t b, std::int64_t z) {
+      if (b < 0 || b >= dims_[1] || z < 0 || (D == 3 && z >= dims_[D - 1])) {
+        rows[r++] = {0, 0};
+        return;
+      }
+      const std::int64_t base = (z * dims_[1] + b) * dims_[0];
+      rows[r++] = {start_[base + a0], start_[base + a1 + 1]};
+    };
+    if constexpr (D == 2) {
+      for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, 0);
+    } else {
+      for (std::int64_t z = k[2] - 1; z <= k[2] + 1; ++z)
+        for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, z);
+    }
+    return rows;
+  }
+
+  std::size_t memory_bytes() const {
+    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4 + fill_.capacity() * 4;
+  }
+
+ private:
+  std::array<double, D> inv_{};
+  int sub_ = 1;
+  bool identity_ = true;
+  std::array<double, D> origin_{};
+  std::array<std::int64_t, D> dims_{};
+  std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
+};
+
+}  // namespace sph

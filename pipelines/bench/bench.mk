@@ -1,0 +1,51 @@
+# Benchmark figures (issue 4): never fails on a timing.
+#   make -f Makefile.cases bench   -> results/bench/bench.csv, scaling.csv, scaling.png
+# bench.csv: for 1 and 2 threads, the 3D dam break of about 100 k particles, the 2D solitary
+# case (Section 3, h = 0.01 m) and one house at the quick resolution (Section 6, h = 0.02 m):
+# particles, neighbours per particle, steps, wall time, particle-steps per second, pair
+# interactions per second, time per phase, peak memory, bytes per particle. Each run is the
+# main phase only (no damping) for a short, fixed simulated time.
+# A pair interaction is an ordered pair (i, j) of fluid particles within 2h in one step, so each
+# pair counts twice (once for i, once for j); each is evaluated in two passes per step
+# (XSPH + continuity, then momentum).
+# scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
+# particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each.
+# The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run).
+BE           = $(RESULTS)/bench
+BENCH_REPEAT ?= 3
+BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,other_s,peak_rss_MB,bytes_per_particle
+SCALE_H      = 0.01143 0.0072 0.004536 0.00334
+.PHONY: bench
+
+bench: build
+	@mkdir -p $(BE)
+	$(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/dambreak3d.h5 > /dev/null
+	$(BIN)/sphgeom pipelines/solitary/solitary.toml -o $(BE)/solitary2d.h5 --set resolution.h=0.01 > /dev/null
+	$(BIN)/sphgeom pipelines/houses/houses.toml -o $(BE)/house.h5 --set resolution.h=0.02 \
+	  --set mesh.file=\"../../meshes/house_traditional.obj\" > /dev/null
+	@echo "$(BENCH_HEADER)" > $(BE)/bench.csv
+	@for c in dambreak3d:0.01 solitary2d:0.2 house:0.05; do \
+	  n=$${c%%:*}; e=$${c##*:}; \
+	  for t in 1 2; do for k in $$(seq $(BENCH_REPEAT)); do \
+	    $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$$n -q -t $$t --set time.end=$$e --set damping.enabled=false \
+	      --set output.interval=1 || exit 1; \
+	    echo "$$n,$$t,$$k,$$(tail -1 $(BE)/run_$$n/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; \
+	  done; done; \
+	done
+	@echo "case,particles,h_m,ns_per_particle_step,pair_interactions_per_s,bytes_per_particle,peak_rss_MB" > $(BE)/scaling.csv
+	@for h in $(SCALE_H); do \
+	  $(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/scale.h5 --set resolution.h=$$h > /dev/null || exit 1; \
+	  dt=$$(awk -v h=$$h 'BEGIN{printf "%.6g", 0.2 * h / 20}'); \
+	  $(BIN)/sphrun $(BE)/scale.h5 -o $(BE)/run_scale -q -t 1 --set time.dt=$$dt \
+	    --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
+	  awk -F, -v h=$$h 'NR==2{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$14, $$13}' $(BE)/run_scale/perf.csv >> $(BE)/scaling.csv; \
+	done
+	@rm -f $(BE)/scale.h5
+	-gnuplot -e "in='$(BE)/scaling.csv'; out='$(BE)/scaling.png'" pipelines/bench/scaling.gp
+	@echo "pair interactions: ordered pairs (i, j) within 2h per step, so each pair counts twice"
+	@awk -F, 'NR > 1 {k = $$1 "," $$2; n[k]++; v[k, n[k]] = $$9; p[k] = $$10; b[k] = $$16; m[k] = $$15; N[k] = $$4} \
+	  END {printf "%-11s %7s %9s %22s %18s %10s %8s\n", "case", "threads", "particles", "particle-steps/s (med)", "pairs/s (last)", "B/particle", "peak MB"; \
+	       for (k in n) { split(k, c, ","); for (i = 1; i <= n[k]; i++) s[i] = v[k, i]; \
+	         for (i = 1; i <= n[k]; i++) for (j = i + 1; j <= n[k]; j++) if (s[j] < s[i]) {t = s[i]; s[i] = s[j]; s[j] = t}; \
+	         printf "%-11s %7s %9s %22.4g %18s %10s %8s\n", c[1], c[2], N[k], s[int((n[k] + 1) / 2)], p[k], b[k], m[k] } }' $(BE)/bench.csv | sort
+	@column -s, -t $(BE)/scaling.csv

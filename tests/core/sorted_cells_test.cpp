@@ -1,0 +1,88 @@
+// The fluid grid (sorted_cells.hpp) and the distance filter (neighbour_filter.hpp) find
+// exactly the pairs a brute-force search finds, for cells as wide as the radius and thinner.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "neighbour/neighbour_filter.hpp"
+#include "neighbour/sorted_cells.hpp"
+
+namespace {
+
+template <int D>
+void check(std::size_t n, double radius, int sub, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::array<std::vector<double>, D> x;
+  for (int d = 0; d < D; ++d) {
+    x[d].resize(n);
+    for (auto& v : x[d]) v = u(rng) * (d == 0 ? 1.0 : 0.5);
+  }
+  sph::SortedCells<D> g;
+  g.build(x, n, radius, sub);
+  auto order = g.order();
+  {
+    auto s = order;
+    std::sort(s.begin(), s.end());
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(s[i], i);
+  }
+  for (int d = 0; d < D; ++d) {  // reorder as the solver does
+    std::vector<double> t(n);
+    for (std::size_t q = 0; q < n; ++q) t[q] = x[d][order[q]];
+    x[d] = t;
+  }
+  g.build(x, n, radius, sub);
+  EXPECT_TRUE(g.identity());  // sorted particles stay in place
+  const double* X[3] = {x[0].data(), x[1].data(), x[D - 1].data()};
+  sph::NeighbourFilter<D> filter;
+  std::size_t total = 0, covered = 0;
+  for (std::size_t c = 0; c < g.cells(); ++c)
+    for (std::uint32_t i = g.begin(c); i < g.end(c); ++i) {
+      ++covered;
+      std::set<std::size_t> rows_found, filtered, expect;
+      const auto rows = g.neighbour_rows(c);
+      for (const auto& r : rows)
+        for (std::uint32_t j = r.begin; j < r.end; ++j) {
+          double r2 = 0;
+          for (int d = 0; d < D; ++d) r2 += (x[d][i] - x[d][j]) * (x[d][i] - x[d][j]);
+          if (j != i && r2 < radius * radius) rows_found.insert(j);
+        }
+      for (std::size_t j = 0; j < n; ++j) {
+        double r2 = 0;
+        for (int d = 0; d < D; ++d) r2 += (x[d][i] - x[d][j]) * (x[d][i] - x[d][j]);
+        if (j != i && r2 < radius * radius) expect.insert(j);
+      }
+      ASSERT_EQ(rows_found, expect) << "particle " << i;
+      const double xi[3] = {x[0][i], x[1][i], x[D - 1][i]};
+      int pads = 0;
+      const std::size_t k = filter.run(rows, X, xi, radius * radius, i, [&](std::size_t j, int) {
+        if (j == i)
+          ++pads;
+        else
+          EXPECT_TRUE(filtered.insert(j).second) << "neighbour " << j << " passed twice";
+      });
+      ASSERT_EQ(filtered, expect) << "particle " << i;
+      EXPECT_EQ(k, expect.size() + 1);  // itself included
+      EXPECT_GE(pads, 1);
+      total += expect.size();
+    }
+  EXPECT_EQ(covered, n);
+  EXPECT_GT(total, 4 * n);  // real neighbourhoods
+}
+
+}  // namespace
+
+TEST(SortedCells, RowsAndFilterMatchBruteForce2D) {
+  check<2>(3000, 0.03, 1, 1);
+  check<2>(3000, 0.03, 4, 2);
+}
+TEST(SortedCells, RowsAndFilterMatchBruteForce3D) {
+  check<3>(6000, 0.06, 1, 3);
+  check<3>(6000, 0.06, 4, 4);
+}
+TEST(SortedCells, CrowdedCellsOverflowTheFilterBuffer) {
+  // 400 particles within one radius: the filter's buffer (256) is flushed mid-row
+  check<3>(400, 0.9, 1, 5);
+}
