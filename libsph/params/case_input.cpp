@@ -1,5 +1,6 @@
 #include "params/case_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -104,6 +105,16 @@ ParamValue read_value(const ParamDecl& d, const toml::node& n, const std::string
       break;
     }
     case ParamType::Vector: v.vecs.push_back(read_numbers(n, file, ctx)); break;
+    case ParamType::ChoiceList: {
+      const toml::array* a = n.as_array();
+      if (!a) type_error();
+      for (const auto& e : *a) {
+        if (!e.is_string())
+          fail(file, line_of(e), fmt::format("{}: expected an array of strings ({})", ctx, d.range_text()));
+        v.strs.push_back(*e.value<std::string>());
+      }
+      break;
+    }
     case ParamType::VectorList: {
       const toml::array* a = n.as_array();
       if (!a) type_error();
@@ -126,6 +137,13 @@ void check_value(const ParamDecl& d, const ParamValue& v, const std::string& fil
       if (c == v.str) return;
     fail(file, v.line, fmt::format("{} = \"{}\" is not allowed; {}", ctx, v.str, d.range_text()));
   }
+  if (d.type == ParamType::ChoiceList)
+    for (std::size_t k = 0; k < v.strs.size(); ++k) {
+      if (std::find(d.choices.begin(), d.choices.end(), v.strs[k]) == d.choices.end())
+        fail(file, v.line, fmt::format("{}: \"{}\" is not allowed; {}", ctx, v.strs[k], d.range_text()));
+      if (std::find(v.strs.begin(), v.strs.begin() + k, v.strs[k]) != v.strs.begin() + k)
+        fail(file, v.line, fmt::format("{}: \"{}\" is listed twice", ctx, v.strs[k]));
+    }
 }
 
 ParamValue default_value(const ParamDecl& d) {
@@ -136,6 +154,10 @@ ParamValue default_value(const ParamDecl& d) {
   if ((d.type == ParamType::Vector) && !d.def_text.empty()) {
     auto t = toml::parse("v = " + d.def_text);
     v.vecs.push_back(read_numbers(*t.get("v"), "<default>", d.key));
+  }
+  if (d.type == ParamType::ChoiceList) {
+    auto t = toml::parse("v = " + d.def_text);
+    for (const auto& e : *t.get("v")->as_array()) v.strs.push_back(*e.value<std::string>());
   }
   return v;
 }

@@ -60,9 +60,27 @@ Schema build() {
            "sloshing modes that the viscosity alone takes seconds to remove; 0 = viscosity only"),
   }});
 
-  s.sections.push_back({"output", false, "What sphrun writes.", {
+  s.sections.push_back({"output", false,
+      "What sphrun writes. Before it starts, sphrun states the size of its output (frames, checkpoints, CSV "
+      "series) and refuses to start when the disk cannot hold it.", {
       real_pos("interval", "s", 0.05, 1e6, "simulated time between frames"),
       boolean("damping_frames", false, "also write frames during the damping phase"),
+      choice_list("fields", {"x", "v", "rho", "p", "mass", "id", "kind", "tag"},
+                  {"x", "v", "rho", "p", "mass", "id", "kind", "tag"},
+                  "particle arrays written to each frame: position, velocity, density, pressure, mass, id, kind "
+                  "(fluid, boundary, body), boundary-group tag; x, id and kind are always written. sphpost surface "
+                  "and wave need rho and mass, vtk and csv write what there is"),
+      integer("compression", 4, 0, 9,
+              "deflate (gzip) level of the frame and checkpoint datasets, with the shuffle filter; 0 = none"),
+  }});
+
+  s.sections.push_back({"checkpoint", false,
+      "Checkpoints RUN/checkpoints/checkpoint_STEP.h5 (the whole state, written atomically) from which "
+      "`sphrun --restart` resumes; SIGINT and SIGTERM also write one. These keys (and time.end) may change "
+      "on a restart.", {
+      integer("every_steps", 0, 0, 1e12, "steps between checkpoints; 0 = none by step count"),
+      real("every_minutes", "min", 30.0, 0.0, 1e6, "wall-clock minutes between checkpoints; 0 = none by time"),
+      integer("keep", 2, 1, 1000, "checkpoints kept on disk (the newest); older ones are deleted"),
   }});
 
   s.sections.push_back({"domain", false,

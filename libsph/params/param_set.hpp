@@ -17,6 +17,7 @@ struct ParamValue {
   double num = 0.0;  // Real, Integer, Boolean
   std::string str;   // String, Choice
   std::vector<std::vector<double>> vecs;  // Vector (one row), VectorList
+  std::vector<std::string> strs;          // ChoiceList
   int line = 0;      // source line, 0 = default
 };
 
@@ -31,6 +32,7 @@ class ParamSet {
   long integer(const std::string& key) const { return static_cast<long>(get(key).num); }
   bool flag(const std::string& key) const { return get(key).num != 0.0; }
   const std::string& str(const std::string& key) const { return get(key).str; }
+  const std::vector<std::string>& strs(const std::string& key) const { return get(key).strs; }
   bool has(const std::string& key) const;  // present and not an empty optional vector
   template <int D>
   Eigen::Matrix<double, D, 1> vec(const std::string& key) const {
@@ -53,5 +55,8 @@ class ParamSet {
   std::string where(const std::string& key) const;
   const ParamValue& get(const std::string& key) const;
 };
+
+// A value as TOML text (numbers with all their digits): 0.05, "cubic_spline", [0, 1], ["x", "v"].
+std::string value_text(const ParamValue& v);
 
 }  // namespace sph

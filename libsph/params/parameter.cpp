@@ -14,6 +14,7 @@ const char* type_name(ParamType t) {
     case ParamType::Choice: return "string";
     case ParamType::Vector: return "array of numbers";
     case ParamType::VectorList: return "array of arrays of numbers";
+    case ParamType::ChoiceList: return "array of strings";
   }
   return "?";
 }
@@ -27,9 +28,10 @@ std::string ParamDecl::range_text() const {
   switch (type) {
     case ParamType::Boolean: return "true or false";
     case ParamType::String: return "any text";
-    case ParamType::Choice: {
-      std::string s = "one of";
-      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
+    case ParamType::Choice:
+    case ParamType::ChoiceList: {
+      std::string s = type == ParamType::Choice ? "one of" : "any of";
+      for (size_t i = 0; i < choices.size(); ++i) s += fmt::format("{}\"{}\"", i ? ", " : " ", choices[i]);
       return s;
     }
     case ParamType::Vector: return "one number per dimension";
@@ -110,6 +112,14 @@ ParamDecl vec(std::string key, std::string unit, std::string help, bool required
 ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required) {
   ParamDecl p = vec(std::move(key), std::move(unit), std::move(help), required);
   p.type = ParamType::VectorList;
+  return p;
+}
+ParamDecl choice_list(std::string key, std::vector<std::string> def, std::vector<std::string> choices, std::string help) {
+  ParamDecl p;
+  p.key = std::move(key); p.type = ParamType::ChoiceList; p.choices = std::move(choices); p.help = std::move(help);
+  std::string list;
+  for (std::size_t i = 0; i < def.size(); ++i) list += fmt::format("{}\"{}\"", i ? ", " : "", def[i]);
+  p.def_text = fmt::format("[{}]", list);
   return p;
 }
 

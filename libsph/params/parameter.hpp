@@ -8,7 +8,7 @@
 
 namespace sph {
 
-enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList };
+enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList, ChoiceList };
 
 const char* type_name(ParamType t);
 
@@ -18,11 +18,11 @@ struct ParamDecl {
   std::string unit = "-";
   bool required = false;
   double def = 0.0;                 // Real, Integer, Boolean (0/1)
-  std::string def_text;             // String, Choice; textual default for Vector types ("" = none)
+  std::string def_text;             // String, Choice; textual default for Vector and ChoiceList types ("" = none)
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;       // range (min, max] instead of [min, max]
-  std::vector<std::string> choices; // Choice
+  std::vector<std::string> choices; // Choice, ChoiceList
   std::string help;
 
   std::string range_text() const;   // human-readable allowed values
@@ -54,5 +54,7 @@ ParamDecl text(std::string key, std::string def, std::string help, bool required
 ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help);
 ParamDecl vec(std::string key, std::string unit, std::string help, bool required = true, std::string def = "");
 ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required = true);
+// An array of strings, each one of `choices`, without repeats; the default lists `def`.
+ParamDecl choice_list(std::string key, std::vector<std::string> def, std::vector<std::string> choices, std::string help);
 
 }  // namespace sph

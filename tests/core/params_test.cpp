@@ -113,3 +113,22 @@ TEST(CaseInput, OverridesOfListEntries) {
   EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "fluid[x].max=[1, 1]"), sph::InputError);
   EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "wall.tag=\"a\""), sph::InputError);  // no entry
 }
+
+// output.fields: an array of field names, each allowed once; the default lists them all.
+TEST(CaseInput, OutputFieldsList) {
+  const auto def = sph::parse_case_text(base, "ok.toml", sph::case_schema());
+  EXPECT_EQ(def["output"].strs("fields"),
+            (std::vector<std::string>{"x", "v", "rho", "p", "mass", "id", "kind", "tag"}));
+  const auto in = sph::parse_case_text(base + "[output]\nfields = [\"x\", \"rho\"]\n", "ok.toml", sph::case_schema());
+  EXPECT_EQ(in["output"].strs("fields"), (std::vector<std::string>{"x", "rho"}));
+  std::string e = error_of(base + "[output]\nfields = [\"x\", \"vel\"]\n");
+  EXPECT_NE(e.find("bad.toml:11: [output] fields: \"vel\" is not allowed; any of \"x\", \"v\""), std::string::npos) << e;
+  e = error_of(base + "[output]\nfields = [\"x\", \"x\"]\n");
+  EXPECT_NE(e.find("\"x\" is listed twice"), std::string::npos) << e;
+  e = error_of(base + "[output]\nfields = [\"x\", 3]\n");
+  EXPECT_NE(e.find("expected an array of strings"), std::string::npos) << e;
+  e = error_of(base + "[output]\nfields = \"x\"\n");
+  EXPECT_NE(e.find("expected array of strings"), std::string::npos) << e;
+  e = error_of(base + "[checkpoint]\nkeep = 0\n");
+  EXPECT_NE(e.find("[checkpoint] keep = 0 is out of range; allowed: [1, 1000]"), std::string::npos) << e;
+}
