@@ -89,15 +89,7 @@ void write_case_file(const std::string& path, const CaseData<D>& c, const CaseIn
           case ParamType::Boolean: f.attr("/parameters", key, val.num); break;
           case ParamType::String:
           case ParamType::Choice: f.attr("/parameters", key, val.str); break;
-          default: {
-            std::string t;
-            for (const auto& row : val.vecs) {
-              t += t.empty() ? "[" : ", [";
-              for (std::size_t k = 0; k < row.size(); ++k) t += fmt::format("{}{:g}", k ? ", " : "", row[k]);
-              t += "]";
-            }
-            f.attr("/parameters", key, t);
-          }
+          default: f.attr("/parameters", key, value_text(val));
         }
         if (p.unit != "-") f.attr("/parameters", key + ".unit", p.unit);
       }

@@ -1,11 +1,16 @@
 #include "io/hdf5_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "io/output_error.hpp"
 #include "params/input_error.hpp"
 
 namespace sph::h5 {
@@ -18,7 +23,7 @@ struct Quiet {  // silence HDF5's own error stack printing; we report errors our
 const Quiet quiet;
 
 void check(herr_t e, const std::string& what) {
-  if (e < 0) throw std::runtime_error("HDF5: " + what);
+  if (e < 0) throw OutputError("HDF5: " + what + " (disk full?)");
 }
 
 struct Handle {  // closes any HDF5 object id
@@ -46,23 +51,24 @@ struct Type {
 
 template <class T>
 void write_numbers(hid_t file, const std::string& path, const std::string& name, const std::vector<T>& v,
-                   std::size_t cols, hid_t mem_type, hid_t file_type) {
+                   std::size_t cols, hid_t mem_type, hid_t file_type, int deflate) {
   if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
   hsize_t dims[2] = {static_cast<hsize_t>(v.size() / cols), static_cast<hsize_t>(cols)};
   const int rank = cols > 1 ? 2 : 1;
   Space space(H5Screate_simple(rank, dims, nullptr));
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  if (dims[0] >= 4096) {
+  if (deflate > 0 && dims[0] >= 64) {  // chunks of at most 64 Ki rows (1.5 MiB of N x 3 doubles)
     hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), dims[1]};
     H5Pset_chunk(dcpl, rank, chunk);
     H5Pset_shuffle(dcpl);
-    H5Pset_deflate(dcpl, 4);
+    H5Pset_deflate(dcpl, static_cast<unsigned>(deflate));
   }
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
   hid_t d = H5Dcreate2(file, name.c_str(), file_type, space, lcpl, dcpl, H5P_DEFAULT);
   H5Pclose(dcpl);
   H5Pclose(lcpl);
+  if (d < 0) throw OutputError(fmt::format("{}: cannot create dataset {} (disk full?)", path, name));
   Handle ds(d, fmt::format("cannot create dataset {} in {}", name, path));
   if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
                         fmt::format("cannot write dataset {} in {}", name, path));
@@ -88,10 +94,20 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
 
 }  // namespace
 
-File File::create(const std::string& path) {
+File File::create(const std::string& path, int deflate) {
   hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", path));
-  return File(id, path);
+  if (id < 0) throw OutputError(fmt::format("{}: cannot create HDF5 file", path));
+  return File(id, path, deflate);
+}
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int e = errno;
+    if (fd >= 0) ::close(fd);
+    throw OutputError(fmt::format("{}: cannot flush to disk: {}", path, std::strerror(e)));
+  }
+  ::close(fd);
 }
 
 File File::open(const std::string& path) {
@@ -101,12 +117,15 @@ File File::open(const std::string& path) {
   return File(id, path);
 }
 
-File::~File() { close(); }
+File::~File() {
+  if (id_ >= 0) H5Fclose(id_);
+}
 
 void File::close() {
   if (id_ >= 0) {
-    H5Fclose(id_);
+    const herr_t e = H5Fclose(id_);
     id_ = -1;
+    if (e < 0) throw OutputError(fmt::format("{}: cannot write the HDF5 file (disk full?)", path_));
   }
 }
 
@@ -116,7 +135,7 @@ void File::group(const std::string& name) {
   H5Pset_create_intermediate_group(lcpl, 1);
   hid_t g = H5Gcreate2(id_, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
   H5Pclose(lcpl);
-  if (g < 0) throw std::runtime_error(fmt::format("{}: cannot create group {}", path_, name));
+  if (g < 0) throw OutputError(fmt::format("{}: cannot create group {}", path_, name));
   H5Gclose(g);
 }
 
@@ -135,16 +154,19 @@ bool File::exists(const std::string& name) const {
 }
 
 void File::write(const std::string& n, const std::vector<double>& v, std::size_t c) {
-  write_numbers(id_, path_, n, v, c, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE);
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, deflate_);
+}
+void File::write(const std::string& n, const std::vector<float>& v, std::size_t c) {
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, deflate_);
 }
 void File::write(const std::string& n, const std::vector<std::int64_t>& v, std::size_t c) {
-  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT64, H5T_STD_I64LE);
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT64, H5T_STD_I64LE, deflate_);
 }
 void File::write(const std::string& n, const std::vector<std::int32_t>& v, std::size_t c) {
-  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT32, H5T_STD_I32LE);
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_INT32, H5T_STD_I32LE, deflate_);
 }
 void File::write(const std::string& n, const std::vector<std::uint8_t>& v, std::size_t c) {
-  write_numbers(id_, path_, n, v, c, H5T_NATIVE_UINT8, H5T_STD_U8LE);
+  write_numbers(id_, path_, n, v, c, H5T_NATIVE_UINT8, H5T_STD_U8LE, deflate_);
 }
 
 void File::write(const std::string& name, const std::vector<std::string>& v) {
@@ -164,6 +186,9 @@ void File::write(const std::string& name, const std::vector<std::string>& v) {
 
 std::vector<double> File::read_double(const std::string& n, std::size_t* cols) const {
   return read_numbers<double>(id_, path_, n, H5T_NATIVE_DOUBLE, cols);
+}
+std::vector<float> File::read_float(const std::string& n, std::size_t* cols) const {
+  return read_numbers<float>(id_, path_, n, H5T_NATIVE_FLOAT, cols);
 }
 std::vector<std::int64_t> File::read_int64(const std::string& n) const {
   return read_numbers<std::int64_t>(id_, path_, n, H5T_NATIVE_INT64, nullptr);
@@ -197,7 +222,7 @@ void File::attr(const std::string& obj, const std::string& name, double v) {
   if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
     H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
   hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  if (a < 0) throw OutputError(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
   H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
   H5Aclose(a);
 }
@@ -206,7 +231,7 @@ void File::attr(const std::string& obj, const std::string& name, std::int64_t v)
   if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
     H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
   hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  if (a < 0) throw OutputError(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
   H5Awrite(a, H5T_NATIVE_INT64, &v);
   H5Aclose(a);
 }
@@ -218,7 +243,7 @@ void File::attr(const std::string& obj, const std::string& name, const std::stri
   if (H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
     H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT);
   hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0) throw std::runtime_error(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
+  if (a < 0) throw OutputError(fmt::format("{}: cannot create attribute {} on {}", path_, name, obj));
   H5Awrite(a, t, v.c_str());
   H5Aclose(a);
 }
@@ -272,6 +297,37 @@ std::vector<std::string> File::attr_names(const std::string& obj) const {
   std::vector<std::string> out;
   H5Aiterate_by_name(id_, obj.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attr, &out, H5P_DEFAULT);
   return out;
+}
+
+std::string File::type_code(const std::string& name) const {
+  if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  Type t(H5Dget_type(ds));
+  const std::size_t size = H5Tget_size(t);
+  switch (H5Tget_class(t)) {
+    case H5T_FLOAT: return fmt::format("f{}", size);
+    case H5T_INTEGER: return fmt::format("{}{}", H5Tget_sign(t) == H5T_SGN_NONE ? "u" : "i", size);
+    case H5T_STRING: return "str";
+    default: return "?";
+  }
+}
+
+File::Layout File::layout(const std::string& name) const {
+  if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  const hid_t dcpl = H5Dget_create_plist(ds);
+  Layout l;
+  l.chunked = H5Pget_layout(dcpl) == H5D_CHUNKED;
+  const int nf = H5Pget_nfilters(dcpl);
+  for (int k = 0; k < nf; ++k) {
+    unsigned flags = 0, cd[8] = {};
+    std::size_t ncd = 8;
+    const H5Z_filter_t f = H5Pget_filter2(dcpl, static_cast<unsigned>(k), &flags, &ncd, cd, 0, nullptr, nullptr);
+    if (f == H5Z_FILTER_DEFLATE) l.deflate = ncd > 0 ? static_cast<int>(cd[0]) : 1;
+    if (f == H5Z_FILTER_SHUFFLE) l.shuffle = true;
+  }
+  H5Pclose(dcpl);
+  return l;
 }
 
 std::vector<std::string> File::children(const std::string& g) const {

@@ -3,21 +3,31 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "io/output_error.hpp"
+
 namespace sph::h5 {
 
 template <class Fn>
-void write_atomically(const std::string& path, Fn&& fill) {
+void write_atomically(const std::string& path, Fn&& fill, int deflate, bool sync) {
   const std::string tmp = path + ".tmp";
   try {
-    File f = File::create(tmp);
+    File f = File::create(tmp, deflate);
     fill(f);
     f.close();
+    if (sync) sync_file(tmp);
   } catch (...) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw;
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(fmt::format("{}: cannot rename {} to it: {}", path, tmp, ec.message()));
+  }
 }
 
 }  // namespace sph::h5
