@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "io/frame.hpp"
+#include "io/frame_list.hpp"
 #include "params/input_error.hpp"
 #include "pvd_writer.hpp"
 #include "vtu_writer.hpp"
@@ -30,17 +31,19 @@ sph::Frame fluid_part(const sph::Frame& f) {
   r.tag_names = f.tag_names;
   r.h = f.h;
   r.dx = f.dx;
+  r.fields = f.fields;
+  r.path = f.path;
   const std::size_t D = static_cast<std::size_t>(f.dim);
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (f.kind[i] != 0) continue;
     r.x.insert(r.x.end(), f.x.begin() + i * D, f.x.begin() + (i + 1) * D);
-    r.v.insert(r.v.end(), f.v.begin() + i * D, f.v.begin() + (i + 1) * D);
-    r.rho.push_back(f.rho[i]);
-    r.p.push_back(f.p[i]);
-    r.m.push_back(f.m[i]);
+    if (f.has("v")) r.v.insert(r.v.end(), f.v.begin() + i * D, f.v.begin() + (i + 1) * D);
+    if (f.has("rho")) r.rho.push_back(f.rho[i]);
+    if (f.has("p")) r.p.push_back(f.p[i]);
+    if (f.has("mass")) r.m.push_back(f.m[i]);
     r.id.push_back(f.id[i]);
     r.kind.push_back(f.kind[i]);
-    r.tag.push_back(f.tag[i]);
+    if (f.has("tag")) r.tag.push_back(f.tag[i]);
   }
   return r;
 }
@@ -76,6 +79,12 @@ void export_vtk(const std::string& run_dir, const std::string& out_dir, bool flu
                                    "{} was not written",
                                    e.what(), k + 1, frames.size(), out_dir,
                                    (fs::path(out_dir) / "series.pvd").string()));
+    }
+    try {
+      check_frame_order(frames[k], f.time, k ? frames[k - 1] : "", series.empty() ? 0.0 : series.back().first);
+    } catch (const InputError&) {
+      fs::remove(vtu, ec);
+      throw;
     }
     write_vtu(fluid_only ? fluid_part(f) : f, vtu.string());
     series.emplace_back(f.time, vtu_name);

@@ -25,9 +25,10 @@ namespace sph::post {
 void write_vtu(const sph::Frame& f, const std::string& path) {
   const vtkIdType n = static_cast<vtkIdType>(f.size());
   const int D = f.dim;
-  if ((D != 2 && D != 3) || f.x.size() != std::size_t(n) * D || f.v.size() != std::size_t(n) * D ||
-      f.p.size() != std::size_t(n) || f.id.size() != std::size_t(n) || f.kind.size() != std::size_t(n) ||
-      f.tag.size() != std::size_t(n))
+  const bool hv = f.has("v"), hrho = f.has("rho"), hp = f.has("p"), htag = f.has("tag");
+  if ((D != 2 && D != 3) || f.x.size() != std::size_t(n) * D || (hv && f.v.size() != std::size_t(n) * D) ||
+      (hrho && f.rho.size() != std::size_t(n)) || (hp && f.p.size() != std::size_t(n)) ||
+      f.id.size() != std::size_t(n) || f.kind.size() != std::size_t(n) || (htag && f.tag.size() != std::size_t(n)))
     throw InputError(fmt::format("{}: inconsistent frame (dim {} or array lengths differ), not written", path, D));
 
   vtkNew<vtkPoints> pts;
@@ -36,13 +37,13 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
   vtkNew<vtkDoubleArray> vel, speed, rho, p;
   vel->SetName("velocity");
   vel->SetNumberOfComponents(3);
-  vel->SetNumberOfTuples(n);
+  vel->SetNumberOfTuples(hv ? n : 0);
   speed->SetName("speed");
-  speed->SetNumberOfTuples(n);
+  speed->SetNumberOfTuples(hv ? n : 0);
   rho->SetName("density");
-  rho->SetNumberOfTuples(n);
+  rho->SetNumberOfTuples(hrho ? n : 0);
   p->SetName("pressure");
-  p->SetNumberOfTuples(n);
+  p->SetNumberOfTuples(hp ? n : 0);
   vtkNew<vtkTypeInt64Array> id;
   id->SetName("id");
   id->SetNumberOfTuples(n);
@@ -51,7 +52,7 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
   kind->SetNumberOfTuples(n);
   vtkNew<vtkTypeInt32Array> tag;
   tag->SetName("tag");
-  tag->SetNumberOfTuples(n);
+  tag->SetNumberOfTuples(htag ? n : 0);
 
   // One VTK_VERTEX per particle: offsets 0..n, connectivity 0..n-1.
   vtkNew<vtkIdTypeArray> offsets, conn;
@@ -63,16 +64,18 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
     double xi[3] = {0.0, 0.0, 0.0}, vi[3] = {0.0, 0.0, 0.0};
     for (int d = 0; d < D; ++d) {
       xi[d] = f.x[std::size_t(i) * D + d];
-      vi[d] = f.v[std::size_t(i) * D + d];
+      if (hv) vi[d] = f.v[std::size_t(i) * D + d];
     }
     pts->SetPoint(i, xi);
-    vel->SetTypedTuple(i, vi);
-    speed->SetValue(i, std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]));
-    rho->SetValue(i, f.rho[i]);
-    p->SetValue(i, f.p[i]);
+    if (hv) {
+      vel->SetTypedTuple(i, vi);
+      speed->SetValue(i, std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]));
+    }
+    if (hrho) rho->SetValue(i, f.rho[i]);
+    if (hp) p->SetValue(i, f.p[i]);
     id->SetValue(i, f.id[i]);
     kind->SetValue(i, f.kind[i]);
-    tag->SetValue(i, f.tag[i]);
+    if (htag) tag->SetValue(i, f.tag[i]);
     conn->SetValue(i, i);
     offsets->SetValue(i + 1, i + 1);
   }
@@ -83,15 +86,17 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
   grid->SetPoints(pts);
   grid->SetCells(VTK_VERTEX, cells);
   vtkPointData* pd = grid->GetPointData();
-  pd->AddArray(vel);
-  pd->AddArray(speed);
-  pd->AddArray(rho);
-  pd->AddArray(p);
+  if (hv) {
+    pd->AddArray(vel);
+    pd->AddArray(speed);
+    pd->SetActiveVectors("velocity");
+  }
+  if (hrho) pd->AddArray(rho);
+  if (hp) pd->AddArray(p);
   pd->AddArray(id);
   pd->AddArray(kind);
-  pd->AddArray(tag);
-  pd->SetActiveVectors("velocity");
-  pd->SetActiveScalars("density");
+  if (htag) pd->AddArray(tag);
+  pd->SetActiveScalars(hrho ? "density" : "kind");
 
   const std::string tmp = path + ".tmp";
   {

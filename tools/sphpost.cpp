@@ -13,6 +13,7 @@
 #include "analysis/solitary_wave.hpp"
 #include "analysis/surge_front.hpp"
 #include "analysis/wave_tracking.hpp"
+#include "io/csv_check.hpp"
 #include "io/frame.hpp"
 #include "io/frame_list.hpp"
 #include "params/input_error.hpp"
@@ -22,29 +23,57 @@
 
 namespace {
 
+// One frame as CSV: id, kind, then the columns of the fields the frame holds.
 int frame_csv(const std::string& in, const std::string& out) {
   const sph::Frame f = sph::read_frame(in);
-  std::ofstream o(out);
+  std::ofstream o(out + ".tmp");
   const int D = f.dim;
-  o << (D == 2 ? "id,kind,tag,x,y,vx,vy,rho,p\n" : "id,kind,tag,x,y,z,vx,vy,vz,rho,p\n");
+  const char* ax[] = {"x", "y", "z"};
+  std::string header = "id,kind";
+  if (f.has("tag")) header += ",tag";
+  for (int d = 0; d < D; ++d) header += fmt::format(",{}", ax[d]);
+  if (f.has("v"))
+    for (int d = 0; d < D; ++d) header += fmt::format(",v{}", ax[d]);
+  for (const char* q : {"rho", "p", "mass"})
+    if (f.has(q)) header += fmt::format(",{}", q);
+  o << header << '\n';
   for (std::size_t i = 0; i < f.size(); ++i) {
-    o << f.id[i] << ',' << int(f.kind[i]) << ',' << f.tag[i];
+    o << f.id[i] << ',' << int(f.kind[i]);
+    if (f.has("tag")) o << ',' << f.tag[i];
     for (int d = 0; d < D; ++d) o << ',' << f.x[i * D + d];
-    for (int d = 0; d < D; ++d) o << ',' << f.v[i * D + d];
-    o << ',' << f.rho[i] << ',' << f.p[i] << '\n';
+    if (f.has("v"))
+      for (int d = 0; d < D; ++d) o << ',' << f.v[i * D + d];
+    if (f.has("rho")) o << ',' << f.rho[i];
+    if (f.has("p")) o << ',' << f.p[i];
+    if (f.has("mass")) o << ',' << f.m[i];
+    o << '\n';
   }
+  o.close();
+  std::filesystem::rename(out + ".tmp", out);
   return 0;
+}
+
+// The frames of a run in order, each read (and so checked) and after the one before in time.
+template <class Fn>
+void for_each_frame(const std::string& run_dir, Fn&& fn) {
+  std::string prev;
+  double prev_t = 0;
+  for (const auto& path : sph::list_frames(run_dir)) {
+    const sph::Frame f = sph::read_frame(path);
+    sph::check_frame_order(path, f.time, prev, prev_t);
+    prev = path;
+    prev_t = f.time;
+    fn(f);
+  }
 }
 
 // Surge front per frame: time, T = t sqrt(2g/a), Z = front/a.
 int front_csv(const std::string& run_dir, const std::string& out, double a, double layer, double g) {
-  const auto frames = sph::list_frames(run_dir);
   std::vector<std::string> rows;
-  for (const auto& path : frames) {
-    const sph::Frame f = sph::read_frame(path);
+  for_each_frame(run_dir, [&](const sph::Frame& f) {
     const double xf = sph::surge_front(f, layer);
     rows.push_back(fmt::format("{:.6f},{:.6f},{:.6f},{:.6f}", f.time, f.time * std::sqrt(2 * g / a), xf / a, xf));
-  }
+  });
   std::ofstream o(out + ".tmp");
   o << "time_s,T,Z,front_m\n";
   for (const auto& r : rows) o << r << "\n";
@@ -74,12 +103,11 @@ int wave_csv(const std::string& run_dir, const std::string& out, double d, doubl
              double w1, double g, const std::string& summary) {
   std::vector<sph::CrestSample> s;
   double level = std::nan("");  // still-water level measured at t = 0 (before the wave)
-  for (const auto& path : sph::list_frames(run_dir)) {
-    const sph::Frame f = sph::read_frame(path);
-    if (f.time < 0) continue;
+  for_each_frame(run_dir, [&](const sph::Frame& f) {
+    if (f.time < 0) return;
     if (!std::isfinite(level)) level = sph::still_level(f, x0, x1, f.dx);
     s.push_back(sph::find_crest(f, level, x0, x1, 0.25 * f.dx));
-  }
+  });
   const sph::WaveSummary w = sph::summarize_wave(s, w0, w1, 0.05 * d);
   std::ofstream o(out + ".tmp");
   o << "time_s,crest_x_m,A_m,A_over_d\n";  // A above the still level measured at t = 0
@@ -106,7 +134,9 @@ int wave_csv(const std::string& run_dir, const std::string& out, double d, doubl
 // Block motion against eq. (11), for Fig. 2.
 int block_csv(const std::string& run_dir, const std::string& out, const std::string& name, double d, double g,
               double mass, double width, double L, double rho) {
-  const auto s = sph::read_block_motion((std::filesystem::path(run_dir) / "bodies.csv").string(), name, 0.0);
+  const std::string bodies = (std::filesystem::path(run_dir) / "bodies.csv").string();
+  if (std::filesystem::exists(bodies)) sph::check_series_csv(bodies);
+  const auto s = sph::read_block_motion(bodies, name, 0.0);
   const double mpw = mass / width;
   std::ofstream o(out + ".tmp");
   o << "time_s,Z_m,V_m_s,Z_over_d,V_over_sqrt_gd,eq11_V_over_sqrt_gd\n";
@@ -134,30 +164,60 @@ int list_monitors(const std::string& run_dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".csv") files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  std::vector<sph::CsvSummary> sums;
+  for (const auto& f : files) sums.push_back(sph::check_series_csv(f.string()));  // all checked before any is listed
   std::cout << fmt::format("{:<24} {:>8} {:>11} {:>11}  {}\n", "monitor", "rows", "t_first_s", "t_last_s", "columns");
-  for (const auto& f : files) {
-    std::ifstream in(f);
-    std::string header, line, first, last;
-    std::getline(in, header);
-    long rows = 0;
-    while (std::getline(in, line))
-      if (!line.empty()) {
-        if (rows++ == 0) first = line;
-        last = line;
-      }
-    auto t = [](const std::string& l) { return l.empty() ? std::string("-") : l.substr(0, l.find(',')); };
-    std::cout << fmt::format("{:<24} {:>8} {:>11} {:>11}  {}\n", f.stem().string(), rows, t(first), t(last), header);
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const auto& c = sums[k];
+    auto t = [&](double v) { return c.rows ? fmt::format("{:.6f}", v) : std::string("-"); };
+    std::cout << fmt::format("{:<24} {:>8} {:>11} {:>11}  {}\n", files[k].stem().string(), c.rows, t(c.t_first),
+                             t(c.t_last), c.header);
   }
+  return 0;
+}
+
+// The whole output of a run: every frame readable, consistent and after the one before, and
+// every CSV series complete with its time never going back. Prints one line per part.
+int check_run(const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  std::size_t frames = 0;
+  double t0 = 0, t1 = 0;
+  std::string fields;
+  for_each_frame(run_dir, [&](const sph::Frame& f) {
+    if (frames++ == 0) t0 = f.time;
+    t1 = f.time;
+    fields.clear();
+    for (const auto& q : f.fields) fields += (fields.empty() ? "" : ",") + q;
+  });
+  std::cout << fmt::format("frames: {} from t = {:.6f} to {:.6f} s (fields {})\n", frames, t0, t1, fields);
+  std::vector<fs::path> csvs;
+  for (const char* n : {"energy.csv", "bodies.csv"})
+    if (fs::exists(fs::path(run_dir) / n)) csvs.push_back(fs::path(run_dir) / n);
+  if (fs::is_directory(fs::path(run_dir) / "monitors"))
+    for (const auto& e : fs::directory_iterator(fs::path(run_dir) / "monitors"))
+      if (e.path().extension() == ".csv") csvs.push_back(e.path());
+  std::sort(csvs.begin() + std::min<std::size_t>(csvs.size(), 2), csvs.end());
+  for (const auto& p : csvs) {
+    const sph::CsvSummary c = sph::check_series_csv(p.string());
+    std::cout << fmt::format("{}: {} rows, t = {:.6f} to {:.6f} s\n", fs::relative(p, run_dir).string(), c.rows,
+                             c.t_first, c.t_last);
+  }
+  std::cout << "sphpost check: " << run_dir << " is complete and consistent\n";
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sphpost: analyses and ParaView output from sphrun's frames.", "sphpost"};
+  CLI::App app{"sphpost: analyses and ParaView output from sphrun's frames.\n"
+               "A frame that is not valid HDF5, incomplete or with arrays of different lengths, frames out of time\n"
+               "order, a CSV series with a cut-off last line or with time going back, or a frame without a field\n"
+               "the subcommand needs (output.fields) are refused with the file named and exit status 1.",
+               "sphpost"};
   app.require_subcommand(1);
   std::string in, out;
-  auto* csv = app.add_subcommand("csv", "write one frame as CSV (one row per particle)");
+  auto* csv = app.add_subcommand("csv", "write one frame as CSV (one row per particle: id, kind, then the fields "
+                                        "the frame holds)");
   csv->add_option("frame", in, "frame file (HDF5) from sphrun")->required();
   csv->add_option("-o,--output", out, "CSV file to write")->required();
   std::string front_run;
@@ -212,13 +272,18 @@ int main(int argc, char** argv) {
   auto* monitors = app.add_subcommand("monitors", "list the monitor CSVs of a run (RUN/monitors/NAME.csv, already "
                                                   "the export format): rows, first and last time, columns");
   monitors->add_option("run_dir", mon_run, "sphrun output directory")->required();
+  std::string check_dir;
+  auto* check = app.add_subcommand("check", "check the output of a run: every frame readable, with arrays of one "
+                                            "length, later than the one before; energy.csv, bodies.csv and the "
+                                            "monitor CSVs complete (no cut-off last line) with time never going back");
+  check->add_option("run_dir", check_dir, "sphrun output directory")->required();
 #ifdef SPH_HAVE_VTK
   std::string run_dir, vtk_dir;
   bool fluid_only = false;
   auto* vtk = app.add_subcommand(
       "vtk",
       "write every frame of a run as ParaView files: frame_NNNNNN.vtu (points with velocity, speed, "
-      "density, pressure, id, kind, tag) and series.pvd (open this one in ParaView)");
+      "density, pressure, id, kind, tag, those the frame holds) and series.pvd (open this one in ParaView)");
   vtk->add_option("run_dir", run_dir, "sphrun output directory (the one holding frames/frame_*.h5)")
       ->required();
   vtk->add_option("-o,--output", vtk_dir, "directory for the .vtu files and series.pvd (default: run_dir/vtk)");
@@ -232,6 +297,7 @@ int main(int argc, char** argv) {
   try {
     if (*csv) return frame_csv(in, out);
     if (*monitors) return list_monitors(mon_run);
+    if (*check) return check_run(check_dir);
     if (*front) return front_csv(front_run, out, width, layer, gravity);
     if (*block) return block_csv(block_run, out, block_name, depth, gravity, bmass, bwidth, blen, brho);
     if (*surface) return surface_csv(surf_frame, out, sx0, sx1, sstep, sy0);

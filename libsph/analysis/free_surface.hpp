@@ -27,6 +27,7 @@ struct FluidCloud {
 };
 
 inline FluidCloud fluid_cloud(const Frame& f) {
+  f.require({"x", "kind", "rho", "mass"}, "the free-surface analysis (sphpost surface, wave)");
   FluidCloud c;
   c.dim = f.dim;
   c.h = f.h > 0 ? f.h : f.dx;

@@ -1,5 +1,7 @@
 #include "io/frame.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "io/hdf5_file.hpp"
@@ -7,25 +9,74 @@
 
 namespace sph {
 
-void write_frame(const std::string& path, const Frame& f) {
+const std::vector<std::string>& frame_fields() {
+  static const std::vector<std::string> f{"x", "v", "rho", "p", "mass", "id", "kind", "tag"};
+  return f;
+}
+const std::vector<std::string>& frame_fields_always() {
+  static const std::vector<std::string> f{"x", "id", "kind"};
+  return f;
+}
+
+bool Frame::has(const std::string& field) const {
+  return std::find(fields.begin(), fields.end(), field) != fields.end();
+}
+
+void Frame::require(std::initializer_list<const char*> needed, const std::string& what) const {
+  std::string missing, have;
+  for (const char* n : needed)
+    if (!has(n)) missing += (missing.empty() ? "" : ", ") + std::string(n);
+  if (missing.empty()) return;
+  for (const auto& f : fields) have += (have.empty() ? "" : ", ") + f;
+  std::string all;
+  for (const char* n : needed) all += fmt::format("{}\"{}\"", all.empty() ? "" : ", ", n);
+  throw InputError(fmt::format("{}: the frame has no {} (it holds {}); {} needs {}: run sphrun with output.fields "
+                               "listing them",
+                               path.empty() ? "frame" : path, missing, have, what, all));
+}
+
+double frame_bytes(std::size_t n, int dim, const std::vector<std::string>& fields) {
+  auto has = [&](const char* f) {
+    return std::find(fields.begin(), fields.end(), f) != fields.end() ||
+           std::find(frame_fields_always().begin(), frame_fields_always().end(), f) != frame_fields_always().end();
+  };
+  double per = 0;
+  if (has("x")) per += 8.0 * dim;
+  if (has("v")) per += 8.0 * dim;
+  for (const char* f : {"rho", "p", "mass", "id"})
+    if (has(f)) per += 8;
+  if (has("kind")) per += 1;
+  if (has("tag")) per += 4;
+  return per * static_cast<double>(n) + 16384.0;  // metadata, tags, chunk index
+}
+
+void write_frame(const std::string& path, const Frame& f, int deflate) {
   h5::write_atomically(path, [&](h5::File& h) {
     const std::size_t d = static_cast<std::size_t>(f.dim);
-    h.write("/particles/x", f.x, d);
-    h.write("/particles/v", f.v, d);
-    h.write("/particles/rho", f.rho);
-    h.write("/particles/p", f.p);
-    h.write("/particles/mass", f.m);
+    std::string list;
+    for (const auto& name : frame_fields()) {
+      const bool always = std::find(frame_fields_always().begin(), frame_fields_always().end(), name) !=
+                          frame_fields_always().end();
+      if (!always && !f.has(name)) continue;
+      list += (list.empty() ? "" : ",") + name;
+      if (name == "x") h.write("/particles/x", f.x, d);
+      if (name == "v") h.write("/particles/v", f.v, d);
+      if (name == "rho") h.write("/particles/rho", f.rho);
+      if (name == "p") h.write("/particles/p", f.p);
+      if (name == "mass") h.write("/particles/mass", f.m);
+      if (name == "id") h.write("/particles/id", f.id);
+      if (name == "kind") h.write("/particles/kind", f.kind);
+      if (name == "tag") h.write("/particles/tag", f.tag);
+    }
     h.attr("/", "h", f.h);
     h.attr("/", "dx", f.dx);
-    h.write("/particles/id", f.id);
-    h.write("/particles/kind", f.kind);
-    h.write("/particles/tag", f.tag);
     h.write("/tags", f.tag_names);
     h.attr("/", "time", f.time);
     h.attr("/", "step", f.step);
     h.attr("/", "dim", static_cast<std::int64_t>(f.dim));
+    h.attr("/", "fields", list);
     h.attr("/", "complete", std::int64_t{1});
-  });
+  }, deflate);
 }
 
 Frame read_frame(const std::string& path) {
@@ -33,26 +84,58 @@ Frame read_frame(const std::string& path) {
   if (!h.has_attr("/", "complete"))
     throw InputError(fmt::format("{}: incomplete frame (no 'complete' mark): the run was interrupted while writing it", path));
   Frame f;
+  f.path = path;
   f.dim = static_cast<int>(h.attr_int("/", "dim"));
   if (f.dim != 2 && f.dim != 3) throw InputError(fmt::format("{}: dim = {} (expected 2 or 3)", path, f.dim));
   f.time = h.attr_double("/", "time");
   f.step = h.attr_int("/", "step");
-  std::size_t cx = 0, cv = 0;
-  f.x = h.read_double("/particles/x", &cx);
-  f.v = h.read_double("/particles/v", &cv);
-  f.rho = h.read_double("/particles/rho");
-  f.p = h.read_double("/particles/p");
-  f.m = h.read_double("/particles/mass");
   f.h = h.attr_double("/", "h");
   f.dx = h.attr_double("/", "dx");
+  f.fields.clear();
+  if (h.has_attr("/", "fields")) {  // frames from before output.fields hold every field
+    const std::string list = h.attr_string("/", "fields");
+    for (std::size_t a = 0; a <= list.size();) {
+      const std::size_t b = std::min(list.find(',', a), list.size());
+      const std::string name = list.substr(a, b - a);
+      if (std::find(frame_fields().begin(), frame_fields().end(), name) == frame_fields().end())
+        throw InputError(fmt::format("{}: unknown field '{}' in the 'fields' attribute", path, name));
+      f.fields.push_back(name);
+      a = b + 1;
+    }
+  } else {
+    f.fields = frame_fields();
+  }
+  for (const auto& a : frame_fields_always())
+    if (!f.has(a)) throw InputError(fmt::format("{}: inconsistent frame: no '{}' array", path, a));
+  const std::size_t D = static_cast<std::size_t>(f.dim);
+  bool ok = true;
+  std::size_t cx = 0, cv = 0;
+  f.x = h.read_double("/particles/x", &cx);
   f.id = h.read_int64("/particles/id");
   f.kind = h.read_uint8("/particles/kind");
-  f.tag = h.read_int32("/particles/tag");
+  const std::size_t n = f.kind.size();
+  ok = ok && (n == 0 || cx == D) && f.x.size() == n * D && f.id.size() == n;
+  if (f.has("v")) {
+    f.v = h.read_double("/particles/v", &cv);
+    ok = ok && (n == 0 || cv == D) && f.v.size() == n * D;
+  }
+  if (f.has("rho")) {
+    f.rho = h.read_double("/particles/rho");
+    ok = ok && f.rho.size() == n;
+  }
+  if (f.has("p")) {
+    f.p = h.read_double("/particles/p");
+    ok = ok && f.p.size() == n;
+  }
+  if (f.has("mass")) {
+    f.m = h.read_double("/particles/mass");
+    ok = ok && f.m.size() == n;
+  }
+  if (f.has("tag")) {
+    f.tag = h.read_int32("/particles/tag");
+    ok = ok && f.tag.size() == n;
+  }
   f.tag_names = h.read_strings("/tags");
-  const std::size_t n = f.rho.size();
-  const bool ok = (n == 0 || (cx == static_cast<std::size_t>(f.dim) && cv == cx)) && f.x.size() == n * f.dim &&
-                  f.v.size() == n * f.dim && f.p.size() == n && f.m.size() == n && f.id.size() == n && f.kind.size() == n &&
-                  f.tag.size() == n;
   if (!ok) throw InputError(fmt::format("{}: inconsistent frame (array lengths differ)", path));
   return f;
 }

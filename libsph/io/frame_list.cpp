@@ -51,4 +51,10 @@ std::vector<std::string> list_frames(const std::string& run_dir) {
   return r;
 }
 
+void check_frame_order(const std::string& path, double time, const std::string& prev_path, double prev_time) {
+  if (prev_path.empty() || time > prev_time) return;
+  throw InputError(fmt::format("{}: time {} s is not after the {} s of {}: the frames are inconsistent (from two "
+                               "runs?)", path, time, prev_time, fs::path(prev_path).filename().string()));
+}
+
 }  // namespace sph

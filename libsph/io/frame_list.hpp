@@ -10,4 +10,8 @@ namespace sph {
 // or holds no frame file.
 std::vector<std::string> list_frames(const std::string& run_dir);
 
+// Frames of one run follow each other in time: throws InputError naming both files when the
+// time of `f` (read from `path`) is not after `prev_time` (of `prev_path`).
+void check_frame_order(const std::string& path, double time, const std::string& prev_path, double prev_time);
+
 }  // namespace sph
