@@ -1,14 +1,14 @@
 #pragma once
 // Force monitor: the fluid force of eq. (8) on a set of boundary groups (all components),
-// sampled every step or at an interval and appended to RUN/monitors/NAME.csv (flushed after
-// every row, so a killed run leaves only complete rows).
-#include <fstream>
+// sampled every step or at an interval and appended to RUN/monitors/NAME.csv (a CsvSeries:
+// complete rows only, resumable after a restart).
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "core/vec.hpp"
+#include "io/csv_series.hpp"
 #include "params/input_error.hpp"
 
 namespace sph {
@@ -26,16 +26,17 @@ inline std::vector<int> match_tags(const std::vector<std::string>& tags, const s
 template <int D>
 class ForceMonitor {
  public:
+  // append: go on with an existing file (a restart), else create it.
   ForceMonitor(std::string name, const std::vector<std::string>& tags, const std::string& pattern, double interval,
-               const std::string& path)
-      : name_(std::move(name)), interval_(interval), ids_(match_tags(tags, pattern)), out_(path) {
+               const std::string& path, bool append = false)
+      : name_(std::move(name)), interval_(interval), ids_(match_tags(tags, pattern)) {
     if (ids_.empty()) {
       std::string all;
       for (const auto& t : tags) all += (all.empty() ? "" : ", ") + t;
       throw InputError(fmt::format("[[monitor]] '{}': tag '{}' matches no boundary group; groups: {}", name_,
                                    pattern, all));
     }
-    out_ << (D == 2 ? "time_s,Fx_N_per_m,Fy_N_per_m\n" : "time_s,Fx_N,Fy_N,Fz_N\n");
+    out_ = CsvSeries(path, D == 2 ? "time_s,Fx_N_per_m,Fy_N_per_m" : "time_s,Fx_N,Fy_N,Fz_N", append);
   }
   // Record the force at time t if the interval has passed.
   void sample(double t, const std::vector<Vec<D>>& tag_force) {
@@ -43,19 +44,21 @@ class ForceMonitor {
     next_ = t + interval_;
     Vec<D> f = Vec<D>::Zero();
     for (int i : ids_) f += tag_force[i];
-    out_ << fmt::format("{:.6f}", t);
-    for (int d = 0; d < D; ++d) out_ << fmt::format(",{:.6e}", f[d]);
-    out_ << '\n';
-    out_.flush();
+    std::string row = fmt::format("{:.6f}", t);
+    for (int d = 0; d < D; ++d) row += fmt::format(",{:.6e}", f[d]);
+    out_.row(row);
   }
   const std::string& name() const { return name_; }
   std::size_t groups() const { return ids_.size(); }
+  double next_sample() const { return next_; }
+  void set_next_sample(double t) { next_ = t; }
+  const CsvSeries& series() const { return out_; }
 
  private:
   std::string name_;
   double interval_, next_ = -1e300;
   std::vector<int> ids_;
-  std::ofstream out_;
+  CsvSeries out_;
 };
 
 }  // namespace sph

@@ -1,20 +1,21 @@
 #pragma once
 // The [[monitor]] list of a run: one interface for the three types (force on a boundary
 // group, velocity probe, water-level gauge), each appending rows to RUN/monitors/NAME.csv
-// (flushed after every row, so a killed run leaves only complete rows). sphrun holds a list of
-// them and calls sample() after every step of the main phase.
+// (a CsvSeries: complete rows only). sphrun holds a list of them and calls sample() after every
+// step of the main phase; a checkpoint saves each one's next sample time and CSV mark.
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "io/csv_series.hpp"
 #include "monitor/force_monitor.hpp"
 #include "monitor/velocity_probe.hpp"
 #include "monitor/water_gauge.hpp"
 #include "params/case_input.hpp"
+#include "io/output_error.hpp"
 #include "params/input_error.hpp"
 #include "solver/simulation.hpp"
 
@@ -26,6 +27,9 @@ class Monitor {
   virtual ~Monitor() = default;
   virtual void sample(const Simulation<D, K>& s) = 0;  // after a step; samples when the interval has passed
   virtual std::string describe() const = 0;            // one line for run.log
+  virtual double next_sample() const = 0;              // time of the next sample (checkpoints)
+  virtual void set_next_sample(double t) = 0;          // ... restored on a restart
+  virtual const CsvSeries& series() const = 0;
   const std::string& name() const { return name_; }
 
  protected:
@@ -40,9 +44,12 @@ template <int D, class K>
 class ForceMonitorEntry final : public Monitor<D, K> {
  public:
   ForceMonitorEntry(const std::string& name, const std::vector<std::string>& tags, const std::string& pattern,
-                    double interval, const std::string& path)
-      : Monitor<D, K>(name), m_(name, tags, pattern, interval, path), pattern_(pattern) {}
+                    double interval, const std::string& path, bool append)
+      : Monitor<D, K>(name), m_(name, tags, pattern, interval, path, append), pattern_(pattern) {}
   void sample(const Simulation<D, K>& s) override { m_.sample(s.time, s.tag_force); }
+  double next_sample() const override { return m_.next_sample(); }
+  void set_next_sample(double t) override { m_.set_next_sample(t); }
+  const CsvSeries& series() const override { return m_.series(); }
   std::string describe() const override {
     return fmt::format("monitor '{}': force on {} boundary group(s) matching '{}'", this->name_, m_.groups(), pattern_);
   }
@@ -58,19 +65,24 @@ template <int D, class K>
 class PointMonitor : public Monitor<D, K> {
  public:
   PointMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path,
-               const std::string& header)
-      : Monitor<D, K>(name), point_(point), interval_(interval), out_(path) {
-    if (!out_) throw InputError(fmt::format("[[monitor]] '{}': cannot write {}", name, path));
-    out_ << header << '\n';
+               const std::string& header, bool append)
+      : Monitor<D, K>(name), point_(point), interval_(interval) {
+    try {
+      out_ = CsvSeries(path, header, append);
+    } catch (const OutputError& e) {
+      throw InputError(fmt::format("[[monitor]] '{}': {}", name, e.what()));
+    }
   }
   void sample(const Simulation<D, K>& s) override {
     if (s.time + 1e-12 < next_) return;
     next_ = interval_ > 0 ? (std::floor(s.time / interval_ + 1e-9) + 1.0) * interval_ : s.time;
-    out_ << fmt::format("{:.6f}", s.time);
-    for (double v : values(s)) out_ << ',' << csv_number(v);
-    out_ << '\n';
-    out_.flush();
+    std::string row = fmt::format("{:.6f}", s.time);
+    for (double v : values(s)) row += ',' + csv_number(v);
+    out_.row(row);
   }
+  double next_sample() const override { return next_; }
+  void set_next_sample(double t) override { next_ = t; }
+  const CsvSeries& series() const override { return out_; }
 
  protected:
   virtual std::vector<double> values(const Simulation<D, K>& s) const = 0;
@@ -81,15 +93,15 @@ class PointMonitor : public Monitor<D, K> {
   }
   Vec<D> point_;
   double interval_, next_ = -1e300;
-  std::ofstream out_;
+  CsvSeries out_;
 };
 
 template <int D, class K>
 class ProbeMonitor final : public PointMonitor<D, K> {
  public:
-  ProbeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path)
+  ProbeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
       : PointMonitor<D, K>(name, point, interval, path,
-                           D == 2 ? "time_s,vx_m_s,vy_m_s" : "time_s,vx_m_s,vy_m_s,vz_m_s") {}
+                           D == 2 ? "time_s,vx_m_s,vy_m_s" : "time_s,vx_m_s,vy_m_s,vz_m_s", append) {}
   std::string describe() const override {
     return fmt::format("monitor '{}': velocity probe at {}", this->name_, this->where());
   }
@@ -104,8 +116,8 @@ class ProbeMonitor final : public PointMonitor<D, K> {
 template <int D, class K>
 class GaugeMonitor final : public PointMonitor<D, K> {
  public:
-  GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path)
-      : PointMonitor<D, K>(name, point, interval, path, "time_s,eta_m") {}
+  GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
+      : PointMonitor<D, K>(name, point, interval, path, "time_s,eta_m", append) {}
   std::string describe() const override {
     return fmt::format("monitor '{}': water-level gauge at {}", this->name_, this->where());
   }
@@ -116,18 +128,20 @@ class GaugeMonitor final : public PointMonitor<D, K> {
   }
 };
 
-// The monitors of a case, writing to dir/NAME.csv. A probe or gauge with interval 0 samples at
-// out_interval. Throws InputError naming the monitor for a probe or gauge without a 'point'.
+// The monitors of a case, writing to dir/NAME.csv (append: going on with the files of a
+// restarted run). A probe or gauge with interval 0 samples at out_interval. Throws InputError
+// naming the monitor for a probe or gauge without a 'point'.
 template <int D, class K>
 std::vector<std::unique_ptr<Monitor<D, K>>> make_monitors(const CaseInput& in, const Simulation<D, K>& sim,
-                                                         const std::string& dir, double out_interval) {
+                                                         const std::string& dir, double out_interval,
+                                                         bool append = false) {
   std::vector<std::unique_ptr<Monitor<D, K>>> out;
   for (const ParamSet& m : in.list("monitor")) {
     const std::string name = m.str("name"), type = m.str("type");
     const std::string path = dir + "/" + name + ".csv";
     if (type == "force") {
       out.push_back(std::make_unique<ForceMonitorEntry<D, K>>(name, sim.tag_names, m.str("tag"), m.real("interval"),
-                                                              path));
+                                                              path, append));
       continue;
     }
     if (!m.has("point"))
@@ -136,9 +150,9 @@ std::vector<std::unique_ptr<Monitor<D, K>>> make_monitors(const CaseInput& in, c
     const double interval = m.real("interval") > 0 ? m.real("interval") : out_interval;
     const Vec<D> p = m.vec<D>("point");
     if (type == "probe")
-      out.push_back(std::make_unique<ProbeMonitor<D, K>>(name, p, interval, path));
+      out.push_back(std::make_unique<ProbeMonitor<D, K>>(name, p, interval, path, append));
     else
-      out.push_back(std::make_unique<GaugeMonitor<D, K>>(name, p, interval, path));
+      out.push_back(std::make_unique<GaugeMonitor<D, K>>(name, p, interval, path, append));
   }
   return out;
 }
