@@ -1,13 +1,15 @@
 #pragma once
 // The run of a case: the damping phase (Section 2.4), then the time loop to time.end with
 // frames at the output interval, the progress line, and a stop on blow-up that keeps the
-// last good frame.
+// last good frame; checkpoints between steps (every N steps or wall-clock seconds, and on a
+// stop request), and the resumption of a run from one (issue 9).
 #include <filesystem>
 #include <functional>
 #include <string>
 
 #include "io/frame.hpp"
 #include "solver/progress.hpp"
+#include "solver/run_state.hpp"
 #include "solver/simulation.hpp"
 
 namespace sph {
@@ -19,42 +21,51 @@ struct RunOptions {
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
   std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
+  std::vector<std::string> fields = frame_fields();  // frame fields (x, id, kind always written)
+  int compression = 4;                                // deflate level of the frames (0: none)
+  std::int64_t checkpoint_steps = 0;  // a checkpoint every this many steps (sim.steps); 0: none
+  double checkpoint_wall_s = 0;       // ... and every this many wall-clock seconds; 0: none
 };
 
 struct RunResult {
   bool ok = true;
+  bool interrupted = false;  // stopped on request (SIGINT, SIGTERM) after writing a checkpoint
   std::string error;
   double damping_time = 0, damp_end_rms = 0, damp_end_accel = 0;
   long long damping_steps = 0, steps = 0;
-  int frames = 0;
+  int frames = 0;             // frame files of the run (with those before a restart)
   double wall = 0;
   std::size_t removed = 0;    // fluid particles removed by outflow
   double removed_mass = 0.0;
 };
 
+// A frame of the solver's state with the given fields (x, id and kind always).
 template <int D, class K>
-Frame to_frame(const Simulation<D, K>& s) {
+Frame to_frame(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
   Frame f;
   f.dim = D;
   f.time = s.time;
   f.step = s.steps;
+  f.fields = fields;
+  for (const auto& a : frame_fields_always())
+    if (!f.has(a)) f.fields.push_back(a);
   const auto& P = s.P;
   const std::size_t n = P.size();
   f.x.resize(n * D);
-  f.v.resize(n * D);
+  if (f.has("v")) f.v.resize(n * D);
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) {
       f.x[i * D + d] = P.x[d][i];
-      f.v[i * D + d] = P.v[d][i];
+      if (f.has("v")) f.v[i * D + d] = P.v[d][i];
     }
-  f.rho = P.rho;
-  f.p = P.p;
-  f.m = P.m;
+  if (f.has("rho")) f.rho.assign(P.rho.begin(), P.rho.end());
+  if (f.has("p")) f.p.assign(P.p.begin(), P.p.end());
+  if (f.has("mass")) f.m.assign(P.m.begin(), P.m.end());
   f.h = s.prm.h;
   f.dx = s.prm.dx;
-  f.id = P.id;
-  f.kind = P.kind;
-  f.tag = P.tag;
+  f.id.assign(P.id.begin(), P.id.end());
+  f.kind.assign(P.kind.begin(), P.kind.end());
+  if (f.has("tag")) f.tag.assign(P.tag.begin(), P.tag.end());
   f.tag_names = s.tag_names;
   return f;
 }
@@ -63,69 +74,112 @@ template <int D, class K>
 struct RunHooks {
   std::function<void(const Simulation<D, K>&)> on_step;   // after every step of the main phase (monitors)
   std::function<void(const Simulation<D, K>&)> on_frame;  // after every frame (main phase)
+  // Write a checkpoint of the solver and the run state (called between steps when one is due).
+  std::function<void(const Simulation<D, K>&, const RunState&)> checkpoint;
+  // Polled after every step: true stops the run there, after a checkpoint (SIGINT, SIGTERM).
+  std::function<bool()> stop_requested;
 };
 
+// The run from the start, or from `resume` (a state saved by the checkpoint hook, with the
+// solver restored to the same step): the loop then goes on exactly as it would have.
 template <int D, class K>
-RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D, K>& hooks = {}) {
+RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D, K>& hooks = {},
+                   const RunState* resume = nullptr) {
   RunResult res;
   Progress prog(o.progress);
-  int frame_no = 0;
+  RunState st;
+  if (resume) {
+    st = *resume;
+  } else {
+    st.alpha_normal = sim.alpha;
+    st.phase = RunState::Phase::Damping;
+    if (o.damping) {
+      sim.alpha = o.damp_alpha;
+      sim.time = -o.damp_max;  // damping runs in negative time; reset to 0 when it ends
+      st.damp_t0 = sim.time;
+      st.next_out = st.damp_t0;
+    }
+  }
   auto write = [&]() {
     if (o.out_dir.empty()) return;
     const auto dir = std::filesystem::path(o.out_dir) / "frames";
     std::filesystem::create_directories(dir);
-    write_frame((dir / fmt::format("frame_{:06d}.h5", frame_no++)).string(), to_frame(sim));
-    ++res.frames;
+    write_frame((dir / fmt::format("frame_{:06d}.h5", st.frame_no++)).string(), to_frame(sim, o.fields),
+                o.compression);
     if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);
   };
-  auto fail = [&](const std::string& why) {
-    res.ok = false;
-    res.error = why;
+  auto finish = [&]() {
+    res.damping_time = st.damping_time;
+    res.damp_end_rms = st.damp_end_rms;
+    res.damp_end_accel = st.damp_end_accel;
+    res.damping_steps = st.damping_steps;
+    res.frames = static_cast<int>(st.frame_no);
+    res.removed = static_cast<std::size_t>(st.removed);
+    res.removed_mass = st.removed_mass;
+    res.steps = st.phase == RunState::Phase::Main ? sim.steps - st.main_start_steps : 0;
     prog.done();
     res.wall = prog.elapsed();
     return res;
   };
+  auto fail = [&](const std::string& why) {
+    res.ok = false;
+    res.error = why;
+    return finish();
+  };
+  // After a step: a checkpoint when one is due or a stop was asked for; true = stop now.
+  double last_checkpoint = prog.elapsed();
+  auto between_steps = [&]() {
+    const bool stop = hooks.stop_requested && hooks.stop_requested();
+    const bool due = (o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
+                     (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s);
+    if ((stop || due) && hooks.checkpoint) {
+      hooks.checkpoint(sim, st);
+      last_checkpoint = prog.elapsed();
+    }
+    res.interrupted = stop;
+    return stop;
+  };
 
-  if (o.damping) {
-    const double alpha_normal = sim.alpha;
-    sim.alpha = o.damp_alpha;
-    sim.time = -o.damp_max;  // damping runs in negative time; reset to 0 when it ends
-    const double t0 = sim.time;
-    double next = t0;
+  if (st.phase == RunState::Phase::Damping && o.damping) {
+    const double t0 = st.damp_t0;
     while (true) {
       const double elapsed = sim.time - t0;
       if (elapsed >= o.damp_max || (elapsed >= o.damp_min && sim.rms_speed() < o.damp_vtol)) break;
-      if (o.damping_frames && sim.time >= next - 1e-12) {
+      if (o.damping_frames && sim.time >= st.next_out - 1e-12) {
         write();
-        next += o.out_interval;
+        st.next_out += o.out_interval;
       }
       const double dt = std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12);
       sim.step(dt);
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
-      ++res.damping_steps;
+      ++st.damping_steps;
       if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
+      if (between_steps()) return finish();
     }
-    res.damping_time = sim.time - t0;
-    sim.alpha = alpha_normal;
+    st.damping_time = sim.time - t0;
+    sim.alpha = st.alpha_normal;
     sim.compute_rates();  // rates with the normal viscosity
-    res.damp_end_rms = sim.rms_speed();
-    res.damp_end_accel = sim.max_accel();
+    st.damp_end_rms = sim.rms_speed();
+    st.damp_end_accel = sim.max_accel();
   }
-  sim.release_bodies();
-  sim.open_gates();
-  sim.time = 0.0;
-  double next_out = 0.0;
-  write();
-  next_out += o.out_interval;
-  const long long start_steps = sim.steps;
+  if (st.phase == RunState::Phase::Damping) {  // start of the main phase: t = 0
+    sim.release_bodies();
+    sim.open_gates();
+    sim.time = 0.0;
+    st.phase = RunState::Phase::Main;
+    st.main_start_steps = sim.steps;
+    st.next_out = 0.0;
+    write();
+    st.next_out += o.out_interval;
+  }
   while (sim.time < o.t_end - 1e-12) {
     double dt = sim.stable_dt();
-    if (sim.time + dt > next_out) dt = std::max(next_out - sim.time, 1e-12);  // land on output times
+    if (sim.time + dt > st.next_out) dt = std::max(st.next_out - sim.time, 1e-12);  // land on output times
     sim.step(dt);
     if (!o.outflow.empty()) {
       double mass = 0;
-      res.removed += sim.remove_fluid_if([&](std::size_t i) {
+      st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {
         for (const auto& [lo, hi] : o.outflow) {
           bool in = true;
           for (int d = 0; d < D; ++d) in = in && sim.P.x[d][i] >= lo[d] && sim.P.x[d][i] <= hi[d];
@@ -135,22 +189,20 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
           }
         }
         return false;
-      });
-      res.removed_mass += mass;
+      }));
+      st.removed_mass += mass;
     }
     if (auto bad = sim.check_state()) return fail(*bad);
     if (hooks.on_step) hooks.on_step(sim);
-    if (sim.time >= next_out - 1e-12) {
+    if (sim.time >= st.next_out - 1e-12) {
       write();
-      next_out += o.out_interval;
+      st.next_out += o.out_interval;
     }
     prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size());
+    if (between_steps()) return finish();
   }
   prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size(), true);
-  prog.done();
-  res.steps = sim.steps - start_steps;
-  res.wall = prog.elapsed();
-  return res;
+  return finish();
 }
 
 }  // namespace sph

@@ -40,6 +40,10 @@ inline RunOptions run_options(const CaseInput& in) {
   o.damp_max = in["damping"].real("max_time");
   o.damp_vtol = in["damping"].real("v_tol");
   o.damp_relax = in["damping"].real("relaxation");
+  o.fields = in["output"].strs("fields");
+  o.compression = static_cast<int>(in["output"].integer("compression"));
+  o.checkpoint_steps = static_cast<std::int64_t>(in["checkpoint"].integer("every_steps"));
+  o.checkpoint_wall_s = 60.0 * in["checkpoint"].real("every_minutes");
   for (const auto& e : in.list("outflow"))
     o.outflow.emplace_back(e.get("min").vecs.at(0), e.get("max").vecs.at(0));
   return o;
