@@ -33,7 +33,10 @@ if(TARGET sphpostlib)
 endif()
 sph_test_folder(tools sph)
 
-# tests/tools/bad_input_test.cpp runs the three executables
+# tests/tools/*_test.cpp run the three executables
 if(TARGET test_tools)
   add_dependencies(test_tools sphgeom sphrun sphpost)
+  if(TARGET sphpostlib)
+    target_compile_definitions(test_tools PRIVATE SPH_HAVE_VTK=1)  # sphpost has its vtk subcommand
+  endif()
 endif()
