@@ -190,13 +190,14 @@ int check_run(const std::string& run_dir) {
     for (const auto& q : f.fields) fields += (fields.empty() ? "" : ",") + q;
   });
   std::cout << fmt::format("frames: {} from t = {:.6f} to {:.6f} s (fields {})\n", frames, t0, t1, fields);
-  std::vector<fs::path> csvs;
+  std::vector<fs::path> csvs, mons;
   for (const char* n : {"energy.csv", "bodies.csv"})
     if (fs::exists(fs::path(run_dir) / n)) csvs.push_back(fs::path(run_dir) / n);
   if (fs::is_directory(fs::path(run_dir) / "monitors"))
     for (const auto& e : fs::directory_iterator(fs::path(run_dir) / "monitors"))
-      if (e.path().extension() == ".csv") csvs.push_back(e.path());
-  std::sort(csvs.begin() + std::min<std::size_t>(csvs.size(), 2), csvs.end());
+      if (e.path().extension() == ".csv") mons.push_back(e.path());
+  std::sort(mons.begin(), mons.end());
+  csvs.insert(csvs.end(), mons.begin(), mons.end());
   for (const auto& p : csvs) {
     const sph::CsvSummary c = sph::check_series_csv(p.string());
     std::cout << fmt::format("{}: {} rows, t = {:.6f} to {:.6f} s\n", fs::relative(p, run_dir).string(), c.rows,
