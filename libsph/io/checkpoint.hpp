@@ -3,7 +3,7 @@
 // step, in one HDF5 file written atomically (temporary file, fsync, rename).
 //   /particles/{x,v} (N x dim), /particles/{rho,p,mass,id,kind,tag} (N): the arrays in their
 //       current order, each in the element type the solver keeps it in
-//   /rates/{acc,xsph} (N x dim), /rates/drho (N): the rates of the last evaluation, which the
+//   /rates/{acc,xsph} (fluid particles x dim), /rates/drho (fluid particles): the rates of the last evaluation, which the
 //       next step starts from; /rates/tag_force (groups x dim)
 //   /bodies/{pos,vel,force} (bodies x dim), /bodies/{held,stopped}; /walls/active (gates)
 //   /monitors/{name,next}: each monitor's next sample time
@@ -215,7 +215,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D, K>& s) {
                                  K::name));
   using ckpt::get;
   using ckpt::get_into;
-  auto& P = s.P;
+  const auto& P = s.P;
   const std::size_t nb_case = P.size() - P.count(Kind::Fluid);
   std::size_t cols = 1;
   const std::size_t n = ckpt::read_typed<std::uint8_t>(f, "/particles/kind", &cols).size();
@@ -246,14 +246,15 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D, K>& s) {
   auto acc = s.acc;  // the solver's own types: get_into refuses a file of other element types
   auto xsph = s.xsph;
   auto drho = s.drho;
-  get_into(f, "/rates/acc", n, acc);
-  get_into(f, "/rates/xsph", n, xsph);
-  get_into(f, "/rates/drho", n, drho);
+  const std::size_t nfq = Q.count(Kind::Fluid);  // the rates are of the fluid particles only
+  get_into(f, "/rates/acc", nfq, acc);
+  get_into(f, "/rates/xsph", nfq, xsph);
+  get_into(f, "/rates/drho", nfq, drho);
   const double time = f.attr_double("/", "time"), alpha = f.attr_double("/", "alpha");
   const std::int64_t steps = f.attr_int("/", "steps"), pairs = f.attr_int("/", "pair_count");
 
   // everything is read: only now change the solver (a bad file leaves it as it was)
-  P = std::move(Q);
+  s.adopt_particles(std::move(Q));
   s.time = time;
   s.steps = steps;
   s.alpha = alpha;

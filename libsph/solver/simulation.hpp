@@ -173,6 +173,15 @@ class Simulation {
     return removed;
   }
 
+  // Replace the particles (a restart from a checkpoint): the fluid first, the rates resized
+  // (their values are the caller's), the boundary grid rebuilt.
+  void adopt_particles(Particles<D> Q) {
+    P = std::move(Q);
+    fluid_first();
+    resize();
+    build_boundary_grid();
+  }
+
   // Evaluate the rates at the current state (start of a run, or after a change of viscosity).
   void compute_rates() {
     sort_particles();
