@@ -282,26 +282,28 @@ class Simulation {
   // Diagnostics -----------------------------------------------------------------------------
   double kinetic_energy() const {  // of the fluid [J, J/m in 2D]
     double e = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) e += 0.5 * P.m[i] * P.vel(i).squaredNorm();
+    const std::size_t n = nf_;
+#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) e += 0.5 * P.m[i] * P.vel(i).squaredNorm();
     return e;
   }
   double potential_energy() const {  // m g z of the fluid
     double e = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) e += P.m[i] * prm.g * P.x[up_axis<D>()][i];
+    const std::size_t n = nf_;
+#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) e += P.m[i] * prm.g * P.x[up_axis<D>()][i];
     return e;
   }
   double fluid_mass() const {
     double s = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) s += P.m[i];
+    for (std::size_t i = 0; i < nf_; ++i) s += P.m[i];
     return s;
   }
   double max_speed() const {
     double v2 = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) v2 = std::max(v2, P.vel(i).squaredNorm());
+    const std::size_t n = nf_;
+#pragma omp parallel for reduction(max : v2) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, P.vel(i).squaredNorm());
     return std::sqrt(v2);
   }
   double max_accel() const {
@@ -316,21 +318,30 @@ class Simulation {
   }
   double rms_speed() const {
     double v2 = 0;
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) {
-        v2 += P.vel(i).squaredNorm();
-        ++k;
-      }
-    return k ? std::sqrt(v2 / k) : 0.0;
+    const std::size_t n = nf_;
+#pragma omp parallel for reduction(+ : v2) schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) v2 += P.vel(i).squaredNorm();
+    return n ? std::sqrt(v2 / n) : 0.0;
   }
 
   // A description of what went wrong, or nothing: NaN/Inf, a density far from rho0, a fluid
   // particle outside the domain or behind a wall plane.
   std::optional<std::string> check_state() const {
-    const std::size_t n = P.size();
+    // a parallel scan for the first suspicious particle, then the serial check of it (below)
+    const std::size_t n = nf_;
+    std::size_t first = n;
+#pragma omp parallel for reduction(min : first) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
+      bool ok = std::isfinite(P.rho[i]) && P.rho[i] >= 0.7 * prm.rho0 && P.rho[i] <= 1.3 * prm.rho0;
+      for (int d = 0; d < D; ++d)
+        ok = ok && std::isfinite(P.v[d][i]) && P.x[d][i] >= prm.dom_min[d] && P.x[d][i] <= prm.dom_max[d];
+      if (ok) {
+        const Vec<D> r = P.pos(i);
+        for (const auto& w : walls) ok = ok && !w.behind(r, 0.5 * prm.dx);
+      }
+      if (!ok) first = std::min(first, i);
+    }
+    for (std::size_t i = first; i < n; ++i) {
       bool finite = std::isfinite(P.rho[i]);
       for (int d = 0; d < D; ++d) finite = finite && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
       if (!finite)
