@@ -63,6 +63,8 @@ template <int D, class K>
 struct RunHooks {
   std::function<void(const Simulation<D, K>&)> on_step;   // after every step of the main phase (monitors)
   std::function<void(const Simulation<D, K>&)> on_frame;  // after every frame (main phase)
+  // after every step (damping phase too): a reason to stop the run, or nothing (stability_guard.hpp)
+  std::function<std::optional<std::string>(const Simulation<D, K>&)> check;
 };
 
 template <int D, class K>
@@ -104,6 +106,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       ++res.damping_steps;
       if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
+      if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
     }
     res.damping_time = sim.time - t0;
@@ -139,6 +142,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       res.removed_mass += mass;
     }
     if (auto bad = sim.check_state()) return fail(*bad);
+    if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail(*bad);
     if (hooks.on_step) hooks.on_step(sim);
     if (sim.time >= next_out - 1e-12) {
       write();

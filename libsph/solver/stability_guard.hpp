@@ -1,0 +1,137 @@
+#pragma once
+// Stops a run whose numbers are going wrong before they turn into frames of garbage, and says
+// what went wrong. Called after every step (RunHooks::check); two checks besides the solver's own
+// (NaN, density off by 30 %, a particle through a wall or out of the domain):
+//  1. growing density oscillation: beyond the stability limit of the leapfrog (dt omega > 2 for
+//     the fastest acoustic mode of eqs. 1, 3, 4) that mode grows by a factor |lambda| > 1 per
+//     step and flips sign every step. A fluid particle whose step-to-step density change flips
+//     sign and grows for `osc_steps` steps in a row, ending above osc_min * rho0, stops the run.
+//     Stable runs show short runs of such steps only (measured: at most 4 in a row, see
+//     tests/stability/README.md).
+//  2. energy: in the main phase the mechanical energy (energy_budget.hpp: fluid kinetic,
+//     potential, elastic, wall potential, and the rigid bodies) must not exceed its value at
+//     t = 0 by more than energy_margin * E_s, with E_s the energy scale of the case: the
+//     potential energy of fluid and bodies above the lowest fluid particle plus the initial
+//     kinetic energy. Nothing feeds a case with energy (no inflow): a rise is numerical.
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "solver/energy_budget.hpp"
+#include "solver/simulation.hpp"
+#include "solver/stability_limit.hpp"
+
+namespace sph {
+
+struct StabilityGuardOptions {
+  int osc_steps = 8;             // consecutive growing sign flips that stop a run
+  double osc_min = 1e-3;        // ... once the step change exceeds this fraction of rho0
+  double energy_margin = 0.05;  // allowed rise of the mechanical energy, fraction of E_s
+  int energy_every = 20;        // steps between energy evaluations (each loops over all particles)
+};
+
+template <int D, class K>
+class StabilityGuard {
+ public:
+  explicit StabilityGuard(StabilityGuardOptions o = {}) : o_(o) {}
+
+  // A reason to stop the run, or nothing. Call after every step (damping phase included).
+  std::optional<std::string> check(const Simulation<D, K>& s) {
+    if (auto bad = check_oscillation(s)) return bad;
+    if (s.time >= 0 && (!started_ || s.steps % o_.energy_every == 0)) return check_energy(s);
+    return std::nullopt;
+  }
+
+  // The most likely cause of a blow-up (stability_limit.hpp), from the largest fluid speed seen
+  // before it.
+  std::string cause(const Simulation<D, K>& s) const { return blowup_cause(s.prm, vmax_); }
+
+  // Figures of the run so far (for logs and tests).
+  double max_speed() const { return vmax_; }
+  int longest_streak() const { return longest_; }
+  double energy_start() const { return e0_; }
+  double energy_scale() const { return scale_; }
+  double max_energy_rise() const { return max_rise_; }  // J (J/m in 2D), largest E(t) - E(0) seen
+  std::string summary() const {
+    if (!started_)
+      return fmt::format("stability guard: longest growing density oscillation {} steps (limit {}); mechanical energy "
+                         "not measured (the run stopped before t = 0)", longest_, o_.osc_steps);
+    return fmt::format("stability guard: longest growing density oscillation {} steps (limit {}); mechanical "
+                       "energy at t = 0 {:.6g} J{}, largest rise {:+.3g} J = {:+.2f} % of the energy scale {:.4g} "
+                       "J{} (limit {:.1f} %)", longest_, o_.osc_steps, e0_, D == 2 ? "/m" : "", max_rise_,
+                       scale_ > 0 ? 100 * max_rise_ / scale_ : 0.0, scale_, D == 2 ? "/m" : "", 100 * o_.energy_margin);
+  }
+
+ private:
+  StabilityGuardOptions o_;
+  std::vector<double> rho_prev_, change_prev_;  // by particle id
+  std::vector<int> streak_;
+  int longest_ = 0;
+  double vmax_ = 0;  // largest fluid speed at the checks that passed
+  bool started_ = false;
+  double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
+
+  std::optional<std::string> check_oscillation(const Simulation<D, K>& s) {
+    const auto& P = s.P;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double v2 = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!s.is_fluid(i)) continue;
+      v2 = std::max(v2, P.vel(i).squaredNorm());
+      const auto id = static_cast<std::size_t>(P.id[i]);
+      if (id >= rho_prev_.size()) {
+        rho_prev_.resize(id + 1, nan);
+        change_prev_.resize(id + 1, nan);
+        streak_.resize(id + 1, 0);
+      }
+      const double change = P.rho[i] - rho_prev_[id];
+      const double prev = change_prev_[id];
+      int& k = streak_[id];
+      k = (change * prev < 0 && std::abs(change) > std::abs(prev)) ? k + 1 : 0;
+      rho_prev_[id] = P.rho[i];
+      change_prev_[id] = change;
+      if (k > longest_) longest_ = k;
+      if (k >= o_.osc_steps && std::abs(change) > o_.osc_min * s.prm.rho0)
+        return fmt::format("the density of fluid particle {} at ({}) flipped the sign of its step-to-step change "
+                           "and grew for {} steps in a row, to {:+.3g} kg/m^3 per step at t = {:.6f} s: a growing "
+                           "oscillation, the signature of a time step above the stability limit",
+                           P.id[i], Simulation<D, K>::fmt_vec(P.pos(i)), k, change, s.time);
+    }
+    if (std::isfinite(v2)) vmax_ = std::max(vmax_, std::sqrt(v2));
+    return std::nullopt;
+  }
+
+  std::optional<std::string> check_energy(const Simulation<D, K>& s) {
+    const EnergyBudget e = energy_budget(s);
+    if (!started_) {
+      started_ = true;
+      e0_ = e.total();
+      double zmin = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < s.P.size(); ++i)
+        if (s.is_fluid(i)) zmin = std::min(zmin, s.P.x[up_axis<D>()][i]);
+      if (!std::isfinite(zmin)) zmin = 0;
+      double m_fluid = 0;
+      for (std::size_t i = 0; i < s.P.size(); ++i)
+        if (s.is_fluid(i)) m_fluid += s.P.m[i];
+      double m_body = 0;
+      for (const auto& b : s.bodies) m_body += b.mass;
+      scale_ = (e.potential - m_fluid * s.prm.g * zmin) + (e.bodies - m_body * s.prm.g * zmin) + e.kinetic;
+      return std::nullopt;
+    }
+    const double rise = e.total() - e0_;
+    max_rise_ = std::max(max_rise_, rise);
+    if (scale_ > 0 && rise > o_.energy_margin * scale_)
+      return fmt::format("the mechanical energy rose by {:.4g} J{} ({:.1f} % of the energy scale {:.4g} J{}, limit "
+                         "{:.1f} %) since t = 0 at t = {:.6f} s (kinetic {:.4g}, potential {:.4g}, elastic {:.4g}, "
+                         "wall {:.4g}, bodies {:.4g}): energy is being created",
+                         rise, D == 2 ? "/m" : "", 100 * rise / scale_, scale_, D == 2 ? "/m" : "",
+                         100 * o_.energy_margin, s.time, e.kinetic, e.potential, e.elastic, e.wall, e.bodies);
+    return std::nullopt;
+  }
+};
+
+}  // namespace sph

@@ -1,0 +1,57 @@
+#pragma once
+// The time-step limit of the leapfrog of simulation.hpp, and what a blow-up most likely came
+// from (the line sphrun writes after "error: numerical blow-up").
+// The limit is measured (tests/stability/README.md): with a fixed dt = C h / c the solitary
+// case (h = dx = 0.02 m, cubic spline, c = 20 m/s) runs for C <= 1.10 and blows up for C >= 1.15
+// at the block's impact (fluid speeds of 3-4 m/s); still water passes the damping phase up to
+// C = 1.4. The adaptive step uses time.cfl = 0.25 of h / (c + max|v|), a factor 4.4 below it.
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "solver/solver_params.hpp"
+
+namespace sph {
+
+inline constexpr double kCourantLimit = 1.1;  // largest stable C of dt = C h / (c + max|v|), measured
+
+// The largest stable step at fluid speed vmax.
+template <int D>
+double stable_step_limit(const SolverParams<D>& p, double vmax = 0.0) {
+  return kCourantLimit * p.h / (p.c + vmax);
+}
+
+// A warning before the run when a fixed time step exceeds the limit at rest.
+template <int D>
+std::optional<std::string> time_step_warning(const SolverParams<D>& p) {
+  if (p.dt_fixed <= 0 || p.dt_fixed <= stable_step_limit(p)) return std::nullopt;
+  return fmt::format("time.dt = {:g} s is {:.2f} times the stability limit {:.3g} h / c = {:g} s (h = {:g} m, c = {:g} "
+                     "m/s): expect the run to blow up; use time.dt below {:g} s, or 0 (adaptive)",
+                     p.dt_fixed, p.dt_fixed / stable_step_limit(p), kCourantLimit, stable_step_limit(p), p.h, p.c,
+                     stable_step_limit(p));
+}
+
+// The most likely cause of a blow-up, from the parameters and the largest fluid speed seen.
+template <int D>
+std::string blowup_cause(const SolverParams<D>& p, double vmax) {
+  const double lim = stable_step_limit(p, vmax);
+  if (p.dt_fixed > 0 && p.dt_fixed > 0.9 * lim)
+    return fmt::format("the fixed time step time.dt = {:g} s is {:.2f} times the stability limit {:.3g} h / (c + "
+                       "max|v|) = {:.3g} s of the leapfrog (h = {:g} m, c = {:g} m/s, largest fluid speed {:.3g} "
+                       "m/s): reduce time.dt below {:.3g} s, or set it to 0 (adaptive)",
+                       p.dt_fixed, p.dt_fixed / lim, kCourantLimit, lim, p.h, p.c, vmax, 0.9 * lim);
+  if (p.dt_fixed <= 0 && p.cfl > 0.9 * kCourantLimit)
+    return fmt::format("time.cfl = {:g} is near or above the stability limit {:.3g} of the leapfrog: use 0.25 (the "
+                       "default)", p.cfl, kCourantLimit);
+  if (vmax > 0.2 * p.c)
+    return fmt::format("the sound speed physics.c = {:g} m/s is only {:.1f} times the largest fluid speed {:.3g} "
+                       "m/s; weak compressibility needs c of about 10 times it (density variations ~ (v/c)^2): "
+                       "raise physics.c", p.c, p.c / vmax, vmax);
+  return fmt::format("the time step is within its limit (time.{} = {:g}) and c = {:g} m/s is {:.0f} times the largest "
+                     "fluid speed {:.3g} m/s: raise physics.alpha (viscosity) or physics.D (wall repulsion), or refine "
+                     "resolution.h", p.dt_fixed > 0 ? "dt" : "cfl", p.dt_fixed > 0 ? p.dt_fixed : p.cfl, p.c,
+                     vmax > 0 ? p.c / vmax : 0.0, vmax);
+}
+
+}  // namespace sph

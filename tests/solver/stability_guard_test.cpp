@@ -1,0 +1,89 @@
+// The stability guard (solver/stability_guard.hpp) and the energy it watches
+// (solver/energy_budget.hpp): the wall potential is the integral of the repulsive force of eq. (6),
+// energy put into a run stops it with a message that says so, and a stable run passes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../validation/case_runner.hpp"
+#include "boundary/repulsive_force.hpp"
+#include "solver/stability_guard.hpp"
+
+namespace {
+
+std::string still_tank(double end) {
+  return "[case]\nname = \"tank\"\ndim = 2\n[resolution]\nh = 0.04\n[time]\nend = " + std::to_string(end) +
+         "\n[damping]\nmax_time = 0.5\n[domain]\nmin = [-0.1, -0.1]\nmax = [0.5, 0.5]\n" +
+         sph::test::tank_walls_2d(0.4) + "[[fluid]]\nmin = [0, 0]\nmax = [0.4, 0.2]\n";
+}
+
+}  // namespace
+
+// f = -dphi/dr for the repulsive force of eq. (6), and phi(r0) = 0.
+TEST(EnergyBudget, WallPotentialIsTheIntegralOfTheRepulsiveForce) {
+  const double D = 10.0, r0 = 0.02;
+  const sph::RepulsiveForce f{D, r0};
+  EXPECT_DOUBLE_EQ(sph::repulsive_potential(D, r0, r0), 0.0);
+  EXPECT_DOUBLE_EQ(sph::repulsive_potential(D, r0, 2 * r0), 0.0);
+  for (double r : {0.3 * r0, 0.5 * r0, 0.8 * r0, 0.95 * r0}) {
+    const double e = 1e-7;
+    const double dphi = (sph::repulsive_potential(D, r0, r + e) - sph::repulsive_potential(D, r0, r - e)) / (2 * e);
+    EXPECT_NEAR(-dphi, f.magnitude(r), 1e-5 * f.magnitude(r)) << r;
+    EXPECT_GT(sph::repulsive_potential(D, r0, r), 0.0);
+  }
+}
+
+// Still water: the guard lets it run, and its energy does not rise.
+TEST(StabilityGuard, StillWaterPasses) {
+  sph::test::CaseRun<2> c(still_tank(1.0));
+  c.opt.out_dir.clear();
+  sph::StabilityGuard<2, sph::CubicSpline<2>> guard;
+  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  hooks.check = [&](const auto& s) { return guard.check(s); };
+  const auto r = sph::run_case(*c.sim, c.opt, hooks);
+  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_LT(guard.longest_streak(), 8);
+  EXPECT_GT(guard.energy_scale(), 0);
+  EXPECT_LT(guard.max_energy_rise(), 0.01 * guard.energy_scale()) << guard.summary();
+  std::printf("%s\n", guard.summary().c_str());
+}
+
+// Energy put in from outside (every fluid velocity raised 2 % per step from t = 0.1 s) stops the run
+// on the energy check, with a message that names it.
+TEST(StabilityGuard, EnergyCreationStopsTheRun) {
+  sph::test::CaseRun<2> c(still_tank(1.0));
+  c.opt.out_dir.clear();
+  auto& sim = *c.sim;
+  sph::StabilityGuard<2, sph::CubicSpline<2>> guard;
+  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  hooks.check = [&](const auto& s) {
+    if (s.time > 0.1) {
+      sim.scale_fluid_velocity(1.02);
+    }
+    return guard.check(s);
+  };
+  const auto r = sph::run_case(sim, c.opt, hooks);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("the mechanical energy rose by"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("energy is being created"), std::string::npos) << r.error;
+  EXPECT_LT(sim.time, 1.0);
+  std::printf("stopped at t = %.3f s: %s\n", sim.time, r.error.c_str());
+}
+
+// The cause of a blow-up, by the parameters (solver/stability_limit.hpp).
+TEST(StabilityLimit, CauseNamesTheTimeStepOrTheSoundSpeed) {
+  sph::SolverParams<2> p;
+  p.h = 0.02;
+  p.c = 20;
+  EXPECT_FALSE(sph::time_step_warning(p));
+  p.dt_fixed = 1.5 * sph::kCourantLimit * p.h / p.c;
+  ASSERT_TRUE(sph::time_step_warning(p));
+  EXPECT_NE(sph::time_step_warning(p)->find("1.50 times the stability limit"), std::string::npos);
+  EXPECT_NE(sph::blowup_cause(p, 1.0).find("the fixed time step time.dt"), std::string::npos);
+  p.dt_fixed = 0;
+  p.c = 8;
+  EXPECT_NE(sph::blowup_cause(p, 2.8).find("raise physics.c"), std::string::npos);
+  p.c = 20;
+  p.cfl = 1.5;
+  EXPECT_NE(sph::blowup_cause(p, 1.0).find("time.cfl = 1.5"), std::string::npos);
+}
