@@ -14,8 +14,10 @@
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "solver/active_modules.hpp"
 #include "solver/runner.hpp"
 #include "solver/setup.hpp"
+#include "solver/stability_guard.hpp"
 
 namespace {
 
@@ -45,15 +47,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   fs::remove_all(fs::path(cli.out_dir) / "frames");
 
   sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies);
-  const std::size_t nf = sim.P.count(sph::Kind::Fluid), nb = sim.P.size() - nf;
-  std::string active = fmt::format("kernel {}; {} fluid + {} boundary particles; {} analytic walls", K::name, nf, nb,
-                                   sim.walls.size());
-  for (const auto& b : sim.bodies)
-    active += fmt::format("; rigid body '{}' ({:g} {}, motion {})", b.name, b.mass, D == 2 ? "kg/m" : "kg",
-                          b.free[D - 1] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
-  active += opt.damping ? fmt::format("; damping phase (alpha {:g}, {:g}-{:g} s)", opt.damp_alpha, opt.damp_min,
-                                      opt.damp_max)
-                        : "; no damping phase";
+  const std::size_t nf = sim.P.count(sph::Kind::Fluid);
   std::ofstream log(fs::path(cli.out_dir) / "run.log");
   auto say = [&](const std::string& s) {
     log << s << "\n";
@@ -62,9 +56,10 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   };
   say(fmt::format("sphrun {} ({}D): {}", in["case"].str("name"), D, cli.case_file));
   say(fmt::format("threads: {}", omp_get_max_threads()));
-  say("active: " + active);
+  say(sph::format_active_modules(sph::active_modules(sim, in, opt)));
   say(fmt::format("h = {:g} m, dx = {:g} m, c = {:g} m/s, alpha = {:g}, epsilon = {:g}, D = {:g} m^2/s^2, r0 = {:g} m",
                   prm.h, prm.dx, prm.c, prm.alpha, prm.epsilon, prm.D_rep, prm.r0));
+  if (auto w = sph::time_step_warning(prm)) say("warning: " + *w);
 
   std::ofstream energy(fs::path(cli.out_dir) / "energy.csv");
   energy << "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles\n";
@@ -109,14 +104,21 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     if (!s.bodies.empty()) record_bodies(s);
     for (auto& m : monitors) m->sample(s);
   };
+  sph::StabilityGuard<D, K> guard;  // growing oscillation, energy (stability_guard.hpp)
+  hooks.check = [&](const sph::Simulation<D, K>& s) { return guard.check(s); };
   const sph::RunResult r = sph::run_case(sim, opt, hooks);
   if (bodies.is_open()) bodies.flush();
   if (opt.damping)
     say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
                     "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));
+  say(guard.summary());
   if (!r.ok) {
     say("error: numerical blow-up: " + r.error);
-    say(fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir));
+    say("cause: " + guard.cause(sim));
+    say(r.frames > 0 ? fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir)
+                     : std::string("no frame was written (the run stopped before t = 0)"));
+    if (cli.quiet)  // the error is on stderr even with -q
+      std::cerr << "sphrun: error: numerical blow-up: " << r.error << "\nsphrun: cause: " << guard.cause(sim) << "\n";
     return 4;
   }
   const double ps = static_cast<double>(r.steps) * sim.P.size() / std::max(r.wall, 1e-9);

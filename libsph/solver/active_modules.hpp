@@ -1,0 +1,71 @@
+#pragma once
+// What a run models, derived from its case: the solver enables a module only when the scene has
+// it (a body loop only with [[body]], outflow compaction only with [[outflow]], the wall loop
+// only with analytic walls, density diffusion only with physics.delta > 0), and sphrun's log
+// lists the modules, active and inactive (one line each: "active: ...", "inactive: ...").
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "params/case_input.hpp"
+#include "solver/runner.hpp"
+#include "solver/simulation.hpp"
+
+namespace sph {
+
+struct ActiveModule {
+  std::string name;
+  bool active = false;
+  std::string detail;  // what it is in this case ("" when inactive)
+};
+
+template <int D, class K>
+std::vector<ActiveModule> active_modules(const Simulation<D, K>& sim, const CaseInput& in, const RunOptions& opt) {
+  std::vector<ActiveModule> m;
+  auto add = [&](std::string name, bool on, std::string detail) { m.push_back({std::move(name), on, on ? detail : ""}); };
+  const std::size_t nf = sim.P.count(Kind::Fluid), nb = sim.P.count(Kind::Boundary), nbody = sim.P.count(Kind::Body);
+  add("dimension", true, fmt::format("{}D{}", D, D == 2 ? " (per unit width)" : ""));
+  add("kernel", true, fmt::format("{} (support 2h, h = {:g} m, h/dx = {:g})", K::name, sim.prm.h, sim.prm.h / sim.prm.dx));
+  add("fluid", true, fmt::format("{} particles", nf));
+  std::size_t planes = 0, patches = 0, gates = 0;
+  for (const auto& w : sim.walls) {
+    (w.type == AnalyticWall<D>::Type::Plane ? planes : patches)++;
+    gates += w.gate;
+  }
+  add("analytic walls", !sim.walls.empty(), fmt::format("{} ({} planes, {} patches)", sim.walls.size(), planes, patches));
+  add("wall particles", nb > 0, fmt::format("{} boundary particles", nb));
+  std::string bodies;
+  for (const auto& b : sim.bodies)
+    bodies += fmt::format("{}'{}' {:g} {} {}", bodies.empty() ? "" : ", ", b.name, b.mass, D == 2 ? "kg/m" : "kg",
+                          b.free[up_axis<D>()] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
+  add("rigid bodies", !sim.bodies.empty(), fmt::format("{} ({} particles): {}", sim.bodies.size(), nbody, bodies));
+  add("gates", gates > 0, fmt::format("{} (removed at t = 0)", gates));
+  add("outflow", !opt.outflow.empty(), fmt::format("{} region(s)", opt.outflow.size()));
+  std::size_t force = 0, probe = 0, gauge = 0;
+  for (const ParamSet& e : in.list("monitor")) {
+    const std::string& t = e.str("type");
+    (t == "force" ? force : t == "probe" ? probe : gauge)++;
+  }
+  add("monitors", force + probe + gauge > 0, fmt::format("{} force, {} probe, {} gauge", force, probe, gauge));
+  add("delta-SPH", sim.prm.delta > 0, fmt::format("delta = {:g}", sim.prm.delta));
+  add("XSPH", sim.prm.epsilon > 0, fmt::format("epsilon = {:g}", sim.prm.epsilon));
+  add("artificial viscosity", sim.prm.alpha > 0, fmt::format("alpha = {:g}", sim.prm.alpha));
+  add("damping phase", opt.damping, fmt::format("alpha {:g}, {:g}-{:g} s", opt.damp_alpha, opt.damp_min, opt.damp_max));
+  add("fixed time step", sim.prm.dt_fixed > 0, fmt::format("dt = {:g} s", sim.prm.dt_fixed));
+  return m;
+}
+
+// The two log lines: "active: name (detail); ..." and "inactive: name, ...".
+inline std::string format_active_modules(const std::vector<ActiveModule>& m) {
+  std::string on, off;
+  for (const auto& e : m) {
+    if (e.active)
+      on += fmt::format("{}{} {}", on.empty() ? "" : "; ", e.name, e.detail);
+    else
+      off += fmt::format("{}{}", off.empty() ? "" : ", ", e.name);
+  }
+  return "active: " + on + "\ninactive: " + (off.empty() ? "none" : off);
+}
+
+}  // namespace sph
