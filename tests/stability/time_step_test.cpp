@@ -1,0 +1,96 @@
+// A fixed time step 1.5 times the stability limit (stability_limit.hpp), through the real
+// sphgeom and sphrun on the falling-block case at h = 0.02 m: sphrun must stop with exit 4 and
+// say on stderr and in run.log that the time step is the cause, and keep no frame of garbage:
+// every frame it wrote has the density of a sane state.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/frame.hpp"
+#include "io/frame_list.hpp"
+#include "solver/stability_limit.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = std::string(SPH_BINARY_DIR) + "/tools/";
+const std::string kCase = std::string(SPH_SOURCE_DIR) + "/pipelines/solitary/solitary.toml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Runs a shell command; its exit status (128 + signal when killed).
+int sh(const std::string& cmd) {
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+}
+
+struct Blowup {
+  int code = -1;
+  std::string err, log;
+  std::vector<std::string> frames;
+};
+
+// sphgeom + sphrun with a fixed dt of `factor` times the limit; extra sphgeom --set arguments.
+Blowup run_at(double factor, const std::string& dir, const std::string& geom_sets) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const double dt = factor * sph::kCourantLimit * 0.02 / 20.0;
+  EXPECT_EQ(sh(kBin + "sphgeom " + kCase + " -o " + dir + "/case.h5 --set resolution.h=0.02 " + geom_sets + " > " +
+               dir + "/geom.txt"), 0);
+  Blowup b;
+  b.code = sh("OMP_NUM_THREADS=1 timeout 120 " + kBin + "sphrun " + dir + "/case.h5 -o " + dir + "/run -q --set " +
+              "time.end=1.0 --set time.dt=" + std::to_string(dt) + " 2> " + dir + "/stderr");
+  b.err = slurp(dir + "/stderr");
+  b.log = slurp(dir + "/run/run.log");
+  if (fs::is_directory(dir + "/run/frames")) b.frames = sph::list_frames(dir + "/run");
+  return b;
+}
+
+void expect_time_step_named(const Blowup& b) {
+  EXPECT_EQ(b.code, 4) << b.err;
+  EXPECT_NE(b.err.find("sphrun: error: numerical blow-up"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("cause: the fixed time step time.dt"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("times the stability limit"), std::string::npos) << b.err;
+  EXPECT_NE(b.log.find("warning: time.dt"), std::string::npos) << b.log;  // said before the run, too
+  EXPECT_NE(b.log.find("cause: the fixed time step time.dt"), std::string::npos) << b.log;
+}
+
+}  // namespace
+
+// With the damping phase: the blow-up comes in it, before any frame.
+TEST(FixedStep, AboveLimitStopsInTheDampingPhase) {
+  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_damped", "");
+  expect_time_step_named(b);
+  EXPECT_NE(b.err.find("during the damping phase"), std::string::npos) << b.err;
+  EXPECT_TRUE(b.frames.empty());
+  std::printf("%s", b.err.c_str());
+}
+
+// Without it (hydrostatic start): the blow-up comes in the main phase; the frames written before
+// the stop hold a sane state (density within 5 % of rho0, as in a stable run).
+TEST(FixedStep, AboveLimitStopsBeforeGarbageFrames) {
+  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_hydro",
+                        "--set damping.enabled=false --set physics.initial_density=\\\"hydrostatic\\\"");
+  expect_time_step_named(b);
+  ASSERT_FALSE(b.frames.empty());
+  double dev = 0;
+  for (const auto& f : b.frames) {
+    const sph::Frame fr = sph::read_frame(f);
+    for (std::size_t i = 0; i < fr.size(); ++i)
+      if (fr.kind[i] == 0) dev = std::max(dev, std::abs(fr.rho[i] / 1000.0 - 1.0));
+  }
+  std::printf("%zu frames before the stop, largest |rho/rho0 - 1| in them %.4f\n%s", b.frames.size(), dev,
+              b.err.c_str());
+  EXPECT_LT(dev, 0.05);
+}
