@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "crop.hpp"
 #include "lattice_fill.hpp"
 #include "neighbour/cell_list.hpp"
 #include "params/input_error.hpp"
@@ -210,8 +211,14 @@ struct Builder {
       total += n;
       if (n > worst) { worst = n; worst_where = where; worst_what = what; }
     };
+    const ParamSet& dom = in["domain"];
+    const bool cropped = dom.has("crop_min") && dom.has("crop_max");
     for (const ParamSet& f : in.list("fluid")) {
-      const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
+      Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
+      if (cropped) {  // what the crop keeps
+        lo = lo.cwiseMax(dom.vec<D>("crop_min"));
+        hi = hi.cwiseMin(dom.vec<D>("crop_max"));
+      }
       double n = 1;
       for (int d = 0; d < D; ++d) n *= hi[d] > lo[d] ? std::floor((hi[d] - lo[d]) / dx + 1e-9) + 1 : 0;
       account(n, f.where("min"),
@@ -327,8 +334,60 @@ struct Builder {
     for (std::size_t k = 0; k < bp.size(); ++k)
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
     cd.bodies = bodies;
-    if (sum) summarize(cd, *sum);
+    const CropResult<D> cr = crop(cd, dom);
+    if (sum) {
+      summarize(cd, *sum);
+      sum->crop = cr.text() + crop_notes(cr);
+    }
     return cd;
+  }
+
+  // [domain] crop_min, crop_max (crop.hpp): drop the particles outside the box.
+  CropResult<D> crop(CaseData<D>& cd, const ParamSet& dom) const {
+    const bool has_lo = dom.has("crop_min"), has_hi = dom.has("crop_max");
+    if (!has_lo && !has_hi) return {};
+    if (!has_lo || !has_hi)
+      throw InputError(dom.where(has_lo ? "crop_min" : "crop_max") +
+                       ": give both crop_min and crop_max (the corners of the box to keep)");
+    const Vec<D> lo = dom.vec<D>("crop_min"), hi = dom.vec<D>("crop_max");
+    for (int d = 0; d < D; ++d)
+      if (!(hi[d] > lo[d])) throw InputError(dom.where("crop_max") + ": must exceed 'crop_min' in every coordinate");
+    for (const ParamSet& b : in.list("body")) {
+      const Vec<D> bl = b.vec<D>("min"), bh = b.vec<D>("max");
+      for (int d = 0; d < D; ++d)
+        if (bl[d] < lo[d] || bh[d] > hi[d])
+          throw InputError(fmt::format("{}: the body '{}' [{}] - [{}] is not inside the crop box [{}] - [{}] "
+                                       "([domain] crop_min, crop_max); a body cannot be cut", b.where("min"),
+                                       b.str("tag"), str(bl), str(bh), str(lo), str(hi)));
+    }
+    CropResult<D> r = crop_particles<D>(cd.particles, lo, hi);
+    if (cd.particles.count(Kind::Fluid) == 0)
+      throw InputError(fmt::format("{}: the crop box [{}] - [{}] holds no fluid particle", dom.where("crop_min"),
+                                   str(lo), str(hi)));
+    return r;
+  }
+
+  // A note for every crop face that cuts through fluid with no analytic plane along it: the water
+  // will run out through the cut.
+  std::string crop_notes(const CropResult<D>& r) const {
+    std::string out;
+    const char* ax[] = {"x", "y", "z"};
+    for (int f = 0; f < 2 * D; ++f) {
+      if (r.fluid_by_face[f] == 0) continue;
+      const int d = f / 2;
+      const double at = f % 2 ? r.hi[d] : r.lo[d];
+      bool wall = false;
+      for (const auto& w : walls) {
+        if (w.type != AnalyticWall<D>::Type::Plane) continue;
+        const double inward = f % 2 ? -w.normal[d] : w.normal[d];
+        wall = wall || (inward > 0.999 && std::abs(w.point[d] - at) <= dx);
+      }
+      if (!wall)
+        out += fmt::format("note: the crop cuts through fluid at {} = {:g} ({} fluid particles dropped there) and no "
+                           "analytic wall lies along it: the water will run out through the cut; declare a [[wall]] "
+                           "there, or an [[outflow]]\n", ax[d], at, r.fluid_by_face[f]);
+    }
+    return out;
   }
 
   bool clear_of_boundaries(const Vec<D>& p, const std::vector<Vec<D>>& bp, const CellList<D>& bcells,
@@ -418,7 +477,7 @@ std::string BuildSummary::text() const {
   }
   out += fmt::format("total: {} fluid, {} boundary particles, {} analytic walls; fluid mass {:.4g} {}\n", fluid,
                      boundary, walls, fluid_mass, dim == 2 ? "kg/m (2D: per unit width)" : "kg");
-  return out;
+  return out + crop;
 }
 
 template <int D>

@@ -22,6 +22,7 @@ struct BuildSummary {
   double dx = 0, h = 0, r0 = 0, D_rep = 0, boundary_spacing = 0;
   double fluid_mass = 0;  // kg (kg/m in 2D)
   int dim = 3;
+  std::string crop;          // the crop report and its notes (crop.hpp); "" = no crop
   std::string text() const;  // the report sphgeom prints
 };
 

@@ -69,6 +69,10 @@ Schema build() {
       "Computational box: a fluid particle leaving it stops the run with an error.", {
       vec("min", "m", "lower corner"),
       vec("max", "m", "upper corner"),
+      vec("crop_min", "m", "lower corner of the crop box: sphgeom drops the fluid and boundary particles outside "
+                           "[crop_min, crop_max] (analytic walls stay; rigid bodies must lie inside); empty = no crop",
+          false, ""),
+      vec("crop_max", "m", "upper corner of the crop box (with crop_min)", false, ""),
   }});
 
   s.sections.push_back({"wall", true,
