@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "case_builder.hpp"
+#include "cost_estimate.hpp"
 #ifdef SPH_HAVE_VTK
 #include "io/frame.hpp"
 #include "vtu_writer.hpp"
@@ -24,21 +25,15 @@ namespace {
 
 template <int D>
 int build(const sph::CaseInput& in, const std::string& text, const std::vector<std::string>& sets,
-          const std::string& out, const std::string& preview) {
+          const std::string& out, const std::string& preview, int threads) {
   sph::BuildSummary sum;
   sph::CaseData<D> cd = sph::build_case<D>(in, &sum);
   cd.source = text;
   cd.source_file = in.file;
   for (const auto& s : sets) cd.overrides += s + "\n";
   std::cout << fmt::format("sphgeom: {} ({}D) from {}\n", in["case"].str("name"), D, in.file) << sum.text();
-  const double bytes = 200.0 * cd.particles.size();
-  std::cout << fmt::format("estimated solver memory: {:.1f} MB\n", bytes / 1e6);
-  // cost: dt ~ cfl h / c (the CFL limit at rest), at about 1e6 particle-steps/s per core
-  // (measured: pipelines/bench/dambreak3d.toml, `make -f Makefile.cases bench`)
-  const double steps_per_s = in["physics"].real("c") / (in["time"].real("cfl") * in["resolution"].real("h"));
-  const double nfl = static_cast<double>(cd.particles.count(sph::Kind::Fluid));
-  std::cout << fmt::format("estimated cost: {:.0f} steps per simulated second, about {:.0f} s of wall time per "
-                           "simulated second on 2 cores\n", steps_per_s, nfl * steps_per_s / 2e6);
+  const sph::CostEstimate est = sph::estimate_cost<D>(in, cd.particles, threads);  // cost_estimate.hpp
+  std::cout << est.text() << est.line();
   if (!out.empty()) {
     const auto parent = std::filesystem::path(out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
@@ -90,6 +85,9 @@ int main(int argc, char** argv) {
   app.add_flag("--describe", describe, "list every case-file section and parameter (unit, range, default, help)");
   app.add_flag("--template", tmpl, "print the annotated case-file template (as in pipelines/template.toml)");
   app.add_flag("--dry-run", dry, "build and print the summary without writing the case file");
+  int threads = 1;
+  app.add_option("--threads", threads, "threads sphrun will use, for the wall-time estimate")
+      ->capture_default_str()->check(CLI::Range(1, 1024));
   std::string preview;
   app.add_option("--preview", preview,
                  "also write the particles (fluid and boundary) as a VTU file for ParaView, e.g. build/preview.vtu");
@@ -126,7 +124,8 @@ int main(int argc, char** argv) {
     ss << f.rdbuf();
     const std::string text = ss.str();
     const std::string target = dry ? std::string() : out;
-    return in.dim == 2 ? build<2>(in, text, sets, target, preview) : build<3>(in, text, sets, target, preview);
+    return in.dim == 2 ? build<2>(in, text, sets, target, preview, threads)
+                       : build<3>(in, text, sets, target, preview, threads);
   } catch (const sph::InputError& e) {
     std::cerr << "sphgeom: error: " << e.what() << "\n";
     return 1;

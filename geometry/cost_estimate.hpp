@@ -1,0 +1,72 @@
+#pragma once
+// sphgeom's estimate of what sphrun will take, before the run: particles, steps, peak memory and
+// wall time. The step is the adaptive one, dt = cfl h / (c + v) with v = sqrt(2 g H) the speed
+// of a fall over the height H between the lowest fluid particle and the highest fluid or body
+// particle (or time.dt when fixed); the damping phase is counted at its longest (max_time),
+// plus one step per frame (the runner lands on output times). Memory and throughput are
+// calibrated from measured runs (pipelines/convergence/README.md): peak resident memory
+// kBaseBytes + kBytesPerParticle N, and particle-steps per second per thread by dimension;
+// below Simulation::kParallelMin particles the solver runs on one thread.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/particles.hpp"
+#include "params/case_input.hpp"
+
+namespace sph {
+
+struct CostEstimate {
+  std::size_t particles = 0, fluid = 0;
+  double damping_steps = 0, steps = 0;  // main phase
+  double memory_mb = 0, wall_s = 0;
+  int threads = 1;
+
+  // One line a pipeline can read (key value pairs), and one for people.
+  std::string line() const {
+    return fmt::format("estimate: particles {} fluid {} damping_steps {:.0f} steps {:.0f} memory_mb {:.1f} wall_s {:.1f} "
+                       "threads {}\n", particles, fluid, damping_steps, steps, memory_mb, wall_s, threads);
+  }
+  std::string text() const {
+    return fmt::format("estimated run: {} particles, up to {:.0f} damping steps + {:.0f} steps, peak memory about {:.0f} "
+                       "MB, wall time about {:.0f} s on {} thread{}\n", particles, damping_steps, steps, memory_mb,
+                       wall_s, threads, threads > 1 ? "s" : "");
+  }
+};
+
+inline constexpr double kBaseBytes = 24e6;         // resident size of sphrun before the particles
+inline constexpr double kBytesPerParticle = 600.0;  // peak resident bytes per particle
+inline constexpr double kStepsPerSecond2D = 7.0e5;  // particle-steps per second and thread, 2D
+inline constexpr double kStepsPerSecond3D = 4.0e5;  // the same, 3D
+inline constexpr double kParallelEfficiency = 0.9;  // per extra thread (measured 1.79 on 2)
+inline constexpr std::size_t kParallelMinParticles = 4096;
+
+template <int D>
+CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threads) {
+  CostEstimate e;
+  e.particles = P.size();
+  e.fluid = P.count(Kind::Fluid);
+  double zlo = 1e300, zhi = -1e300;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double z = P.x[up_axis<D>()][i];
+    if (P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) zlo = std::min(zlo, z);
+    if (P.kind[i] != static_cast<std::uint8_t>(Kind::Boundary)) zhi = std::max(zhi, z);
+  }
+  const double g = in["physics"].real("g"), c = in["physics"].real("c"), h = in["resolution"].real("h");
+  const double cfl = in["time"].real("cfl"), dt_fixed = in["time"].real("dt");
+  const double v = zhi > zlo ? std::sqrt(2.0 * g * (zhi - zlo)) : 0.0;
+  const double dt = dt_fixed > 0 ? dt_fixed : cfl * h / (c + v);
+  const double dt_rest = dt_fixed > 0 ? dt_fixed : cfl * h / c;
+  const double t_end = in["time"].real("end"), interval = in["output"].real("interval");
+  e.damping_steps = in["damping"].flag("enabled") ? std::ceil(in["damping"].real("max_time") / dt_rest) : 0.0;
+  e.steps = std::ceil(t_end / dt) + std::ceil(t_end / interval);
+  e.memory_mb = (kBaseBytes + kBytesPerParticle * e.particles) / 1e6;
+  e.threads = e.particles < kParallelMinParticles ? 1 : std::max(threads, 1);
+  const double rate = (D == 2 ? kStepsPerSecond2D : kStepsPerSecond3D) * (1.0 + kParallelEfficiency * (e.threads - 1));
+  e.wall_s = (e.damping_steps + e.steps) * e.particles / rate;
+  return e;
+}
+
+}  // namespace sph
