@@ -17,6 +17,7 @@ namespace sph {
 
 struct BlockSample {
   double time, Z, V;
+  bool stopped = false;  // the body has stopped within 2h of the floor (Section 2.3)
 };
 
 // Reads the samples of body `name` (all bodies if empty) from bodies.csv.
@@ -36,6 +37,7 @@ inline std::vector<BlockSample> read_block_motion(const std::string& path, const
     return -1;
   };
   const bool three_d = col("pos_z", "pos_z") >= 0;
+  const int is = col("stopped", "");
   const int iz = three_d ? col("pos_z", "") : col("pos_y", "");
   const int iv = three_d ? col("vel_z", "") : col("vel_y", "");
   if (iz < 0 || iv < 0 || cols.size() < 3 || cols[0] != "time_s")
@@ -50,19 +52,20 @@ inline std::vector<BlockSample> read_block_motion(const std::string& path, const
     if (v.size() != cols.size())
       throw InputError(fmt::format("{}:{}: {} fields, expected {} (truncated file?)", path, line_no, v.size(), cols.size()));
     if (!name.empty() && v[1] != name) continue;
-    out.push_back({std::stod(v[0]), std::stod(v[iz]) - floor, -std::stod(v[iv])});
+    out.push_back({std::stod(v[0]), std::stod(v[iz]) - floor, -std::stod(v[iv]), is >= 0 && v[is] == "1"});
   }
   return out;
 }
 
-// RMS of (V - V_eq11) / sqrt(g d) over the samples with Z/d in (z_lo, z_hi).
+// RMS of (V - V_eq11) / sqrt(g d) over the samples with Z/d in (z_lo, z_hi) while the body moves
+// (once stopped at 2h its Z stays put and V = 0: those samples are not the sinking of eq. 11).
 inline double block_rms_deviation(const std::vector<BlockSample>& s, double d, double g, double mass_per_width,
                                   double rho, double L, double z_lo = 0.05, double z_hi = 0.999) {
   double sum = 0;
   int n = 0;
   for (const auto& b : s) {
     const double zd = b.Z / d;
-    if (zd <= z_lo || zd >= z_hi) continue;
+    if (zd <= z_lo || zd >= z_hi || b.stopped) continue;
     const double e = b.V / std::sqrt(g * d) - solitary::sinking_velocity(zd, mass_per_width, rho, L);
     sum += e * e;
     ++n;
