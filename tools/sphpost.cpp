@@ -71,14 +71,14 @@ int surface_csv(const std::string& frame, const std::string& out, double x0, dou
 
 // Crest position and amplitude per frame, with the window summary (A, celerity).
 int wave_csv(const std::string& run_dir, const std::string& out, double d, double x0, double x1, double w0,
-             double w1, double g, const std::string& summary) {
+             double w1, double g, const std::string& summary, double y0) {
   std::vector<sph::CrestSample> s;
   double level = std::nan("");  // still-water level measured at t = 0 (before the wave)
   for (const auto& path : sph::list_frames(run_dir)) {
     const sph::Frame f = sph::read_frame(path);
     if (f.time < 0) continue;
-    if (!std::isfinite(level)) level = sph::still_level(f, x0, x1, f.dx);
-    s.push_back(sph::find_crest(f, level, x0, x1, 0.25 * f.dx));
+    if (!std::isfinite(level)) level = sph::still_level(f, x0, x1, f.dx, y0);
+    s.push_back(sph::find_crest(f, level, x0, x1, 0.25 * f.dx, y0));
   }
   const sph::WaveSummary w = sph::summarize_wave(s, w0, w1, 0.05 * d);
   std::ofstream o(out + ".tmp");
@@ -118,8 +118,10 @@ int block_csv(const std::string& run_dir, const std::string& out, const std::str
   }
   o.close();
   std::filesystem::rename(out + ".tmp", out);
-  std::cout << fmt::format("block: RMS of V/sqrt(gd) - eq. (11) = {:.4f} over 0.05 < Z/d < 1 ({} samples); "
-                           "peak V = {:.3f} m/s\n", sph::block_rms_deviation(s, d, g, mpw, rho, L), s.size(),
+  const auto moving = std::count_if(s.begin(), s.end(), [](const sph::BlockSample& b) { return !b.stopped; });
+  std::cout << fmt::format("block: RMS of V/sqrt(gd) - eq. (11) = {:.4f} over 0.05 < Z/d < 1 while it moves ({} of {} "
+                           "samples); peak V = {:.3f} m/s\n", sph::block_rms_deviation(s, d, g, mpw, rho, L), moving,
+                           s.size(),
                            [&] { double m = 0; for (const auto& b : s) m = std::max(m, b.V); return m; }());
   return 0;
 }
@@ -195,6 +197,9 @@ int main(int argc, char** argv) {
   wave->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str();
   std::string wave_summary;
   wave->add_option("--summary", wave_summary, "also write A, A/d and the celerity (with eq. 10) to this CSV file");
+  double wave_y = 0;
+  wave->add_option("--y", wave_y, "3D only: track the crest along the line y = this [m] (e.g. the flume centreline)")
+      ->capture_default_str();
   std::string block_run, block_name;
   double bmass = 38.2, bwidth = 0.4, blen = 0.3, brho = 1000;
   auto* block = app.add_subcommand("block", "falling-block penetration Z(t) and speed V(t) from RUN/bodies.csv, "
@@ -235,7 +240,7 @@ int main(int argc, char** argv) {
     if (*front) return front_csv(front_run, out, width, layer, gravity);
     if (*block) return block_csv(block_run, out, block_name, depth, gravity, bmass, bwidth, blen, brho);
     if (*surface) return surface_csv(surf_frame, out, sx0, sx1, sstep, sy0);
-    if (*wave) return wave_csv(wave_run, out, depth, wx0, wx1, ww0, ww1, gravity, wave_summary);
+    if (*wave) return wave_csv(wave_run, out, depth, wx0, wx1, ww0, ww1, gravity, wave_summary, wave_y);
 #ifdef SPH_HAVE_VTK
     if (*vtk) {
       if (vtk_dir.empty()) vtk_dir = (std::filesystem::path(run_dir) / "vtk").string();

@@ -94,7 +94,11 @@ class FreeSurface {
     return std::nan("");
   }
 
-  double eta_x(double x) const { return eta(&x); }
+  // eta at x (2D), or at (x, y) in 3D (a 3D frame needs both coordinates)
+  double eta_x(double x, double y = 0.0) const {
+    const double xh[2] = {x, y};
+    return eta(xh);
+  }
 
  private:
   FluidCloud c_;

@@ -29,12 +29,12 @@ struct WaveSummary {
 // Mean free-surface height over [x_min, x_max] (the still-water level as the free-surface
 // method sees it: the particle set's surface lies about dx/2 above the nominal depth, since
 // the first row sits r0 = dx above the bed).
-inline double still_level(const Frame& f, double x_min, double x_max, double step) {
+inline double still_level(const Frame& f, double x_min, double x_max, double step, double y = 0.0) {
   FreeSurface fs(f);
   double s = 0;
   int n = 0;
   for (double x = x_min; x <= x_max + 1e-12; x += step) {
-    const double e = fs.eta_x(x);
+    const double e = fs.eta_x(x, y);
     if (std::isfinite(e)) {
       s += e;
       ++n;
@@ -43,7 +43,8 @@ inline double still_level(const Frame& f, double x_min, double x_max, double ste
   return n ? s / n : std::nan("");
 }
 
-inline CrestSample find_crest(const Frame& f, double d, double x_min, double x_max, double step) {
+// y: 3D only, the line y = const along which the crest is tracked.
+inline CrestSample find_crest(const Frame& f, double d, double x_min, double x_max, double step, double y = 0.0) {
   FreeSurface fs(f);
   CrestSample c;
   c.time = f.time;
@@ -51,7 +52,7 @@ inline CrestSample find_crest(const Frame& f, double d, double x_min, double x_m
   std::vector<std::pair<double, double>> prof;
   std::size_t top = 0;
   for (double x = x_min; x <= x_max + 1e-12; x += step) {
-    const double e = fs.eta_x(x);
+    const double e = fs.eta_x(x, y);
     if (!std::isfinite(e)) continue;
     prof.emplace_back(x, e - d);
     if (e - d > c.A) {
