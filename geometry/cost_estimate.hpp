@@ -2,11 +2,13 @@
 // sphgeom's estimate of what sphrun will take, before the run: particles, steps, peak memory and
 // wall time. The step is the adaptive one, dt = cfl h / (c + v) with v = sqrt(2 g H) the speed
 // of a fall over the height H between the lowest fluid particle and the highest fluid or body
-// particle (or time.dt when fixed); the damping phase is counted at its longest (max_time),
-// plus one step per frame (the runner lands on output times). Memory and throughput are
-// calibrated from measured runs (pipelines/convergence/README.md): peak resident memory
-// kBaseBytes + kBytesPerParticle N, and particle-steps per second per thread by dimension;
-// below Simulation::kParallelMin particles the solver runs on one thread.
+// particle (or time.dt when fixed), plus one step per frame (the runner lands on output times);
+// the damping phase ends when the RMS speed falls below v_tol, which cannot be known before: it
+// is counted at the middle of [min_time, max_time]. The work of a step is in the loops over the
+// fluid particles, each visiting its neighbours, about (h/dx)^D times those at h = dx. Memory
+// and throughput are calibrated from measured runs (pipelines/convergence/README.md): peak
+// resident memory kBaseBytes + kBytesPerParticle N, and fluid particle-steps per second of CPU
+// by dimension; below kParallelMinParticles particles the solver runs on one thread.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -30,16 +32,16 @@ struct CostEstimate {
                        "threads {}\n", particles, fluid, damping_steps, steps, memory_mb, wall_s, threads);
   }
   std::string text() const {
-    return fmt::format("estimated run: {} particles, up to {:.0f} damping steps + {:.0f} steps, peak memory about {:.0f} "
+    return fmt::format("estimated run: {} particles, about {:.0f} damping steps + {:.0f} steps, peak memory about {:.0f} "
                        "MB, wall time about {:.0f} s on {} thread{}\n", particles, damping_steps, steps, memory_mb,
                        wall_s, threads, threads > 1 ? "s" : "");
   }
 };
 
-inline constexpr double kBaseBytes = 24e6;         // resident size of sphrun before the particles
-inline constexpr double kBytesPerParticle = 600.0;  // peak resident bytes per particle
-inline constexpr double kStepsPerSecond2D = 7.0e5;  // particle-steps per second and thread, 2D
-inline constexpr double kStepsPerSecond3D = 4.0e5;  // the same, 3D
+inline constexpr double kBaseBytes = 17e6;         // resident size of sphrun before the particles
+inline constexpr double kBytesPerParticle = 450.0;  // peak resident bytes per particle
+inline constexpr double kStepsPerSecond2D = 1.8e6;  // fluid particle-steps per CPU second, 2D, h = dx
+inline constexpr double kStepsPerSecond3D = 5.3e5;  // the same, 3D
 inline constexpr double kParallelEfficiency = 0.9;  // per extra thread (measured 1.79 on 2)
 inline constexpr std::size_t kParallelMinParticles = 4096;
 
@@ -60,12 +62,14 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   const double dt = dt_fixed > 0 ? dt_fixed : cfl * h / (c + v);
   const double dt_rest = dt_fixed > 0 ? dt_fixed : cfl * h / c;
   const double t_end = in["time"].real("end"), interval = in["output"].real("interval");
-  e.damping_steps = in["damping"].flag("enabled") ? std::ceil(in["damping"].real("max_time") / dt_rest) : 0.0;
+  const double t_damp = 0.5 * (in["damping"].real("min_time") + in["damping"].real("max_time"));
+  e.damping_steps = in["damping"].flag("enabled") ? std::ceil(t_damp / dt_rest) : 0.0;
   e.steps = std::ceil(t_end / dt) + std::ceil(t_end / interval);
   e.memory_mb = (kBaseBytes + kBytesPerParticle * e.particles) / 1e6;
-  e.threads = e.particles < kParallelMinParticles ? 1 : std::max(threads, 1);
+  e.threads = e.particles <= kParallelMinParticles ? 1 : std::max(threads, 1);
   const double rate = (D == 2 ? kStepsPerSecond2D : kStepsPerSecond3D) * (1.0 + kParallelEfficiency * (e.threads - 1));
-  e.wall_s = (e.damping_steps + e.steps) * e.particles / rate;
+  const double neighbours = std::pow(in["resolution"].real("h_over_dx"), D);
+  e.wall_s = (e.damping_steps + e.steps) * e.fluid * neighbours / rate;
   return e;
 }
 
