@@ -18,15 +18,8 @@ done
 # wall) are not a load a structure feels, so peak_N is the peak of a 0.02 s moving average
 # (peaks_raw.csv has the unsmoothed maxima).
 SMOOTH=0.02
-peak_of() {  # file column -> "peak time" of the moving average, and the raw maximum
-  awk -F, -v c="$2" -v w="$SMOOTH" 'NR > 1 { n++; t[n] = $1; f[n] = $c + 0 }
-    END { lo = 1; hi = 0; s = 0; best = -1e30; bt = 0; raw = -1e30; rt = 0
-      for (i = 1; i <= n; i++) {
-        while (hi < n && t[hi + 1] <= t[i] + w / 2) { hi++; s += f[hi] }
-        while (t[lo] < t[i] - w / 2) { s -= f[lo]; lo++ }
-        m = s / (hi - lo + 1); if (m > best) { best = m; bt = t[i] }
-        if (f[i] > raw) { raw = f[i]; rt = t[i] } }
-      print best, bt, raw, rt }' "$1"
+peak_of() {  # file column -> "peak time" of the moving average, the raw maximum, the noise
+  awk -F, -v c="$2" -v w="$SMOOTH" -f "$here/force_peak.awk" "$1"
 }
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks.csv"
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks_raw.csv"
@@ -34,7 +27,7 @@ for part in front_wall:2 roof:4 house:2; do
   name=${part%%:*}; col=${part##*:}
   ref=""; rref=""
   for d in $DESIGNS; do
-    read -r peak t raw rt < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col")
+    read -r peak t raw rt _ < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col")
     [ -z "$ref" ] && ref=$peak && rref=$raw
     awk -v d="$d" -v n="$name" -v p="$peak" -v t="$t" -v r="$ref" \
       'BEGIN { printf "%s,%s,%.3f,%.4f,%.3f\n", d, n, p, t, (r > 0 ? p / r : 0) }' >> "$HO/peaks.csv"
