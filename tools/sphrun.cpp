@@ -121,7 +121,8 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
       std::cerr << "sphrun: error: numerical blow-up: " << r.error << "\nsphrun: cause: " << guard.cause(sim) << "\n";
     return 4;
   }
-  const double ps = static_cast<double>(r.steps) * sim.P.size() / std::max(r.wall, 1e-9);
+  // r.wall covers both phases: the throughput counts the steps of both
+  const double ps = static_cast<double>(r.steps + r.damping_steps) * sim.P.size() / std::max(r.wall, 1e-9);
   say(fmt::format("done: {} steps to t = {:.4f} s, {} frames, wall {:.1f} s, {:.3g} particle-steps/s", r.steps,
                   sim.time, r.frames, r.wall, ps));
   say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s", sim.t_neigh,
