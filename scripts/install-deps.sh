@@ -11,7 +11,7 @@ pkgs=(
   libeigen3-dev
   libgtest-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev
-  gnuplot-nox
+  gnuplot-nox time
 )
 missing=()
 for p in "${pkgs[@]}"; do
