@@ -1,7 +1,7 @@
 // A fixed time step 1.5 times the stability limit (stability_limit.hpp), through the real
 // sphgeom and sphrun on the falling-block case at h = 0.02 m: sphrun must stop with exit 4 and
 // say on stderr and in run.log that the time step is the cause, and keep no frame of garbage:
-// every frame it wrote has the density of a sane state.
+// every frame it wrote holds what a stable run has at that time.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -41,8 +41,9 @@ struct Blowup {
   std::vector<std::string> frames;
 };
 
-// sphgeom + sphrun with a fixed dt of `factor` times the limit; extra sphgeom --set arguments.
-Blowup run_at(double factor, const std::string& dir, const std::string& geom_sets) {
+// sphgeom + sphrun with a fixed dt of `factor` times the limit (0: adaptive) to time.end = end;
+// extra sphgeom --set arguments.
+Blowup run_at(double factor, const std::string& dir, const std::string& geom_sets, double end = 1.0) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const double dt = factor * sph::kCourantLimit * 0.02 / 20.0;
@@ -50,7 +51,7 @@ Blowup run_at(double factor, const std::string& dir, const std::string& geom_set
                dir + "/geom.txt"), 0);
   Blowup b;
   b.code = sh("OMP_NUM_THREADS=1 timeout 120 " + kBin + "sphrun " + dir + "/case.h5 -o " + dir + "/run -q --set " +
-              "time.end=1.0 --set time.dt=" + std::to_string(dt) + " 2> " + dir + "/stderr");
+              "time.end=" + std::to_string(end) + " --set time.dt=" + std::to_string(dt) + " 2> " + dir + "/stderr");
   b.err = slurp(dir + "/stderr");
   b.log = slurp(dir + "/run/run.log");
   if (fs::is_directory(dir + "/run/frames")) b.frames = sph::list_frames(dir + "/run");
@@ -58,6 +59,7 @@ Blowup run_at(double factor, const std::string& dir, const std::string& geom_set
 }
 
 void expect_time_step_named(const Blowup& b) {
+  ASSERT_EQ(b.code, 4) << b.err;
   EXPECT_EQ(b.code, 4) << b.err;
   EXPECT_NE(b.err.find("sphrun: error: numerical blow-up"), std::string::npos) << b.err;
   EXPECT_NE(b.err.find("cause: the fixed time step time.dt"), std::string::npos) << b.err;
@@ -77,20 +79,28 @@ TEST(FixedStep, AboveLimitStopsInTheDampingPhase) {
   std::printf("%s", b.err.c_str());
 }
 
-// Without it (hydrostatic start): the blow-up comes in the main phase; the frames written before
-// the stop hold a sane state (density within 5 % of rho0, as in a stable run).
+// Without it (hydrostatic start): the blow-up comes in the main phase; every frame written before
+// the stop holds the state a stable run (adaptive step) has at that time: its largest density
+// deviation within 20 % (or 0.005) of the stable run's.
 TEST(FixedStep, AboveLimitStopsBeforeGarbageFrames) {
-  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_hydro",
-                        "--set damping.enabled=false --set physics.initial_density=\\\"hydrostatic\\\"");
+  const std::string hydro = "--set damping.enabled=false --set physics.initial_density=\\\"hydrostatic\\\"";
+  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_hydro", hydro);
   expect_time_step_named(b);
+  const auto ref = run_at(0.0, ::testing::TempDir() + "sph_dt0_hydro", hydro, 0.3);  // time.dt = 0: adaptive
+  ASSERT_EQ(ref.code, 0) << ref.err;
   ASSERT_FALSE(b.frames.empty());
-  double dev = 0;
-  for (const auto& f : b.frames) {
+  ASSERT_LT(b.frames.size(), ref.frames.size());
+  auto deviation = [](const std::string& f) {
     const sph::Frame fr = sph::read_frame(f);
+    double dev = 0;
     for (std::size_t i = 0; i < fr.size(); ++i)
       if (fr.kind[i] == 0) dev = std::max(dev, std::abs(fr.rho[i] / 1000.0 - 1.0));
+    return dev;
+  };
+  for (std::size_t k = 0; k < b.frames.size(); ++k) {
+    const double dev = deviation(b.frames[k]), dev_ref = deviation(ref.frames[k]);
+    std::printf("frame %zu: largest |rho/rho0 - 1| %.4f, stable run %.4f\n", k, dev, dev_ref);
+    EXPECT_LT(dev, std::max(1.2 * dev_ref, dev_ref + 0.005)) << b.frames[k];
   }
-  std::printf("%zu frames before the stop, largest |rho/rho0 - 1| in them %.4f\n%s", b.frames.size(), dev,
-              b.err.c_str());
-  EXPECT_LT(dev, 0.05);
+  std::printf("%zu frames before the stop\n%s", b.frames.size(), b.err.c_str());
 }
