@@ -22,9 +22,11 @@
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "solver/active_modules.hpp"
 #include "solver/output_budget.hpp"
 #include "solver/runner.hpp"
 #include "solver/setup.hpp"
+#include "solver/stability_guard.hpp"
 #include "solver/stop_request.hpp"
 
 namespace {
@@ -82,7 +84,6 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   const std::string params = sph::run_parameters(in, sph::case_schema());
 
   sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies);
-  const std::size_t nf = sim.P.count(sph::Kind::Fluid), nb = sim.P.size() - nf;
   double mass0 = sim.fluid_mass();
 
   // A restart: the checkpoint is restored before anything is written.
@@ -124,14 +125,6 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     sph::remove_run_outputs(run_dir);  // stale output of an earlier run would mix with this one's
   }
 
-  std::string active = fmt::format("kernel {}; {} fluid + {} boundary particles; {} analytic walls", K::name, nf, nb,
-                                   sim.walls.size());
-  for (const auto& b : sim.bodies)
-    active += fmt::format("; rigid body '{}' ({:g} {}, motion {})", b.name, b.mass, D == 2 ? "kg/m" : "kg",
-                          b.free[D - 1] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
-  active += opt.damping ? fmt::format("; damping phase (alpha {:g}, {:g}-{:g} s)", opt.damp_alpha, opt.damp_min,
-                                      opt.damp_max)
-                        : "; no damping phase";
   std::ofstream log(out / "run.log", ck ? std::ios::app : std::ios::trunc);
   auto say = [&](const std::string& s) {
     log << s << "\n";
@@ -149,10 +142,11 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                     sim.steps, sim.P.size(), ck->run.frame_no));
   say(fmt::format("threads: {}{}", omp_get_max_threads(),
                   omp_get_max_threads() == 1 ? " (deterministic: a restart continues bit for bit)" : ""));
-  say("active: " + active);
+  say(sph::format_active_modules(sph::active_modules(sim, in, opt)));
   say(fmt::format("h = {:g} m, dx = {:g} m, c = {:g} m/s, alpha = {:g}, epsilon = {:g}, D = {:g} m^2/s^2, r0 = {:g} m",
                   prm.h, prm.dx, prm.c, prm.alpha, prm.epsilon, prm.D_rep, prm.r0));
   say(fmt::format("output: {}; {} free in {}", budget.describe(), sph::human_bytes(free), where));
+  if (auto w = sph::time_step_warning(prm)) say("warning: " + *w);
 
   sph::CsvSeries energy((out / "energy.csv").string(),
                         "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles", ck.has_value());
@@ -235,13 +229,18 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   hooks.stop_requested = [] { return sph::stop_requested(); };
   sph::install_stop_handlers();
 
+  sph::StabilityGuard<D, K> guard;  // growing oscillation, energy (stability_guard.hpp)
+  hooks.check = [&](const sph::Simulation<D, K>& s) { return guard.check(s); };
   const sph::RunResult r = sph::run_case(sim, opt, hooks, resume);
   if (opt.damping && sim.time >= 0)
     say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
                     "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));
+  say(guard.summary());
   if (!r.ok) {
-    say("error: numerical blow-up: " + r.error);
-    say(fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir));
+    say_always("error: numerical blow-up: " + r.error);
+    say_always("cause: " + guard.cause(sim));
+    say(r.frames > 0 ? fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir)
+                     : std::string("no frame was written (the run stopped before t = 0)"));
     return kExitBlowUp;
   }
   if (r.interrupted) {  // on stderr even with --quiet
@@ -250,7 +249,8 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                     cli.out_dir));
     return kExitStopped;
   }
-  const double ps = static_cast<double>(r.steps) * sim.P.size() / std::max(r.wall, 1e-9);
+  // r.wall covers both phases: the throughput counts the steps of both
+  const double ps = static_cast<double>(r.steps + r.damping_steps) * sim.P.size() / std::max(r.wall, 1e-9);
   say(fmt::format("done: {} steps to t = {:.4f} s, {} frames, wall {:.1f} s, {:.3g} particle-steps/s", r.steps,
                   sim.time, r.frames, r.wall, ps));
   say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s", sim.t_neigh,
@@ -261,7 +261,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   const double peak_mb = ru.ru_maxrss / 1024.0;  // kB on Linux
   const double other = std::max(r.wall - sim.t_neigh - sim.t_force - sim.t_integrate, 0.0);
   // pairs per second of fluid particles (boundary particles take part in no pair of eqs. 1-3)
-  const double pairs_s = npp * static_cast<double>(sim.fluid_count()) * r.steps / std::max(r.wall, 1e-9);
+  const double pairs_s = npp * static_cast<double>(sim.fluid_count()) * (r.steps + r.damping_steps) / std::max(r.wall, 1e-9);
   say(fmt::format("bench: particles {} neighbours_per_particle {:.1f} steps {} wall_s {:.3f} particle_steps_per_s {:.4g} "
                   "pair_interactions_per_s {:.4g} bytes_per_particle {:.0f} peak_rss_MB {:.1f}",
                   sim.P.size(), npp, r.steps, r.wall, ps, pairs_s, double(sim.memory_bytes()) / sim.P.size(), peak_mb));

@@ -78,6 +78,8 @@ struct RunHooks {
   std::function<void(const Simulation<D, K>&, const RunState&)> checkpoint;
   // Polled after every step: true stops the run there, after a checkpoint (SIGINT, SIGTERM).
   std::function<bool()> stop_requested;
+  // after every step (damping phase too): a reason to stop the run, or nothing (stability_guard.hpp)
+  std::function<std::optional<std::string>(const Simulation<D, K>&)> check;
 };
 
 // The run from the start, or from `resume` (a state saved by the checkpoint hook, with the
@@ -154,6 +156,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       ++st.damping_steps;
       if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
+      if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
       if (between_steps()) return finish();
     }
@@ -193,6 +196,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       st.removed_mass += mass;
     }
     if (auto bad = sim.check_state()) return fail(*bad);
+    if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail(*bad);
     if (hooks.on_step) hooks.on_step(sim);
     if (sim.time >= st.next_out - 1e-12) {
       write();
