@@ -5,7 +5,9 @@
 // particle (or time.dt when fixed), plus one step per frame (the runner lands on output times);
 // the damping phase ends when the RMS speed falls below v_tol, which cannot be known before: it
 // is counted at the middle of [min_time, max_time]. The work of a step is in the loops over the
-// fluid particles, each visiting its neighbours, about (h/dx)^D times those at h = dx. Memory
+// fluid particles: a part per candidate (the distance filter) and a part per neighbour, about
+// (h/dx)^D times those at h = dx; measured, the cost per particle-step grows as about
+// (1 + (h/dx)^D) / 2, plus a fixed cost per step (frames, checks) that matters for small cases. Memory
 // and throughput are calibrated from measured runs (pipelines/convergence/README.md): peak
 // resident memory kBaseBytes + kBytesPerParticle N, and fluid particle-steps per second of CPU
 // by dimension; below kParallelMinParticles particles the solver runs on one thread.
@@ -40,8 +42,11 @@ struct CostEstimate {
 
 inline constexpr double kBaseBytes = 17e6;         // resident size of sphrun before the particles
 inline constexpr double kBytesPerParticle = 450.0;  // peak resident bytes per particle
-inline constexpr double kStepsPerSecond2D = 1.8e6;  // fluid particle-steps per CPU second, 2D, h = dx
-inline constexpr double kStepsPerSecond3D = 5.3e5;  // the same, 3D
+// fluid particle-steps per CPU second at h = dx, refitted on the CPU times of `make convergence
+// CONV_QUICK=1` with the issue-4 solver (the earlier 1.8e6 and 5.3e5 were 1.4-3 times too slow)
+inline constexpr double kStepsPerSecond2D = 2.6e6;
+inline constexpr double kStepsPerSecond3D = 1.5e6;
+inline constexpr double kSecondsPerStep = 1e-4;     // fixed cost of a step
 inline constexpr double kParallelEfficiency = 0.9;  // per extra thread (measured 1.79 on 2)
 inline constexpr std::size_t kParallelMinParticles = 4096;
 
@@ -68,8 +73,8 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   e.memory_mb = (kBaseBytes + kBytesPerParticle * e.particles) / 1e6;
   e.threads = e.particles <= kParallelMinParticles ? 1 : std::max(threads, 1);
   const double rate = (D == 2 ? kStepsPerSecond2D : kStepsPerSecond3D) * (1.0 + kParallelEfficiency * (e.threads - 1));
-  const double neighbours = std::pow(in["resolution"].real("h_over_dx"), D);
-  e.wall_s = (e.damping_steps + e.steps) * e.fluid * neighbours / rate;
+  const double neighbours = 0.5 * (1.0 + std::pow(in["resolution"].real("h_over_dx"), D));
+  e.wall_s = (e.damping_steps + e.steps) * (e.fluid * neighbours / rate + kSecondsPerStep);
   return e;
 }
 
