@@ -9,6 +9,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include "analysis/lattice_stability.hpp"
 #include "io/case_file.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "monitor/monitors.hpp"
@@ -66,6 +67,21 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   say("active: " + active);
   say(fmt::format("h = {:g} m, dx = {:g} m, c = {:g} m/s, alpha = {:g}, epsilon = {:g}, D = {:g} m^2/s^2, r0 = {:g} m",
                   prm.h, prm.dx, prm.c, prm.alpha, prm.epsilon, prm.D_rep, prm.r0));
+
+  {  // can the fluid lattice of this kernel and h/dx stay at rest under the pressure of the column?
+    double zlo = 1e300, zhi = -1e300;
+    for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
+      zlo = std::min(zlo, sim.P.x[D - 1][i]);
+      zhi = std::max(zhi, sim.P.x[D - 1][i]);
+    }
+    const double p_bed = prm.rho0 * prm.g * std::max(zhi - zlo + prm.dx, prm.dx);
+    const auto ls = sph::lattice_stability<D>(sim.kernel(), prm.dx, prm.rho0, prm.c, p_bed);
+    if (prm.g > 0 && sim.fluid_count() > 0 && !ls.stable())
+      say(fmt::format("note: kernel {} at h/dx = {:.3g}: the fluid lattice is linearly unstable under the pressure of "
+                      "the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
+                      "at rest does not stay at rest (a still tank keeps moving at several % of sqrt(g d))",
+                      K::name, prm.h / prm.dx, ls.growth_rate(), p_bed));
+  }
 
   std::ofstream energy(fs::path(cli.out_dir) / "energy.csv");
   energy << "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles\n";
