@@ -130,7 +130,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   if (bodies.is_open()) bodies.flush();
   if (opt.damping)
     say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
-                    "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));
+                    "{:.3g} m/s^2: {}", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel,
+                    r.damp_equilibrium ? "static equilibrium (damping.v_tol and a_tol met)"
+                                       : "stopped at damping.max_time before static equilibrium"));
   if (!r.ok) {
     say("error: numerical blow-up: " + r.error);
     say(fmt::format("the last good frame is frame {} of {}", r.frames - 1, cli.out_dir));

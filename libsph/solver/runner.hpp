@@ -16,6 +16,7 @@ struct RunOptions {
   double t_end = 1.0, out_interval = 0.05;
   bool damping = true, damping_frames = false;
   double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
+  double damp_atol = 0.02;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
   std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
@@ -25,6 +26,7 @@ struct RunResult {
   bool ok = true;
   std::string error;
   double damping_time = 0, damp_end_rms = 0, damp_end_accel = 0;
+  bool damp_equilibrium = false;  // the damping phase ended at static equilibrium (not at its longest time)
   long long damping_steps = 0, steps = 0;
   int frames = 0;
   double wall = 0;
@@ -92,9 +94,21 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     sim.time = -o.damp_max;  // damping runs in negative time; reset to 0 when it ends
     const double t0 = sim.time;
     double next = t0;
+    // Static equilibrium (Section 2.4): slow fluid AND balanced forces. A small RMS speed alone
+    // is also met at the turning point of a slow oscillation (the bounce of the water on the
+    // repulsive bed, a sloshing mode), when the potential energy is largest: measured in a 2D
+    // tank with Wendland C2, stopping there (0.25 s) gave 2.0 % of sqrt(g d) after release, a
+    // residual acceleration below 0.02 m/s^2 (0.69 s) 0.39 %.
+    auto settled = [&] {
+      return sim.rms_speed() < o.damp_vtol && (o.damp_atol <= 0 || sim.max_accel() < o.damp_atol);
+    };
     while (true) {
       const double elapsed = sim.time - t0;
-      if (elapsed >= o.damp_max || (elapsed >= o.damp_min && sim.rms_speed() < o.damp_vtol)) break;
+      if (elapsed >= o.damp_min && settled()) {
+        res.damp_equilibrium = true;
+        break;
+      }
+      if (elapsed >= o.damp_max) break;
       if (o.damping_frames && sim.time >= next - 1e-12) {
         write();
         next += o.out_interval;

@@ -38,6 +38,7 @@ inline RunOptions run_options(const CaseInput& in) {
   o.damp_min = in["damping"].real("min_time");
   o.damp_max = in["damping"].real("max_time");
   o.damp_vtol = in["damping"].real("v_tol");
+  o.damp_atol = in["damping"].real("a_tol");
   o.damp_relax = in["damping"].real("relaxation");
   for (const auto& e : in.list("outflow"))
     o.outflow.emplace_back(e.get("min").vecs.at(0), e.get("max").vecs.at(0));

@@ -1,6 +1,7 @@
 #pragma once
 // Test helper: build a case from TOML text and make a solver for it, in-process.
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "case_builder.hpp"
@@ -18,11 +19,12 @@ inline std::string tank_walls_2d(double length) {
          "[[wall]]\npoint = [" + std::to_string(length) + ", 0]\nnormal = [-1, 0]\ntag = \"right\"\n";
 }
 
-template <int D>
+// K must be the case's physics.kernel (cubic spline, the paper's, by default).
+template <int D, class K = CubicSpline<D>>
 struct CaseRun {
   CaseInput in;
   CaseData<D> data;
-  std::unique_ptr<Simulation<D, CubicSpline<D>>> sim;
+  std::unique_ptr<Simulation<D, K>> sim;
   RunOptions opt;
 
   explicit CaseRun(const std::string& toml) : CaseRun(parse_case_text(toml, "test.toml", case_schema())) {}
@@ -36,8 +38,10 @@ struct CaseRun {
         }()) {}
 
   explicit CaseRun(CaseInput input) : in(std::move(input)) {
+    if (in["physics"].str("kernel") != K::name)
+      throw std::invalid_argument("CaseRun: the case asks for kernel " + in["physics"].str("kernel") + ", not " + K::name);
     data = build_case<D>(in);
-    sim = std::make_unique<Simulation<D, CubicSpline<D>>>(data.particles, data.walls, solver_params<D>(in, data),
+    sim = std::make_unique<Simulation<D, K>>(data.particles, data.walls, solver_params<D>(in, data),
                                                          data.tags, data.bodies);
     opt = run_options(in);
     opt.progress = false;
