@@ -55,9 +55,10 @@ Schema build() {
       real_pos("max_time", "s", 2.0, 1e4, "longest damping phase"),
       real_pos("v_tol", "m/s", 2e-3, 1e3, "the phase ends once the RMS fluid speed is below this and the largest "
                                            "fluid acceleration below a_tol (static equilibrium)"),
-      real("a_tol", "m/s^2", 0.02, 0.0, 1e3,
-           "largest residual fluid acceleration (|dv/dt| of eq. 1 with gravity and walls) at static equilibrium; "
-           "the RMS speed alone is also small at the turning point of a slow oscillation; 0 = RMS speed only"),
+      real("a_tol", "m/s^2", 0.1, 0.0, 1e3,
+           "largest fluid acceleration (|dv/dt| of eq. 1 with gravity, walls and the normal viscosity) at static "
+           "equilibrium, about 1 % of g; the RMS speed alone is also small at the turning point of a slow "
+           "oscillation; 0 = RMS speed only"),
       real("relaxation", "1/s", 20.0, 0.0, 1e4,
            "velocity relaxation rate in the damping phase, v *= exp(-rate dt) each step, which damps long "
            "sloshing modes that the viscosity alone takes seconds to remove; 0 = viscosity only"),

@@ -16,7 +16,7 @@ struct RunOptions {
   double t_end = 1.0, out_interval = 0.05;
   bool damping = true, damping_frames = false;
   double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
-  double damp_atol = 0.02;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
+  double damp_atol = 0.1;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
   std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
@@ -96,11 +96,25 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     double next = t0;
     // Static equilibrium (Section 2.4): slow fluid AND balanced forces. A small RMS speed alone
     // is also met at the turning point of a slow oscillation (the bounce of the water on the
-    // repulsive bed, a sloshing mode), when the potential energy is largest: measured in a 2D
-    // tank with Wendland C2, stopping there (0.25 s) gave 2.0 % of sqrt(g d) after release, a
-    // residual acceleration below 0.02 m/s^2 (0.69 s) 0.39 %.
+    // repulsive bed, a sloshing mode), when the potential energy is largest. The forces are
+    // those the fluid will feel once released, with the normal viscosity: with the large one,
+    // viscous drag can balance a pressure imbalance that a creeping particle still carries.
+    // Checked every kCheckInterval of simulated time (two extra rate evaluations each).
+    // Measured in a 2D tank (h = 0.01) with Wendland C2: stopped at the first small RMS speed
+    // (0.25 s), 2.0 % of sqrt(g d) after release; with a_tol = 0.1 m/s^2 (1.05 s), 0.22 %.
+    constexpr double kCheckInterval = 0.01;  // [s]
+    double next_check = t0;
     auto settled = [&] {
-      return sim.rms_speed() < o.damp_vtol && (o.damp_atol <= 0 || sim.max_accel() < o.damp_atol);
+      if (sim.rms_speed() >= o.damp_vtol) return false;
+      if (o.damp_atol <= 0) return true;
+      if (sim.time < next_check) return false;
+      next_check = sim.time + kCheckInterval;
+      sim.alpha = alpha_normal;
+      sim.compute_rates();
+      const double a = sim.max_accel();
+      sim.alpha = o.damp_alpha;
+      sim.compute_rates();
+      return a < o.damp_atol;
     };
     while (true) {
       const double elapsed = sim.time - t0;

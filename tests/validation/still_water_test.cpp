@@ -140,15 +140,16 @@ TEST(StillWater, DISABLED_Tank3DMaxSpeedOnePercent) {
 
 // The criterion met with the kernel whose lattice is stable at h = dx (physics.kernel =
 // "wendland_c2", everything else the paper's), once the damping phase ends at static
-// equilibrium (damping.a_tol). Measured: 2D 0.39 % (RMS 0.07 %), 3D 0.57 % (RMS 0.12 %); stopped
-// at the first small RMS speed, as before damping.a_tol, 2.0 % and 3.2 %.
+// equilibrium (damping.a_tol). Measured: 2D 0.22 % (RMS 0.04 %, 99th percentile 0.20 %), 3D
+// 0.41 % (0.09 %, 0.34 %); stopped at the first small RMS speed, as before damping.a_tol, 2.0 %
+// and 3.2 %.
 TEST(StillWater, Tank2DWendlandMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::WendlandC2<2>>(0.01, 1.0);
   EXPECT_LT(s.max, 0.01);
-  EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +3.4 %
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +3.5 %
 }
 TEST(StillWater, Tank3DWendlandMaxSpeedOnePercent) {
   const auto s = still_water<3, sph::WendlandC2<3>>(0.02, 1.0);
   EXPECT_LT(s.max, 0.01);
-  EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +0.9 %
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +1.4 %
 }
