@@ -153,3 +153,25 @@ TEST(StillWater, Tank3DWendlandMaxSpeedOnePercent) {
   EXPECT_LT(s.max, 0.01);
   EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +1.4 %
 }
+
+// The damping phase ends at static equilibrium: slow fluid and, with the normal viscosity,
+// forces balanced below damping.a_tol; with the RMS speed alone (a_tol = 0) it ends earlier,
+// at a turning point of the bed bounce, with the forces far from balanced.
+TEST(StillWater, DampingEndsAtStaticEquilibrium) {
+  auto run = [](const std::string& a_tol) {
+    std::string toml = tank(2, 0.02, 0.0, "wendland_c2");
+    toml.replace(toml.find("[damping]\n"), 10, "[damping]\na_tol = " + a_tol + "\n");
+    sph::test::CaseRun<2, sph::WendlandC2<2>> c(toml);
+    c.opt.out_dir.clear();
+    return sph::run_case(*c.sim, c.opt);
+  };
+  const auto eq = run("0.1"), rms_only = run("0");
+  ASSERT_TRUE(eq.ok && rms_only.ok);
+  std::printf("a_tol 0.1: %.3f s, end acceleration %.3f m/s^2; RMS speed only: %.3f s, %.3f m/s^2\n", eq.damping_time,
+              eq.damp_end_accel, rms_only.damping_time, rms_only.damp_end_accel);
+  EXPECT_TRUE(eq.damp_equilibrium);
+  EXPECT_LT(eq.damp_end_accel, 0.1);  // the rates the main phase starts from
+  EXPECT_LT(eq.damp_end_rms, 2e-3);
+  EXPECT_LT(rms_only.damping_time, eq.damping_time);
+  EXPECT_GT(rms_only.damp_end_accel, 0.1);
+}
