@@ -11,6 +11,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include "analysis/lattice_stability.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/checkpoint_list.hpp"
@@ -148,6 +149,21 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   say(fmt::format("output: {}; {} free in {}", budget.describe(), sph::human_bytes(free), where));
   if (auto w = sph::time_step_warning(prm)) say("warning: " + *w);
 
+  {  // can the fluid lattice of this kernel and h/dx stay at rest under the pressure of the column?
+    double zlo = 1e300, zhi = -1e300;
+    for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
+      zlo = std::min(zlo, sim.P.x[D - 1][i]);
+      zhi = std::max(zhi, sim.P.x[D - 1][i]);
+    }
+    const double p_bed = prm.rho0 * prm.g * std::max(zhi - zlo + prm.dx, prm.dx);
+    const auto ls = sph::lattice_stability<D>(sim.kernel(), prm.dx, prm.rho0, prm.c, p_bed);
+    if (prm.g > 0 && sim.fluid_count() > 0 && !ls.stable())
+      say(fmt::format("note: kernel {} at h/dx = {:.3g}: the fluid lattice is linearly unstable under the pressure of "
+                      "the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
+                      "at rest does not stay at rest (a still tank keeps moving at several % of sqrt(g d))",
+                      K::name, prm.h / prm.dx, ls.growth_rate(), p_bed));
+  }
+
   sph::CsvSeries energy((out / "energy.csv").string(),
                         "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles", ck.has_value());
   sph::RunHooks<D, K> hooks;
@@ -234,7 +250,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   const sph::RunResult r = sph::run_case(sim, opt, hooks, resume);
   if (opt.damping && sim.time >= 0)
     say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
-                    "{:.3g} m/s^2", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel));
+                    "{:.3g} m/s^2: {}", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel,
+                    r.damp_equilibrium ? "static equilibrium (damping.v_tol and a_tol met)"
+                                       : "stopped at damping.max_time before static equilibrium"));
   say(guard.summary());
   if (!r.ok) {
     say_always("error: numerical blow-up: " + r.error);

@@ -14,6 +14,8 @@ void write_meta(h5::File& f, const CheckpointMeta& m) {
   f.attr("/", "format", kFormat);
   f.attr("/", "run.phase", static_cast<std::int64_t>(r.phase));
   f.attr("/", "run.damp_t0", r.damp_t0);
+  f.attr("/", "run.damp_next_check", r.damp_next_check);
+  f.attr("/", "run.damp_equilibrium", static_cast<std::int64_t>(r.damp_equilibrium));
   f.attr("/", "run.alpha_normal", r.alpha_normal);
   f.attr("/", "run.next_out", r.next_out);
   f.attr("/", "run.frame_no", r.frame_no);
@@ -56,6 +58,8 @@ CheckpointMeta read_meta(const h5::File& f) {
   if (phase != 0 && phase != 1) throw InputError(fmt::format("{}: run.phase = {} (expected 0 or 1)", f.path(), phase));
   r.phase = static_cast<RunState::Phase>(phase);
   r.damp_t0 = f.attr_double("/", "run.damp_t0");
+  r.damp_next_check = f.attr_double("/", "run.damp_next_check");
+  r.damp_equilibrium = f.attr_int("/", "run.damp_equilibrium") != 0;
   r.alpha_normal = f.attr_double("/", "run.alpha_normal");
   r.next_out = f.attr_double("/", "run.next_out");
   r.frame_no = f.attr_int("/", "run.frame_no");

@@ -11,6 +11,8 @@ struct RunState {
   enum class Phase : int { Damping = 0, Main = 1 };
   Phase phase = Phase::Damping;
   double damp_t0 = 0;          // simulated time at which the damping phase started (negative)
+  double damp_next_check = -1e300;  // simulated time of the next static-equilibrium check (runner.hpp)
+  bool damp_equilibrium = false;    // the damping phase ended at static equilibrium
   double alpha_normal = 0;     // viscosity of the main phase (restored when damping ends)
   double next_out = 0;         // time of the next frame (damping frames, or main phase)
   std::int64_t frame_no = 0;   // number of the next frame file (= frames written so far)

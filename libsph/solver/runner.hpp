@@ -18,6 +18,7 @@ struct RunOptions {
   double t_end = 1.0, out_interval = 0.05;
   bool damping = true, damping_frames = false;
   double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
+  double damp_atol = 0.1;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
   bool progress = true;
   std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
   std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
@@ -32,6 +33,7 @@ struct RunResult {
   bool interrupted = false;  // stopped on request (SIGINT, SIGTERM) after writing a checkpoint
   std::string error;
   double damping_time = 0, damp_end_rms = 0, damp_end_accel = 0;
+  bool damp_equilibrium = false;  // the damping phase ended at static equilibrium (not at its longest time)
   long long damping_steps = 0, steps = 0;
   int frames = 0;             // frame files of the run (with those before a restart)
   double wall = 0;
@@ -114,6 +116,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     res.damping_time = st.damping_time;
     res.damp_end_rms = st.damp_end_rms;
     res.damp_end_accel = st.damp_end_accel;
+    res.damp_equilibrium = st.damp_equilibrium;
     res.damping_steps = st.damping_steps;
     res.frames = static_cast<int>(st.frame_no);
     res.removed = static_cast<std::size_t>(st.removed);
@@ -144,9 +147,35 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
 
   if (st.phase == RunState::Phase::Damping && o.damping) {
     const double t0 = st.damp_t0;
+    // Static equilibrium (Section 2.4): slow fluid AND balanced forces. A small RMS speed alone
+    // is also met at the turning point of a slow oscillation (the bounce of the water on the
+    // repulsive bed, a sloshing mode), when the potential energy is largest. The forces are
+    // those the fluid will feel once released, with the normal viscosity: with the large one,
+    // viscous drag can balance a pressure imbalance that a creeping particle still carries.
+    // Checked every kCheckInterval of simulated time (two extra rate evaluations each; the time
+    // of the next check is part of the run state, so that a restart checks at the same steps).
+    // Measured in a 2D tank (h = 0.01) with Wendland C2: stopped at the first small RMS speed
+    // (0.25 s), 2.0 % of sqrt(g d) after release; with a_tol = 0.1 m/s^2 (1.05 s), 0.22 %.
+    constexpr double kCheckInterval = 0.01;  // [s]
+    auto settled = [&] {
+      if (sim.rms_speed() >= o.damp_vtol) return false;
+      if (o.damp_atol <= 0) return true;
+      if (sim.time < st.damp_next_check) return false;
+      st.damp_next_check = sim.time + kCheckInterval;
+      sim.alpha = st.alpha_normal;
+      sim.compute_rates();
+      const double a = sim.max_accel();
+      sim.alpha = o.damp_alpha;
+      sim.compute_rates();
+      return a < o.damp_atol;
+    };
     while (true) {
       const double elapsed = sim.time - t0;
-      if (elapsed >= o.damp_max || (elapsed >= o.damp_min && sim.rms_speed() < o.damp_vtol)) break;
+      if (elapsed >= o.damp_min && settled()) {
+        st.damp_equilibrium = true;
+        break;
+      }
+      if (elapsed >= o.damp_max) break;
       if (o.damping_frames && sim.time >= st.next_out - 1e-12) {
         write();
         st.next_out += o.out_interval;
