@@ -349,8 +349,9 @@ class Simulation {
       const double ratio = P.rho[i] / prm.rho0;
       if (ratio < 0.7 || ratio > 1.3)
         return fmt::format("particle {} has density {:.1f} kg/m^3 ({:+.0f} % from rho0) at t = {:.6f} s: the "
-                           "pressure field has blown up (reduce time.cfl, or raise physics.c or physics.alpha)",
-                           P.id[i], P.rho[i], 100 * (ratio - 1), time);
+                           "pressure field has blown up ({}, or raise physics.c or physics.alpha)",
+                           P.id[i], P.rho[i], 100 * (ratio - 1), time,
+                           prm.dt_fixed > 0 ? "reduce the fixed time.dt" : "reduce time.cfl");
       const Vec<D> r = P.pos(i);
       for (int d = 0; d < D; ++d)
         if (r[d] < prm.dom_min[d] || r[d] > prm.dom_max[d])

@@ -3,6 +3,8 @@
 #   make -f Makefile.cases houses RES=paper  the paper's h = 0.01 m
 # The three designs are independent targets (houses-traditional, houses-original,
 # houses-modified): `make -j3` runs them side by side.
+# Measured on 2 shared cores (this session): quick resolution, all three designs with -j2, 3 min
+# (about 90 s of sphrun per design: 24.9 k particles, 4020 damping + 9800 steps).
 HO        = $(RESULTS)/houses
 RES      ?= quick
 HOUSE_H_quick = 0.02
