@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "neighbour/cell_bucketing.hpp"
+
 namespace sph {
 
 template <int D>
@@ -24,39 +26,12 @@ class CellList {
     first_ = first;
     cell_ = cell;
     inv_ = 1.0 / cell;
-    std::array<double, D> lo, hi;
-    lo.fill(std::numeric_limits<double>::max());
-    hi.fill(std::numeric_limits<double>::lowest());
-    for (int d = 0; d < D; ++d)
-      for (std::size_t i = first; i < last; ++i) {
-        lo[d] = std::min(lo[d], x[d][i]);
-        hi[d] = std::max(hi[d], x[d][i]);
-      }
-    std::size_t total = 1;
-    for (int d = 0; d < D; ++d) {
-      if (n == 0) { lo[d] = 0; hi[d] = 0; }
-      origin_[d] = lo[d];
-      dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * inv_)) + 1;
-      total *= static_cast<std::size_t>(dims_[d]);
-    }
-    if (total > std::max<std::size_t>(64 * n + 1024, 1u << 20))
-      throw std::runtime_error("cell list: particle cloud too sparse for a uniform grid (particles far outside the domain?)");
-    cell_of_.resize(n);
-    start_.assign(total + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::int64_t c = 0;
-      for (int d = D - 1; d >= 0; --d) {
-        std::int64_t k = static_cast<std::int64_t>((x[d][first + i] - origin_[d]) * inv_);
-        k = std::clamp<std::int64_t>(k, 0, dims_[d] - 1);
-        c = c * dims_[d] + k;
-      }
-      cell_of_[i] = static_cast<std::uint32_t>(c);
-      ++start_[c + 1];
-    }
-    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+    std::array<double, D> inv;
+    inv.fill(inv_);
+    bucket_by_cell<D>(x, first, last, inv, origin_, dims_, cell_of_, start_, "cell list");
     order_.resize(n);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(first + i);
+    fill_.assign(start_.begin(), start_.end() - 1);  // kept between builds: no allocation per step
+    for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(first + i);
   }
 
   // Calls f(j) for every particle j in the 3^D cells around particle i (i itself included);
@@ -88,7 +63,7 @@ class CellList {
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   double cell_size() const { return cell_; }
   std::size_t memory_bytes() const {
-    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4;
+    return (cell_of_.capacity() + start_.capacity() + order_.capacity() + fill_.capacity()) * 4;
   }
 
  private:
@@ -114,7 +89,7 @@ class CellList {
   double cell_ = 1.0, inv_ = 1.0;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};
-  std::vector<std::uint32_t> cell_of_, start_, order_;
+  std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
 };
 
 }  // namespace sph

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "neighbour/cell_bucketing.hpp"
+
 namespace sph {
 
 template <int D>
@@ -30,42 +32,8 @@ class SortedCells {
   // in order). `cell` is the interaction radius, `sub` the number of cells per radius along x.
   void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub = 1) {
     sub_ = sub;
-    std::array<double, D> lo, hi;
-    lo.fill(std::numeric_limits<double>::max());
-    hi.fill(std::numeric_limits<double>::lowest());
-    for (int d = 0; d < D; ++d) {
-      const double* xd = x[d].data();
-      double l = lo[d], u = hi[d];
-#pragma omp simd reduction(min : l) reduction(max : u)
-      for (std::size_t i = 0; i < n; ++i) {
-        l = std::min(l, xd[i]);
-        u = std::max(u, xd[i]);
-      }
-      lo[d] = n ? l : 0.0;
-      hi[d] = n ? u : 0.0;
-    }
-    std::size_t total = 1;
-    for (int d = 0; d < D; ++d) {
-      inv_[d] = (d == 0 ? sub : 1) / cell;
-      origin_[d] = lo[d];
-      dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * inv_[d])) + 1;
-      total *= static_cast<std::size_t>(dims_[d]);
-    }
-    if (total > std::max<std::size_t>(64 * n + 1024, 1u << 20))
-      throw std::runtime_error("cell grid: particle cloud too sparse for a uniform grid (particles far outside the domain?)");
-    cell_of_.resize(n);
-    start_.assign(total + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::int64_t c = 0;
-      for (int d = D - 1; d >= 0; --d) {
-        std::int64_t k = static_cast<std::int64_t>((x[d][i] - origin_[d]) * inv_[d]);
-        k = std::clamp<std::int64_t>(k, 0, dims_[d] - 1);
-        c = c * dims_[d] + k;
-      }
-      cell_of_[i] = static_cast<std::uint32_t>(c);
-      ++start_[c + 1];
-    }
-    for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+    for (int d = 0; d < D; ++d) inv_[d] = (d == 0 ? sub : 1) / cell;
+    bucket_by_cell<D>(x, 0, n, inv_, origin_, dims_, cell_of_, start_, "cell grid");
     order_.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);
     identity_ = true;
