@@ -271,13 +271,13 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   const double ps = static_cast<double>(r.steps + r.damping_steps) * sim.P.size() / std::max(r.wall, 1e-9);
   say(fmt::format("done: {} steps to t = {:.4f} s, {} frames, wall {:.1f} s, {:.3g} particle-steps/s", r.steps,
                   sim.time, r.frames, r.wall, ps));
-  say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s", sim.t_neigh,
-                  sim.t_force, sim.t_integrate));
+  say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s, output {:.1f} s",
+                  sim.t_neigh, sim.t_force, sim.t_integrate, r.output_s));
   const double npp = static_cast<double>(sim.pair_count) / std::max<std::size_t>(sim.fluid_count(), 1);
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);
   const double peak_mb = ru.ru_maxrss / 1024.0;  // kB on Linux
-  const double other = std::max(r.wall - sim.t_neigh - sim.t_force - sim.t_integrate, 0.0);
+  const double other = std::max(r.wall - sim.t_neigh - sim.t_force - sim.t_integrate - r.output_s, 0.0);
   // pairs per second of fluid particles (boundary particles take part in no pair of eqs. 1-3)
   const double pairs_s = npp * static_cast<double>(sim.fluid_count()) * (r.steps + r.damping_steps) / std::max(r.wall, 1e-9);
   say(fmt::format("bench: particles {} neighbours_per_particle {:.1f} steps {} wall_s {:.3f} particle_steps_per_s {:.4g} "
@@ -286,10 +286,10 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   {  // the same figures, machine-readable (make bench collects them)
     std::ofstream perf(fs::path(cli.out_dir) / "perf.csv");
     perf << "threads,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
-            "pair_interactions_per_s,neighbour_s,forces_s,integration_s,other_s,peak_rss_MB,bytes_per_particle\n";
-    perf << fmt::format("{},{},{},{:.2f},{},{:.3f},{:.4g},{:.4g},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f},{:.1f}\n",
+            "pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle\n";
+    perf << fmt::format("{},{},{},{:.2f},{},{:.3f},{:.4g},{:.4g},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f},{:.1f}\n",
                         omp_get_max_threads(), sim.P.size(), sim.fluid_count(), npp, r.steps, r.wall, ps, pairs_s, sim.t_neigh,
-                        sim.t_force, sim.t_integrate, other, peak_mb, double(sim.memory_bytes()) / sim.P.size());
+                        sim.t_force, sim.t_integrate, r.output_s, other, peak_mb, double(sim.memory_bytes()) / sim.P.size());
   }
   say(fmt::format("fluid mass: initial {:.6e} = present {:.6e} + removed by outflow {:.6e} ({} particles); "
                   "unaccounted {:.3e}", mass0, sim.fluid_mass(), r.removed_mass, r.removed,

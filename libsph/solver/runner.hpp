@@ -37,6 +37,7 @@ struct RunResult {
   long long damping_steps = 0, steps = 0;
   int frames = 0;             // frame files of the run (with those before a restart)
   double wall = 0;
+  double output_s = 0;        // wall time spent writing frames and checkpoints (part of wall)
   std::size_t removed = 0;    // fluid particles removed by outflow
   double removed_mass = 0.0;
 };
@@ -106,10 +107,12 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
   }
   auto write = [&]() {
     if (o.out_dir.empty()) return;
+    const double t0 = prog.elapsed();
     const auto dir = std::filesystem::path(o.out_dir) / "frames";
     std::filesystem::create_directories(dir);
     write_frame((dir / fmt::format("frame_{:06d}.h5", st.frame_no++)).string(), to_frame(sim, o.fields),
                 o.compression);
+    res.output_s += prog.elapsed() - t0;
     if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);
   };
   auto finish = [&]() {
@@ -138,7 +141,9 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     const bool due = (o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
                      (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s);
     if ((stop || due) && hooks.checkpoint) {
+      const double t0 = prog.elapsed();
       hooks.checkpoint(sim, st);
+      res.output_s += prog.elapsed() - t0;
       last_checkpoint = prog.elapsed();
     }
     res.interrupted = stop;

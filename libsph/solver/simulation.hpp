@@ -393,6 +393,8 @@ class Simulation {
   std::array<std::vector<float>, D> xsph_new_;
   std::vector<std::byte> scratch_;  // for reordering, kept between steps
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
+  double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
+  bool uniform_mass_ = false;
 
   void resize() {
     for (int d = 0; d < D; ++d) {
@@ -402,6 +404,9 @@ class Simulation {
     }
     drho.assign(nf_, 0.0f);
     tag_force.assign(tag_names.size(), Vec<D>::Zero());
+    // one fluid mass for all (a lattice fill): the pair loops then need not gather m_j
+    m_fluid_ = nf_ > 0 ? P.m[0] : 0.0;
+    uniform_mass_ = std::all_of(P.m.begin(), P.m.begin() + nf_, [&](double m) { return m == m_fluid_; });
   }
 
   // The pair loops below run, for each fluid particle i of a cell, over the contiguous ranges
@@ -409,18 +414,25 @@ class Simulation {
   // zero: r_ij = 0, v_ij = 0) and candidates beyond 2h (the kernel and its gradient are exactly
   // zero there). Branch-free bodies, so that the compiler vectorises them (omp simd).
 
+  // Cells per work unit of the pair passes: about 128 units per thread, each a run of
+  // consecutive cells (measured, 3D dam break, 2 threads: 64 cells per unit scaled 1.7x,
+  // units of ~1000 cells 1.9x: the threads then sweep neighbouring rows, which stay in cache).
+  std::size_t pass_chunk() const {
+    return std::max<std::size_t>(64, grid_.cells() / (128 * static_cast<std::size_t>(omp_get_max_threads())));
+  }
+
   // XSPH correction of eq. (2), vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij, into
   // xsph_new_; and continuity, eq. (3), drho_i/dt = sum_j m_j (vbar_i - vbar_j) . grad_i W_ij,
   // with the XSPH velocities of the last evaluation; plus, if physics.delta > 0, the density
   // diffusion of delta-SPH.
   void xsph_continuity_pass() {
     if (prm.delta > 0)
-      xsph_continuity<true>();
+      uniform_mass_ ? xsph_continuity<true, true>() : xsph_continuity<true, false>();
     else
-      xsph_continuity<false>();
+      uniform_mass_ ? xsph_continuity<false, true>() : xsph_continuity<false, false>();
   }
 
-  template <bool Delta>
+  template <bool Delta, bool UniformMass>
   void xsph_continuity() {
     constexpr int up = up_axis<D>();
     const double dcoef = 2.0 * prm.delta * prm.h * prm.c;    // delta-SPH
@@ -431,17 +443,19 @@ class Simulation {
     const float* W0 = xsph[0].data(); const float* W1 = xsph[1].data(); const float* W2 = xsph[D - 1].data();
     const double* R = P.rho.data();
     const double* M = P.m.data();
+    const double m0 = m_fluid_;
     float* O0 = xsph_new_[0].data(); float* O1 = xsph_new_[1].data(); float* O2 = xsph_new_[D - 1].data();
     float* DR = drho.data();
     const Kernel K = kernel_;
     const double eps = prm.epsilon;
     const std::size_t nc = grid_.cells();
+    const std::size_t chunk = pass_chunk();
     const double* const X[3] = {X0, X1, X2};
     const double h2max = 4.0 * prm.h * prm.h;
 #pragma omp parallel if (nf_ > kParallelMin)
     {
     NeighbourFilter<D> near;
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, chunk)
     for (std::size_t c = 0; c < nc; ++c) {
       const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
       if (b == e) continue;
@@ -457,8 +471,9 @@ class Simulation {
           const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
           const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
           const double r = std::sqrt(r2);
-          const double mw = M[j] * K.W(r);
-          const double mF = M[j] * K.dW_over_r(r);
+          const double mj = UniformMass ? m0 : M[j];
+          const double mw = mj * K.W(r);
+          const double mF = mj * K.dW_over_r(r);
           s0[l] += mw * (vi0 - V0[j]);
           s1[l] += mw * (vi1 - V1[j]);
           if constexpr (D == 3) s2[l] += mw * (vi2 - V2[j]);
@@ -484,6 +499,13 @@ class Simulation {
   // Momentum: eq. (1) with the viscosity of eq. (5) and the repulsive force of eq. (6) from
   // boundary particles and analytic walls; the reaction on each boundary group is eq. (8).
   void force_pass() {
+    if (uniform_mass_)
+      force_pass_impl<true>();
+    else
+      force_pass_impl<false>();
+  }
+  template <bool UniformMass>
+  void force_pass_impl() {
     constexpr int up = up_axis<D>();
     const double h2max = 4.0 * prm.h * prm.h;
     const double r02 = prm.r0 * prm.r0;
@@ -496,15 +518,17 @@ class Simulation {
     const double* R = P.rho.data();
     const double* Pp = P.p.data();
     const double* M = P.m.data();
+    const double m0 = m_fluid_;
     const Kernel K = kernel_;
     const bool boundary = P.size() > nf_;
     const std::size_t nc = grid_.cells();
+    const std::size_t chunk = pass_chunk();
 #pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
       NeighbourFilter<D> near;
       const double* const X[3] = {X0, X1, X2};
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, chunk)
       for (std::size_t c = 0; c < nc; ++c) {
         const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
         if (b == e) continue;
@@ -524,7 +548,7 @@ class Simulation {
             if constexpr (D == 3) vr += (vi2 - V2[j]) * d2;
             const double rhoj = R[j];
             const double Pi = visc.pi(vr, r2, rhoi, rhoj);  // eq. (5)
-            const double coef = M[j] * (pi_ + Pp[j] / (rhoj * rhoj) + Pi) * F;
+            const double coef = (UniformMass ? m0 : M[j]) * (pi_ + Pp[j] / (rhoj * rhoj) + Pi) * F;
             a0[l] -= coef * d0;
             a1[l] -= coef * d1;
             if constexpr (D == 3) a2[l] -= coef * d2;

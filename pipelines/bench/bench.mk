@@ -13,7 +13,7 @@
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run).
 BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
-BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,other_s,peak_rss_MB,bytes_per_particle
+BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle
 SCALE_H      = 0.01143 0.0072 0.004536 0.00334
 .PHONY: bench
 
@@ -38,14 +38,10 @@ bench: build
 	  dt=$$(awk -v h=$$h 'BEGIN{printf "%.6g", 0.2 * h / 20}'); \
 	  $(BIN)/sphrun $(BE)/scale.h5 -o $(BE)/run_scale -q -t 1 --set time.dt=$$dt \
 	    --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
-	  awk -F, -v h=$$h 'NR==2{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$14, $$13}' $(BE)/run_scale/perf.csv >> $(BE)/scaling.csv; \
+	  awk -F, -v h=$$h 'NR==2{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$15, $$14}' $(BE)/run_scale/perf.csv >> $(BE)/scaling.csv; \
 	done
 	@rm -f $(BE)/scale.h5
 	-gnuplot -e "in='$(BE)/scaling.csv'; out='$(BE)/scaling.png'" pipelines/bench/scaling.gp
 	@echo "pair interactions: ordered pairs (i, j) within 2h per step, so each pair counts twice"
-	@awk -F, 'NR > 1 {k = $$1 "," $$2; n[k]++; v[k, n[k]] = $$9; p[k] = $$10; b[k] = $$16; m[k] = $$15; N[k] = $$4} \
-	  END {printf "%-11s %7s %9s %22s %18s %10s %8s\n", "case", "threads", "particles", "particle-steps/s (med)", "pairs/s (last)", "B/particle", "peak MB"; \
-	       for (k in n) { split(k, c, ","); for (i = 1; i <= n[k]; i++) s[i] = v[k, i]; \
-	         for (i = 1; i <= n[k]; i++) for (j = i + 1; j <= n[k]; j++) if (s[j] < s[i]) {t = s[i]; s[i] = s[j]; s[j] = t}; \
-	         printf "%-11s %7s %9s %22.4g %18s %10s %8s\n", c[1], c[2], N[k], s[int((n[k] + 1) / 2)], p[k], b[k], m[k] } }' $(BE)/bench.csv | sort
+	@awk -f pipelines/bench/summary.awk $(BE)/bench.csv
 	@column -s, -t $(BE)/scaling.csv

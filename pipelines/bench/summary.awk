@@ -1,0 +1,31 @@
+# Summary of bench.csv (see bench.mk): per case and thread count the medians over the repeated
+# runs, and the speed-up of 2 threads over 1, of the whole run (wall) and of the time
+# stepping alone (wall less the frame output, which is serial: HDF5 + deflate).
+function median(a, n,    i, j, t) {
+  for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
+  return n % 2 ? a[(n + 1) / 2] : 0.5 * (a[n / 2] + a[n / 2 + 1])
+}
+BEGIN { FS = "," }
+NR > 1 {
+  k = $1 SUBSEP $2; n[k]++; cases[$1] = 1; threads[$2] = 1
+  ps[k, n[k]] = $9; pr[k, n[k]] = $10; wall[k, n[k]] = $8; step[k, n[k]] = $8 - $14
+  N[k] = $4; B[k] = $17; M[k] = $16
+}
+END {
+  printf "%-11s %7s %9s %16s %14s %8s %10s %8s %9s %9s\n", "case", "threads", "particles", "particle-steps/s",
+         "pairs/s", "wall_s", "output_s", "B/part", "peak_MB", "speed-up"; fflush()
+  for (c in cases) for (t in threads) {
+    k = c SUBSEP t; if (!(k in n)) continue
+    for (i = 1; i <= n[k]; i++) { a[i] = ps[k, i] } mps = median(a, n[k])
+    for (i = 1; i <= n[k]; i++) { a[i] = pr[k, i] } mpr = median(a, n[k])
+    for (i = 1; i <= n[k]; i++) { a[i] = wall[k, i] } mw[k] = median(a, n[k])
+    for (i = 1; i <= n[k]; i++) { a[i] = step[k, i] } msw[k] = median(a, n[k])
+    line[k] = sprintf("%-11s %7s %9s %16.4g %14.4g %8.3f %10.3f %8s %9s", c, t, N[k], mps, mpr, mw[k], mw[k] - msw[k], B[k], M[k])
+  }
+  for (k in line) {
+    split(k, ck, SUBSEP); k1 = ck[1] SUBSEP 1
+    su = (ck[2] != 1 && (k1 in mw)) ? sprintf("x%.2f wall, x%.2f stepping", mw[k1] / mw[k], msw[k1] / msw[k]) : ""
+    print line[k], su | "sort"
+  }
+  close("sort")
+}
