@@ -10,7 +10,9 @@
 # (XSPH + continuity, then momentum).
 # scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
 # particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each.
-# The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run).
+# The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run); the
+# summary (summary.awk) prints the medians and the speed-up of 2 threads over 1, of the whole
+# run and of the time stepping alone (wall less output_s: the frame writes are serial).
 BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
 BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle

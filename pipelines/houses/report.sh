@@ -66,6 +66,19 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "front wall and roof; the original design has the smallest roof uplift; about 0.1 s between the"
   echo "rise of the horizontal and of the lift force."
   echo
+  # the lag between the horizontal and the lift force: when each 0.02 s average first reaches
+  # 20 % of its peak, and the times of the two peaks
+  echo "Lag horizontal -> lift (front-wall Fx, roof Fz; 0.02 s moving averages):"
+  echo
+  echo "| design | Fx reaches 20 % of peak (s) | Fz reaches 20 % of peak (s) | rise lag (s) | Fx peak (s) | Fz peak (s) | peak lag (s) |"
+  echo "|---|---|---|---|---|---|---|"
+  for d in $DESIGNS; do
+    read -r fr fp < <(awk -F, -v c=2 -v w="$SMOOTH" -f "$here/force_rise.awk" "$HO/$d/run/monitors/front_wall.csv")
+    read -r rr rp < <(awk -F, -v c=4 -v w="$SMOOTH" -f "$here/force_rise.awk" "$HO/$d/run/monitors/roof.csv")
+    awk -v d="$d" -v a="$fr" -v b="$rr" -v c="$fp" -v e="$rp" \
+      'BEGIN { printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", d, a, b, b - a, c, e, e - c }'
+  done
+  echo
   if [ -f "$HO/traditional/run/monitors/gauge_upstream.csv" ] && [ -f "$HO/traditional/run/monitors/probe_upstream.csv" ]; then
     # the incoming front just upstream of the house: its largest speed at the probe, and the
     # depth at the gauge at that moment (before the reflection off the wall piles water up)
