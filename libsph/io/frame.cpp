@@ -50,27 +50,61 @@ double frame_bytes(std::size_t n, int dim, const std::vector<std::string>& field
   return per * static_cast<double>(n) + 16384.0;  // metadata, tags, chunk index
 }
 
-void write_frame(const std::string& path, const Frame& f, int deflate) {
+FrameView view_of(const Frame& f) {
+  FrameView w;
+  w.dim = f.dim;
+  w.time = f.time;
+  w.step = f.step;
+  w.h = f.h;
+  w.dx = f.dx;
+  w.n = f.size();
+  const std::size_t d = static_cast<std::size_t>(f.dim);
+  for (std::size_t c = 0; c < d; ++c) {
+    w.x[c] = {f.x.data() + c, d};
+    w.v[c] = {f.v.data() + c, d};
+  }
+  w.rho = &f.rho;
+  w.p = &f.p;
+  w.m = &f.m;
+  w.id = &f.id;
+  w.kind = &f.kind;
+  w.tag = &f.tag;
+  w.tag_names = &f.tag_names;
+  w.fields = f.fields;
+  return w;
+}
+
+void write_frame(const std::string& path, const Frame& f, int deflate) { write_frame(path, view_of(f), deflate); }
+
+void write_frame(const std::string& path, const FrameView& f, int deflate) {
+  const auto has = [&](const std::string& name) {
+    return std::find(f.fields.begin(), f.fields.end(), name) != f.fields.end();
+  };
+  auto columns = [&](const FrameView::Column* c) {
+    std::vector<h5::File::Column> cols;
+    for (int k = 0; k < f.dim; ++k) cols.push_back({c[k].p, c[k].stride});
+    return cols;
+  };
+  static const std::vector<std::string> no_tags;
   h5::write_atomically(path, [&](h5::File& h) {
-    const std::size_t d = static_cast<std::size_t>(f.dim);
     std::string list;
     for (const auto& name : frame_fields()) {
       const bool always = std::find(frame_fields_always().begin(), frame_fields_always().end(), name) !=
                           frame_fields_always().end();
-      if (!always && !f.has(name)) continue;
+      if (!always && !has(name)) continue;
       list += (list.empty() ? "" : ",") + name;
-      if (name == "x") h.write("/particles/x", f.x, d);
-      if (name == "v") h.write("/particles/v", f.v, d);
-      if (name == "rho") h.write("/particles/rho", f.rho);
-      if (name == "p") h.write("/particles/p", f.p);
-      if (name == "mass") h.write("/particles/mass", f.m);
-      if (name == "id") h.write("/particles/id", f.id);
-      if (name == "kind") h.write("/particles/kind", f.kind);
-      if (name == "tag") h.write("/particles/tag", f.tag);
+      if (name == "x") h.write_columns("/particles/x", columns(f.x), f.n);
+      if (name == "v") h.write_columns("/particles/v", columns(f.v), f.n);
+      if (name == "rho") h.write("/particles/rho", *f.rho);
+      if (name == "p") h.write("/particles/p", *f.p);
+      if (name == "mass") h.write("/particles/mass", *f.m);
+      if (name == "id") h.write("/particles/id", *f.id);
+      if (name == "kind") h.write("/particles/kind", *f.kind);
+      if (name == "tag") h.write("/particles/tag", *f.tag);
     }
     h.attr("/", "h", f.h);
     h.attr("/", "dx", f.dx);
-    h.write("/tags", f.tag_names);
+    h.write("/tags", f.tag_names ? *f.tag_names : no_tags);
     h.attr("/", "time", f.time);
     h.attr("/", "step", f.step);
     h.attr("/", "dim", static_cast<std::int64_t>(f.dim));

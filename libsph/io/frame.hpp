@@ -35,6 +35,30 @@ struct Frame {
   void require(std::initializer_list<const char*> needed, const std::string& what) const;
 };
 
+// What write_frame needs of a frame, as views of arrays that stay where they are: the solver
+// writes its structure-of-arrays state through one without copying it into a Frame (which
+// would add about 85 bytes per particle to a run's peak memory). Column d of x (and v) is
+// x[d].p[i * x[d].stride]; the other arrays are used when `fields` names them.
+struct FrameView {
+  struct Column {
+    const double* p = nullptr;
+    std::size_t stride = 1;
+  };
+  int dim = 0;
+  double time = 0.0;
+  std::int64_t step = 0;
+  double h = 0.0, dx = 0.0;
+  std::size_t n = 0;
+  Column x[3], v[3];
+  const std::vector<double>*rho = nullptr, *p = nullptr, *m = nullptr;
+  const std::vector<std::int64_t>* id = nullptr;
+  const std::vector<std::uint8_t>* kind = nullptr;
+  const std::vector<std::int32_t>* tag = nullptr;
+  const std::vector<std::string>* tag_names = nullptr;
+  std::vector<std::string> fields;
+};
+FrameView view_of(const Frame& f);
+
 // Frame file layout (HDF5): /particles/{x,v} (N x dim double), /particles/{rho,p,mass} (N double),
 // /particles/id (int64), /particles/kind (uint8), /particles/tag (int32), /tags (strings), each
 // particle array only when its field is in f.fields (x, id, kind always); root attributes time
@@ -42,6 +66,7 @@ struct Frame {
 // once fully written). Datasets chunked with shuffle and deflate at level `deflate` (0: none).
 // Files are written to "<name>.tmp" and renamed, so a file that exists is complete.
 void write_frame(const std::string& path, const Frame& f, int deflate = 4);
+void write_frame(const std::string& path, const FrameView& f, int deflate = 4);
 Frame read_frame(const std::string& path);  // throws InputError on a missing, truncated or inconsistent file
 
 // Bytes of the particle arrays of a frame of n particles in `dim` dimensions with `fields`

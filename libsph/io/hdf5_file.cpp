@@ -26,6 +26,8 @@ void check(herr_t e, const std::string& what) {
   if (e < 0) throw OutputError("HDF5: " + what + " (disk full?)");
 }
 
+constexpr std::size_t kChunkRows = 65536;  // rows per chunk of a compressed dataset
+
 struct Handle {  // closes any HDF5 object id
   hid_t id;
   explicit Handle(hid_t i, const std::string& what) : id(i) {
@@ -49,16 +51,15 @@ struct Type {
   operator hid_t() const { return id; }
 };
 
-template <class T>
-void write_numbers(hid_t file, const std::string& path, const std::string& name, const std::vector<T>& v,
-                   std::size_t cols, hid_t mem_type, hid_t file_type, int deflate) {
-  if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
-  hsize_t dims[2] = {static_cast<hsize_t>(v.size() / cols), static_cast<hsize_t>(cols)};
+// A dataset of rows x cols (rank 1 when cols = 1), chunked and compressed as `deflate` says.
+hid_t create_dataset(hid_t file, const std::string& path, const std::string& name, std::size_t rows,
+                     std::size_t cols, hid_t file_type, int deflate) {
+  hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
   const int rank = cols > 1 ? 2 : 1;
   Space space(H5Screate_simple(rank, dims, nullptr));
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   if (deflate > 0 && dims[0] >= 64) {  // chunks of at most 64 Ki rows (1.5 MiB of N x 3 doubles)
-    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), dims[1]};
+    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], kChunkRows), dims[1]};
     H5Pset_chunk(dcpl, rank, chunk);
     H5Pset_shuffle(dcpl);
     H5Pset_deflate(dcpl, static_cast<unsigned>(deflate));
@@ -69,7 +70,15 @@ void write_numbers(hid_t file, const std::string& path, const std::string& name,
   H5Pclose(dcpl);
   H5Pclose(lcpl);
   if (d < 0) throw OutputError(fmt::format("{}: cannot create dataset {} (disk full?)", path, name));
-  Handle ds(d, fmt::format("cannot create dataset {} in {}", name, path));
+  return d;
+}
+
+template <class T>
+void write_numbers(hid_t file, const std::string& path, const std::string& name, const std::vector<T>& v,
+                   std::size_t cols, hid_t mem_type, hid_t file_type, int deflate) {
+  if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
+  Handle ds(create_dataset(file, path, name, v.size() / cols, cols, file_type, deflate),
+            fmt::format("cannot create dataset {} in {}", name, path));
   if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
                         fmt::format("cannot write dataset {} in {}", name, path));
 }
@@ -167,6 +176,26 @@ void File::write(const std::string& n, const std::vector<std::int32_t>& v, std::
 }
 void File::write(const std::string& n, const std::vector<std::uint8_t>& v, std::size_t c) {
   write_numbers(id_, path_, n, v, c, H5T_NATIVE_UINT8, H5T_STD_U8LE, deflate_);
+}
+
+void File::write_columns(const std::string& name, const std::vector<Column>& cols, std::size_t n) {
+  const std::size_t nc = cols.size();
+  if (nc == 0) throw std::logic_error("HDF5 write_columns: no columns");
+  Handle ds(create_dataset(id_, path_, name, n, nc, H5T_IEEE_F64LE, deflate_),
+            fmt::format("cannot create dataset {} in {}", name, path_));
+  Space file_space(H5Dget_space(ds));
+  std::vector<double> buf(std::min<std::size_t>(n, kChunkRows) * nc);  // one chunk of rows at a time
+  for (std::size_t first = 0; first < n; first += kChunkRows) {
+    const std::size_t rows = std::min<std::size_t>(kChunkRows, n - first);
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t c = 0; c < nc; ++c) buf[i * nc + c] = cols[c].p[(first + i) * cols[c].stride];
+    hsize_t start[2] = {first, 0}, count[2] = {rows, nc};
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr),
+          "select rows of " + name);
+    Space mem(H5Screate_simple(nc > 1 ? 2 : 1, count, nullptr));
+    check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()),
+          fmt::format("cannot write dataset {} in {}", name, path_));
+  }
 }
 
 void File::write(const std::string& name, const std::vector<std::string>& v) {

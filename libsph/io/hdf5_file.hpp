@@ -32,6 +32,14 @@ class File {
   void write(const std::string& name, const std::vector<std::int32_t>& v, std::size_t cols = 1);
   void write(const std::string& name, const std::vector<std::uint8_t>& v, std::size_t cols = 1);
   void write(const std::string& name, const std::vector<std::string>& v);
+  // An N x cols.size() double dataset (N when there is one column) from columns that need not
+  // be contiguous (column c of row i is cols[c].p[i * cols[c].stride]): written in blocks of
+  // rows through a small buffer, so that structure-of-arrays data is written without a copy.
+  struct Column {
+    const double* p;
+    std::size_t stride = 1;
+  };
+  void write_columns(const std::string& name, const std::vector<Column>& cols, std::size_t n);
 
   std::vector<double> read_double(const std::string& name, std::size_t* cols = nullptr) const;
   std::vector<float> read_float(const std::string& name, std::size_t* cols = nullptr) const;

@@ -3,6 +3,7 @@
 // frames at the output interval, the progress line, and a stop on blow-up that keeps the
 // last good frame; checkpoints between steps (every N steps or wall-clock seconds, and on a
 // stop request), and the resumption of a run from one (issue 9).
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -73,6 +74,34 @@ Frame to_frame(const Simulation<D, K>& s, const std::vector<std::string>& fields
   return f;
 }
 
+// The same frame as a view of the solver's arrays (what the run writes: no copy of them).
+template <int D, class K>
+FrameView frame_view(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
+  FrameView f;
+  f.dim = D;
+  f.time = s.time;
+  f.step = s.steps;
+  f.fields = fields;
+  for (const auto& a : frame_fields_always())
+    if (std::find(f.fields.begin(), f.fields.end(), a) == f.fields.end()) f.fields.push_back(a);
+  const auto& P = s.P;
+  f.n = P.size();
+  for (int d = 0; d < D; ++d) {
+    f.x[d] = {P.x[d].data(), 1};
+    f.v[d] = {P.v[d].data(), 1};
+  }
+  f.rho = &P.rho;
+  f.p = &P.p;
+  f.m = &P.m;
+  f.id = &P.id;
+  f.kind = &P.kind;
+  f.tag = &P.tag;
+  f.tag_names = &s.tag_names;
+  f.h = s.prm.h;
+  f.dx = s.prm.dx;
+  return f;
+}
+
 template <int D, class K>
 struct RunHooks {
   std::function<void(const Simulation<D, K>&)> on_step;   // after every step of the main phase (monitors)
@@ -110,7 +139,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     const double t0 = prog.elapsed();
     const auto dir = std::filesystem::path(o.out_dir) / "frames";
     std::filesystem::create_directories(dir);
-    write_frame((dir / fmt::format("frame_{:06d}.h5", st.frame_no++)).string(), to_frame(sim, o.fields),
+    write_frame((dir / fmt::format("frame_{:06d}.h5", st.frame_no++)).string(), frame_view(sim, o.fields),
                 o.compression);
     res.output_s += prog.elapsed() - t0;
     if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);

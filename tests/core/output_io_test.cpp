@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -109,6 +110,70 @@ TEST(Hdf5, DatasetsAreChunkedWithShuffleAndDeflate) {
               static_cast<std::uintmax_t>(fs::file_size(dir / "c.h5")),
               static_cast<std::uintmax_t>(fs::file_size(dir / "u.h5")), sph::frame_bytes(5000, 2, sph::frame_fields()));
   EXPECT_GE(sph::frame_bytes(5000, 2, sph::frame_fields()), static_cast<double>(fs::file_size(dir / "u.h5")));
+}
+
+// The solver writes its structure-of-arrays state through a FrameView (no copy into a Frame):
+// columns written block by block must read back as the N x dim array, past one chunk of rows
+// (65536) and with or without compression.
+TEST(FrameView, StructureOfArraysColumnsRoundTripAcrossChunks) {
+  const fs::path dir = scratch("view");
+  const std::size_t n = 150001;
+  std::array<std::vector<double>, 3> x, v;
+  std::vector<double> rho(n), p(n), m(n, 0.5);
+  std::vector<std::int64_t> id(n);
+  std::vector<std::uint8_t> kind(n, 0);
+  std::vector<std::int32_t> tag(n, -1);
+  for (int d = 0; d < 3; ++d) {
+    x[d].resize(n);
+    v[d].resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[d][i] = 1e-3 * static_cast<double>(i) + d;
+      v[d][i] = std::sin(0.001 * static_cast<double>(i * (d + 1)));
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = 1000.0 + 1e-4 * static_cast<double>(i);
+    id[i] = static_cast<std::int64_t>(n - i);
+  }
+  const std::vector<std::string> tags = {"wall"};
+  sph::FrameView w;
+  w.dim = 3;
+  w.time = 0.25;
+  w.step = 7;
+  w.n = n;
+  for (int d = 0; d < 3; ++d) {
+    w.x[d] = {x[d].data(), 1};
+    w.v[d] = {v[d].data(), 1};
+  }
+  w.rho = &rho;
+  w.p = &p;
+  w.m = &m;
+  w.id = &id;
+  w.kind = &kind;
+  w.tag = &tag;
+  w.tag_names = &tags;
+  w.fields = sph::frame_fields();
+  for (int level : {4, 0}) {
+    const std::string path = (dir / ("f" + std::to_string(level) + ".h5")).string();
+    sph::write_frame(path, w, level);
+    const sph::Frame f = sph::read_frame(path);
+    ASSERT_EQ(f.size(), n);
+    ASSERT_EQ(f.x.size(), 3 * n);
+    bool same = true;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) same = same && f.x[3 * i + d] == x[d][i] && f.v[3 * i + d] == v[d][i];
+    EXPECT_TRUE(same) << "level " << level;
+    EXPECT_EQ(f.rho, rho);
+    EXPECT_EQ(f.id, id);
+    EXPECT_EQ(f.time, 0.25);
+    EXPECT_EQ(f.tag_names, tags);
+  }
+  // the same frame through a Frame (row-major x) gives the same file contents
+  const sph::Frame f = sph::read_frame((dir / "f4.h5").string());
+  sph::write_frame((dir / "g.h5").string(), f, 4);
+  const sph::Frame g = sph::read_frame((dir / "g.h5").string());
+  EXPECT_EQ(g.x, f.x);
+  EXPECT_EQ(g.v, f.v);
 }
 
 TEST(CsvSeries, CompleteLinesMarksAndRestore) {
