@@ -3,8 +3,10 @@
 // wall time. The step is the adaptive one, dt = cfl h / (c + v) with v = sqrt(2 g H) the speed
 // of a fall over the height H between the lowest fluid particle and the highest fluid or body
 // particle (or time.dt when fixed), plus one step per frame (the runner lands on output times);
-// the damping phase ends when the RMS speed falls below v_tol, which cannot be known before: it
-// is counted at the middle of [min_time, max_time]. The work of a step is in the loops over the
+// the damping phase ends at static equilibrium, which cannot be known before: it is counted at
+// the middle of [min_time, max_time], or at max_time when the kernel's fluid lattice is unstable
+// under the pressure of the column (analysis/lattice_stability.hpp: the paper's cubic spline at
+// h = dx), for such water never comes to rest. The work of a step is in the loops over the
 // fluid particles: a part per candidate (the distance filter) and a part per neighbour, about
 // (h/dx)^D times those at h = dx; measured, the cost per particle-step grows as about
 // (1 + (h/dx)^D) / 2, plus a fixed cost per step (frames, checks) that matters for small cases. Memory
@@ -17,7 +19,10 @@
 
 #include <fmt/format.h>
 
+#include "analysis/lattice_stability.hpp"
 #include "core/particles.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "kernel/wendland_c2.hpp"
 #include "params/case_input.hpp"
 
 namespace sph {
@@ -42,11 +47,15 @@ struct CostEstimate {
 
 inline constexpr double kBaseBytes = 17e6;         // resident size of sphrun before the particles
 inline constexpr double kBytesPerParticle = 450.0;  // peak resident bytes per particle
-// fluid particle-steps per CPU second at h = dx, refitted on the CPU times of `make convergence
-// CONV_QUICK=1` with the issue-4 solver (the earlier 1.8e6 and 5.3e5 were 1.4-3 times too slow)
-inline constexpr double kStepsPerSecond2D = 3.5e6;
-inline constexpr double kStepsPerSecond3D = 1.5e6;
-inline constexpr double kSecondsPerStep = 1e-4;     // fixed cost of a step
+// fluid particle-steps per CPU second at h = dx with the cubic spline, measured in the full
+// `make convergence` study (one thread per run, two runs side by side): 2D solitary h = 0.02 to
+// 0.005, 4.2-4.6e6; 3D houses h = 0.02 and 0.015, 2.1e6; 3D solitary h = 0.02, 2.6e6.
+inline constexpr double kStepsPerSecond2D = 4.2e6;
+inline constexpr double kStepsPerSecond3D = 2.1e6;
+// cost of a step with Wendland C2 relative to the cubic spline (no division, one polynomial:
+// measured 0.73 on the 2D solitary case at h = 0.01)
+inline constexpr double kWendlandCost = 0.75;
+inline constexpr double kSecondsPerStep = 3e-5;     // fixed cost of a step (checks, monitors; the 2D h = 0.02 runs)
 inline constexpr double kParallelEfficiency = 0.9;  // per extra thread (measured 1.79 on 2)
 inline constexpr std::size_t kParallelMinParticles = 4096;
 
@@ -67,14 +76,24 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   const double dt = dt_fixed > 0 ? dt_fixed : cfl * h / (c + v);
   const double dt_rest = dt_fixed > 0 ? dt_fixed : cfl * h / c;
   const double t_end = in["time"].real("end"), interval = in["output"].real("interval");
-  const double t_damp = 0.5 * (in["damping"].real("min_time") + in["damping"].real("max_time"));
+  double zfhi = -1e300;  // top of the fluid: the pressure at the bed
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) zfhi = std::max(zfhi, P.x[up_axis<D>()][i]);
+  const bool wendland = in["physics"].str("kernel") == "wendland_c2";
+  const double dx = h / in["resolution"].real("h_over_dx"), rho0 = in["physics"].real("rho0");
+  const double p_bed = rho0 * g * std::max(zfhi - zlo + dx, dx);
+  const bool unstable = g > 0 && e.fluid > 0 &&
+                        !(wendland ? lattice_stability<D>(WendlandC2<D>(h), dx, rho0, c, p_bed).stable()
+                                   : lattice_stability<D>(CubicSpline<D>(h), dx, rho0, c, p_bed).stable());
+  const double t_damp = unstable ? in["damping"].real("max_time")
+                                 : 0.5 * (in["damping"].real("min_time") + in["damping"].real("max_time"));
   e.damping_steps = in["damping"].flag("enabled") ? std::ceil(t_damp / dt_rest) : 0.0;
   e.steps = std::ceil(t_end / dt) + std::ceil(t_end / interval);
   e.memory_mb = (kBaseBytes + kBytesPerParticle * e.particles) / 1e6;
   e.threads = e.particles <= kParallelMinParticles ? 1 : std::max(threads, 1);
   const double rate = (D == 2 ? kStepsPerSecond2D : kStepsPerSecond3D) * (1.0 + kParallelEfficiency * (e.threads - 1));
   const double neighbours = 0.5 * (1.0 + std::pow(in["resolution"].real("h_over_dx"), D));
-  e.wall_s = (e.damping_steps + e.steps) * (e.fluid * neighbours / rate + kSecondsPerStep);
+  e.wall_s = (e.damping_steps + e.steps) * (e.fluid * neighbours * (wendland ? kWendlandCost : 1.0) / rate + kSecondsPerStep);
   return e;
 }
 

@@ -31,9 +31,10 @@ class Simulation {
   // than the cost of waking and joining threads (measured: 1600 particles ran 3x slower on 2
   // threads than on 1 when the second core was busy).
   static constexpr std::size_t kParallelMin = 4096;
-  // The same for the memory-bound loops of a few operations per particle (kicks, drift, time
-  // step, reordering): measured on the 2D solitary case (6.2 k fluid), their time went from
-  // 0.14 s on 1 thread to 0.27 s on 2.
+  // The same for the reordering of the arrays after the cell sort (a gather per array): on the
+  // 2D solitary case (6.2 k fluid) it took 0.10 s on 1 thread and 0.19 s on 2. (The kicks and
+  // the drift stay parallel: run on one thread they got slower on 2, 0.08 -> 0.15 s, as their
+  // arrays were then in the other core's cache.)
   static constexpr std::size_t kParallelLight = 32768;
   // Fluid cells per 2h along x (sorted_cells.hpp): 4 gives 25 % fewer candidates to filter
   // than 1; on the 3D dam break the two ran equally fast within the noise of this machine.
@@ -82,7 +83,7 @@ class Simulation {
     if (prm.dt_fixed > 0) return prm.dt_fixed;
     double vmax2 = 0, amax2 = 0;
     const std::size_t n = nf_;
-#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static) if (n > kParallelLight)
+#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       double v2 = 0, a2 = 0;
       for (int d = 0; d < D; ++d) {
@@ -114,7 +115,7 @@ class Simulation {
     std::swap(xsph, xsph_new_);
     t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static) if (n > kParallelLight)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       P.rho[i] += dt * drho[i];
       P.p[i] = eos_.pressure(P.rho[i]);
@@ -243,7 +244,7 @@ class Simulation {
   }
   void kick(double h) {
     const std::size_t n = nf_;
-#pragma omp parallel for schedule(static) if (n > kParallelLight)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < D; ++d) P.v[d][i] += h * acc[d][i];
   }
