@@ -1,6 +1,6 @@
 # --- Speed against accuracy (issue 8): convergence and option study -------------------------
-#   make -f Makefile.cases -j2 convergence               the full study (hours: the finest runs
-#                                                        are the paper's h and below)
+#   make -f Makefile.cases -j2 convergence               the full study (about 1 h on 2 cores:
+#                                                        the finest 2D run is h = 0.005)
 #   make -f Makefile.cases -j2 convergence CONV_QUICK=1  coarse resolutions only (minutes)
 # Every run is a target of its own (results/convergence/runs/NAME/row.csv, made by run_case.sh:
 # sphgeom with its estimate, sphrun under /usr/bin/time -v, sphpost wave/block/surface or the
@@ -13,7 +13,7 @@ CONV_QUICK ?=
 CONV_THREADS ?= 1                             # threads per run (runs go side by side under make -j)
 ifeq ($(CONV_QUICK),)
 CONV_SOL_H   = 0.02 0.015 0.01 0.0075 0.005   # 2D solitary series (the paper: 0.01)
-CONV_HOUSE_H = 0.02 0.015 0.01                # house (traditional design) series
+CONV_HOUSE_H = 0.03 0.02 0.015               # house (traditional design) series (h = 0.01: houses RES=paper)
 CONV_VAR_H   = 0.01                           # the option variants of the 2D solitary case
 CONV_3D_H    = 0.02                           # 2D against 3D (solitary)
 CONV_HVAR_H  = 0.02                           # delta-SPH on the house (force noise)
