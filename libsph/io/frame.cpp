@@ -63,15 +63,35 @@ FrameView view_of(const Frame& f) {
     w.x[c] = {f.x.data() + c, d};
     w.v[c] = {f.v.data() + c, d};
   }
-  w.rho = &f.rho;
-  w.p = &f.p;
-  w.m = &f.m;
-  w.id = &f.id;
-  w.kind = &f.kind;
-  w.tag = &f.tag;
-  w.tag_names = &f.tag_names;
+  w.bind(f, f.tag_names);
   w.fields = f.fields;
   return w;
+}
+
+Frame frame_of(const FrameView& w) {
+  Frame f;
+  f.dim = w.dim;
+  f.time = w.time;
+  f.step = w.step;
+  f.h = w.h;
+  f.dx = w.dx;
+  f.fields = w.fields;
+  const std::size_t d = static_cast<std::size_t>(w.dim);
+  f.x.resize(w.n * d);
+  if (f.has("v")) f.v.resize(w.n * d);
+  for (std::size_t i = 0; i < w.n; ++i)
+    for (std::size_t c = 0; c < d; ++c) {
+      f.x[i * d + c] = w.x[c].p[i * w.x[c].stride];
+      if (f.has("v")) f.v[i * d + c] = w.v[c].p[i * w.v[c].stride];
+    }
+  if (f.has("rho")) f.rho = *w.rho;
+  if (f.has("p")) f.p = *w.p;
+  if (f.has("mass")) f.m = *w.m;
+  f.id = *w.id;
+  f.kind = *w.kind;
+  if (f.has("tag")) f.tag = *w.tag;
+  if (w.tag_names) f.tag_names = *w.tag_names;
+  return f;
 }
 
 void write_frame(const std::string& path, const Frame& f, int deflate) { write_frame(path, view_of(f), deflate); }

@@ -56,8 +56,21 @@ struct FrameView {
   const std::vector<std::int32_t>* tag = nullptr;
   const std::vector<std::string>* tag_names = nullptr;
   std::vector<std::string> fields;
+
+  // The per-particle arrays rho, p, m, id, kind, tag of `a` (a Frame or the solver's Particles).
+  template <class Arrays>
+  void bind(const Arrays& a, const std::vector<std::string>& names) {
+    rho = &a.rho;
+    p = &a.p;
+    m = &a.m;
+    id = &a.id;
+    kind = &a.kind;
+    tag = &a.tag;
+    tag_names = &names;
+  }
 };
 FrameView view_of(const Frame& f);
+Frame frame_of(const FrameView& w);  // a copy into a Frame (row-major x and v)
 
 // Frame file layout (HDF5): /particles/{x,v} (N x dim double), /particles/{rho,p,mass} (N double),
 // /particles/id (int64), /particles/kind (uint8), /particles/tag (int32), /tags (strings), each

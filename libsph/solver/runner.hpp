@@ -43,38 +43,8 @@ struct RunResult {
   double removed_mass = 0.0;
 };
 
-// A frame of the solver's state with the given fields (x, id and kind always).
-template <int D, class K>
-Frame to_frame(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
-  Frame f;
-  f.dim = D;
-  f.time = s.time;
-  f.step = s.steps;
-  f.fields = fields;
-  for (const auto& a : frame_fields_always())
-    if (!f.has(a)) f.fields.push_back(a);
-  const auto& P = s.P;
-  const std::size_t n = P.size();
-  f.x.resize(n * D);
-  if (f.has("v")) f.v.resize(n * D);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < D; ++d) {
-      f.x[i * D + d] = P.x[d][i];
-      if (f.has("v")) f.v[i * D + d] = P.v[d][i];
-    }
-  if (f.has("rho")) f.rho.assign(P.rho.begin(), P.rho.end());
-  if (f.has("p")) f.p.assign(P.p.begin(), P.p.end());
-  if (f.has("mass")) f.m.assign(P.m.begin(), P.m.end());
-  f.h = s.prm.h;
-  f.dx = s.prm.dx;
-  f.id.assign(P.id.begin(), P.id.end());
-  f.kind.assign(P.kind.begin(), P.kind.end());
-  if (f.has("tag")) f.tag.assign(P.tag.begin(), P.tag.end());
-  f.tag_names = s.tag_names;
-  return f;
-}
-
-// The same frame as a view of the solver's arrays (what the run writes: no copy of them).
+// A frame of the solver's state with the given fields (x, id and kind always), as a view of
+// its arrays (what the run writes: no copy of them).
 template <int D, class K>
 FrameView frame_view(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
   FrameView f;
@@ -90,16 +60,16 @@ FrameView frame_view(const Simulation<D, K>& s, const std::vector<std::string>& 
     f.x[d] = {P.x[d].data(), 1};
     f.v[d] = {P.v[d].data(), 1};
   }
-  f.rho = &P.rho;
-  f.p = &P.p;
-  f.m = &P.m;
-  f.id = &P.id;
-  f.kind = &P.kind;
-  f.tag = &P.tag;
-  f.tag_names = &s.tag_names;
+  f.bind(P, s.tag_names);
   f.h = s.prm.h;
   f.dx = s.prm.dx;
   return f;
+}
+
+// A frame of the solver's state with the given fields (x, id and kind always), as a copy.
+template <int D, class K>
+Frame to_frame(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
+  return frame_of(frame_view(s, fields));
 }
 
 template <int D, class K>
