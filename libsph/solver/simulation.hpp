@@ -426,6 +426,21 @@ class Simulation {
     return std::max<std::size_t>(64, grid_.cells() / (128 * static_cast<std::size_t>(omp_get_max_threads())));
   }
 
+  // The loop of the pair passes, called inside their parallel region: body(i, rows) for every
+  // fluid particle i, in cell order, with the grid rows around its cell; the cells are shared
+  // among the threads in runs of pass_chunk() (dynamic schedule).
+  template <class Body>
+  void for_each_fluid(Body&& body) const {
+    const std::size_t nc = grid_.cells(), chunk = pass_chunk();
+#pragma omp for schedule(dynamic, chunk)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
+      if (b == e) continue;
+      const auto rows = grid_.neighbour_rows(c);
+      for (std::uint32_t i = b; i < e; ++i) body(i, rows);
+    }
+  }
+
   // XSPH correction of eq. (2), vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij, into
   // xsph_new_; and continuity, eq. (3), drho_i/dt = sum_j m_j (vbar_i - vbar_j) . grad_i W_ij,
   // with the XSPH velocities of the last evaluation; plus, if physics.delta > 0, the density
@@ -453,51 +468,43 @@ class Simulation {
     float* DR = drho.data();
     const Kernel K = kernel_;
     const double eps = prm.epsilon;
-    const std::size_t nc = grid_.cells();
-    const std::size_t chunk = pass_chunk();
     const double* const X[3] = {X0, X1, X2};
     const double h2max = 4.0 * prm.h * prm.h;
 #pragma omp parallel if (nf_ > kParallelMin)
     {
     NeighbourFilter<D> near;
-#pragma omp for schedule(dynamic, chunk)
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
-      if (b == e) continue;
-      const auto rows = grid_.neighbour_rows(c);
-      for (std::uint32_t i = b; i < e; ++i) {
-        const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
-        const double xi[3] = {xi0, xi1, xi2};
-        const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
-        const double bi0 = vi0 + W0[i], bi1 = vi1 + W1[i], bi2 = vi2 + W2[i];
-        const double rhoi = R[i];
-        alignas(64) double s0[kLanes] = {}, s1[kLanes] = {}, s2[kLanes] = {}, dr[kLanes] = {};
-        near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
-          const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
-          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-          const double r = std::sqrt(r2);
-          const double mj = UniformMass ? m0 : M[j];
-          const double mw = mj * K.W(r);
-          const double mF = mj * K.dW_over_r(r);
-          s0[l] += mw * (vi0 - V0[j]);
-          s1[l] += mw * (vi1 - V1[j]);
-          if constexpr (D == 3) s2[l] += mw * (vi2 - V2[j]);
-          double vb = (bi0 - V0[j] - W0[j]) * d0 + (bi1 - V1[j] - W1[j]) * d1;
-          if constexpr (D == 3) vb += (bi2 - V2[j] - W2[j]) * d2;
-          double sum = mF * vb;
-          if constexpr (Delta) {  // psi_ij . grad_i W_ij, psi_ij = 2 (rho_j - rho_i - hydrostatic) r_ji / r^2
-            const double drho_ij = R[j] - rhoi - rho_h * (up == 2 ? d2 : d1);
-            sum -= dcoef * (mF / R[j]) * drho_ij * r2 / (r2 + eta2);
-          }
-          dr[l] += sum;
-        });
-        const double f = -eps / rhoi;
-        O0[i] = static_cast<float>(f * lane_sum(s0));
-        O1[i] = static_cast<float>(f * lane_sum(s1));
-        if constexpr (D == 3) O2[i] = static_cast<float>(f * lane_sum(s2));
-        DR[i] = static_cast<float>(lane_sum(dr));
-      }
-    }
+    for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
+      const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+      const double xi[3] = {xi0, xi1, xi2};
+      const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+      const double bi0 = vi0 + W0[i], bi1 = vi1 + W1[i], bi2 = vi2 + W2[i];
+      const double rhoi = R[i];
+      alignas(64) double s0[kLanes] = {}, s1[kLanes] = {}, s2[kLanes] = {}, dr[kLanes] = {};
+      near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+        const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
+        const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+        const double r = std::sqrt(r2);
+        const double mj = UniformMass ? m0 : M[j];
+        const double mw = mj * K.W(r);
+        const double mF = mj * K.dW_over_r(r);
+        s0[l] += mw * (vi0 - V0[j]);
+        s1[l] += mw * (vi1 - V1[j]);
+        if constexpr (D == 3) s2[l] += mw * (vi2 - V2[j]);
+        double vb = (bi0 - V0[j] - W0[j]) * d0 + (bi1 - V1[j] - W1[j]) * d1;
+        if constexpr (D == 3) vb += (bi2 - V2[j] - W2[j]) * d2;
+        double sum = mF * vb;
+        if constexpr (Delta) {  // psi_ij . grad_i W_ij, psi_ij = 2 (rho_j - rho_i - hydrostatic) r_ji / r^2
+          const double drho_ij = R[j] - rhoi - rho_h * (up == 2 ? d2 : d1);
+          sum -= dcoef * (mF / R[j]) * drho_ij * r2 / (r2 + eta2);
+        }
+        dr[l] += sum;
+      });
+      const double f = -eps / rhoi;
+      O0[i] = static_cast<float>(f * lane_sum(s0));
+      O1[i] = static_cast<float>(f * lane_sum(s1));
+      if constexpr (D == 3) O2[i] = static_cast<float>(f * lane_sum(s2));
+      DR[i] = static_cast<float>(lane_sum(dr));
+    });
     }
   }
 
@@ -526,68 +533,60 @@ class Simulation {
     const double m0 = m_fluid_;
     const Kernel K = kernel_;
     const bool boundary = P.size() > nf_;
-    const std::size_t nc = grid_.cells();
-    const std::size_t chunk = pass_chunk();
 #pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
       NeighbourFilter<D> near;
       const double* const X[3] = {X0, X1, X2};
-#pragma omp for schedule(dynamic, chunk)
-      for (std::size_t c = 0; c < nc; ++c) {
-        const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
-        if (b == e) continue;
-        const auto rows = grid_.neighbour_rows(c);
-        for (std::uint32_t i = b; i < e; ++i) {
-          const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
-          const double xi[3] = {xi0, xi1, xi2};
-          const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
-          const double rhoi = R[i], pi_ = Pp[i] / (rhoi * rhoi);
-          alignas(64) double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {};
-          const std::size_t found = near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
-            const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
-            const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+      for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
+        const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+        const double xi[3] = {xi0, xi1, xi2};
+        const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+        const double rhoi = R[i], pi_ = Pp[i] / (rhoi * rhoi);
+        alignas(64) double a0[kLanes] = {}, a1[kLanes] = {}, a2[kLanes] = {};
+        const std::size_t found = near.run(rows, X, xi, h2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+          const double d0 = xi0 - X0[j], d1 = xi1 - X1[j], d2 = D == 3 ? xi2 - X2[j] : 0.0;
+          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+          const double r = std::sqrt(r2);
+          const double F = K.dW_over_r(r);
+          double vr = (vi0 - V0[j]) * d0 + (vi1 - V1[j]) * d1;
+          if constexpr (D == 3) vr += (vi2 - V2[j]) * d2;
+          const double rhoj = R[j];
+          const double Pi = visc.pi(vr, r2, rhoi, rhoj);  // eq. (5)
+          const double coef = (UniformMass ? m0 : M[j]) * (pi_ + Pp[j] / (rhoj * rhoj) + Pi) * F;
+          a0[l] -= coef * d0;
+          a1[l] -= coef * d1;
+          if constexpr (D == 3) a2[l] -= coef * d2;
+        });
+        pairs += static_cast<std::int64_t>(found) - 1;  // not i itself
+        Vec<D> a;
+        a[0] = lane_sum(a0);
+        a[1] = lane_sum(a1);
+        if constexpr (D == 3) a[2] = lane_sum(a2);
+        a[up] -= prm.g;
+        const Vec<D> ri = P.pos(i);
+        if (boundary)
+          bgrid_.for_each_near(ri, [&](std::uint32_t j) {
+            Vec<D> rij;
+            for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
+            const double r2 = rij.squaredNorm();
+            if (r2 >= r02) return;
             const double r = std::sqrt(r2);
-            const double F = K.dW_over_r(r);
-            double vr = (vi0 - V0[j]) * d0 + (vi1 - V1[j]) * d1;
-            if constexpr (D == 3) vr += (vi2 - V2[j]) * d2;
-            const double rhoj = R[j];
-            const double Pi = visc.pi(vr, r2, rhoi, rhoj);  // eq. (5)
-            const double coef = (UniformMass ? m0 : M[j]) * (pi_ + Pp[j] / (rhoj * rhoj) + Pi) * F;
-            a0[l] -= coef * d0;
-            a1[l] -= coef * d1;
-            if constexpr (D == 3) a2[l] -= coef * d2;
-          });
-          pairs += static_cast<std::int64_t>(found) - 1;  // not i itself
-          Vec<D> a;
-          a[0] = lane_sum(a0);
-          a[1] = lane_sum(a1);
-          if constexpr (D == 3) a[2] = lane_sum(a2);
-          a[up] -= prm.g;
-          const Vec<D> ri = P.pos(i);
-          if (boundary)
-            bgrid_.for_each_near(ri, [&](std::uint32_t j) {
-              Vec<D> rij;
-              for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
-              const double r2 = rij.squaredNorm();
-              if (r2 >= r02) return;
-              const double r = std::sqrt(r2);
-              const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
-              a += f;
-              if (P.tag[j] >= 0) local[P.tag[j]] -= M[i] * f;  // eq. (8)
-            });
-          for (const auto& w : walls) {
-            if (!w.active) continue;
-            Vec<D> nrm;
-            const double dist = w.distance(ri, nrm);
-            if (dist >= prm.r0) continue;
-            const Vec<D> f = rep_.magnitude(dist) * nrm;
+            const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
             a += f;
-            if (w.tag >= 0) local[w.tag] -= M[i] * f;
-          }
-          for (int d = 0; d < D; ++d) acc[d][i] = static_cast<float>(a[d]);
+            if (P.tag[j] >= 0) local[P.tag[j]] -= M[i] * f;  // eq. (8)
+          });
+        for (const auto& w : walls) {
+          if (!w.active) continue;
+          Vec<D> nrm;
+          const double dist = w.distance(ri, nrm);
+          if (dist >= prm.r0) continue;
+          const Vec<D> f = rep_.magnitude(dist) * nrm;
+          a += f;
+          if (w.tag >= 0) local[w.tag] -= M[i] * f;
         }
-      }
+        for (int d = 0; d < D; ++d) acc[d][i] = static_cast<float>(a[d]);
+      });
 #pragma omp critical
       for (std::size_t t = 0; t < ntag; ++t) tf[t] += local[t];
     }
