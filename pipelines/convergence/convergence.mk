@@ -1,6 +1,6 @@
 # --- Speed against accuracy (issue 8): convergence and option study -------------------------
-#   make -f Makefile.cases -j2 convergence               the full study (about 1 h on 2 cores:
-#                                                        the finest 2D run is h = 0.005)
+#   make -f Makefile.cases -j2 convergence               the full study (1,520 s of CPU, ~15 min
+#                                                        on 2 free cores; the finest 2D h is 0.005)
 #   make -f Makefile.cases -j2 convergence CONV_QUICK=1  coarse resolutions only (minutes)
 # Every run is a target of its own (results/convergence/runs/NAME/row.csv, made by run_case.sh:
 # sphgeom with its estimate, sphrun under /usr/bin/time -v, sphpost wave/block/surface or the
