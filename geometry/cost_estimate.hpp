@@ -64,10 +64,13 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   CostEstimate e;
   e.particles = P.size();
   e.fluid = P.count(Kind::Fluid);
-  double zlo = 1e300, zhi = -1e300;
+  double zlo = 1e300, zhi = -1e300, zfhi = -1e300;  // fluid bottom, top of fluid and bodies, fluid top
   for (std::size_t i = 0; i < P.size(); ++i) {
     const double z = P.x[up_axis<D>()][i];
-    if (P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) zlo = std::min(zlo, z);
+    if (P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) {
+      zlo = std::min(zlo, z);
+      zfhi = std::max(zfhi, z);
+    }
     if (P.kind[i] != static_cast<std::uint8_t>(Kind::Boundary)) zhi = std::max(zhi, z);
   }
   const double g = in["physics"].real("g"), c = in["physics"].real("c"), h = in["resolution"].real("h");
@@ -76,12 +79,9 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   const double dt = dt_fixed > 0 ? dt_fixed : cfl * h / (c + v);
   const double dt_rest = dt_fixed > 0 ? dt_fixed : cfl * h / c;
   const double t_end = in["time"].real("end"), interval = in["output"].real("interval");
-  double zfhi = -1e300;  // top of the fluid: the pressure at the bed
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) zfhi = std::max(zfhi, P.x[up_axis<D>()][i]);
   const bool wendland = in["physics"].str("kernel") == "wendland_c2";
   const double dx = h / in["resolution"].real("h_over_dx"), rho0 = in["physics"].real("rho0");
-  const double p_bed = rho0 * g * std::max(zfhi - zlo + dx, dx);
+  const double p_bed = rho0 * g * std::max(zfhi - zlo + dx, dx);  // at the bed of the column
   const bool unstable = g > 0 && e.fluid > 0 &&
                         !(wendland ? lattice_stability<D>(WendlandC2<D>(h), dx, rho0, c, p_bed).stable()
                                    : lattice_stability<D>(CubicSpline<D>(h), dx, rho0, c, p_bed).stable());

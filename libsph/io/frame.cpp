@@ -77,12 +77,13 @@ Frame frame_of(const FrameView& w) {
   f.dx = w.dx;
   f.fields = w.fields;
   const std::size_t d = static_cast<std::size_t>(w.dim);
+  const bool with_v = f.has("v");
   f.x.resize(w.n * d);
-  if (f.has("v")) f.v.resize(w.n * d);
+  if (with_v) f.v.resize(w.n * d);
   for (std::size_t i = 0; i < w.n; ++i)
     for (std::size_t c = 0; c < d; ++c) {
       f.x[i * d + c] = w.x[c].p[i * w.x[c].stride];
-      if (f.has("v")) f.v[i * d + c] = w.v[c].p[i * w.v[c].stride];
+      if (with_v) f.v[i * d + c] = w.v[c].p[i * w.v[c].stride];
     }
   if (f.has("rho")) f.rho = *w.rho;
   if (f.has("p")) f.p = *w.p;

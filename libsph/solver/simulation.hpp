@@ -397,6 +397,7 @@ class Simulation {
   CellList<D> bgrid_;     // boundary and body particles (cell edge r0)
   std::array<std::vector<float>, D> xsph_new_;
   std::vector<std::byte> scratch_;  // for reordering, kept between steps
+  std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
   double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
   bool uniform_mass_ = false;
@@ -424,6 +425,14 @@ class Simulation {
   // units of ~1000 cells 1.9x: the threads then sweep neighbouring rows, which stay in cache).
   std::size_t pass_chunk() const {
     return std::max<std::size_t>(64, grid_.cells() / (128 * static_cast<std::size_t>(omp_get_max_threads())));
+  }
+
+  // The calling thread's neighbour filter: kept between passes, so that its index buffer is
+  // allocated once, not in every pass of every step.
+  NeighbourFilter<D>& filter() { return filters_[static_cast<std::size_t>(omp_get_thread_num())]; }
+  void size_filters() {  // before a parallel region
+    const auto nt = static_cast<std::size_t>(omp_get_max_threads());
+    if (filters_.size() < nt) filters_.resize(nt);
   }
 
   // The loop of the pair passes, called inside their parallel region: body(i, rows) for every
@@ -470,9 +479,10 @@ class Simulation {
     const double eps = prm.epsilon;
     const double* const X[3] = {X0, X1, X2};
     const double h2max = 4.0 * prm.h * prm.h;
+    size_filters();
 #pragma omp parallel if (nf_ > kParallelMin)
     {
-    NeighbourFilter<D> near;
+    NeighbourFilter<D>& near = filter();
     for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
       const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
       const double xi[3] = {xi0, xi1, xi2};
@@ -533,10 +543,11 @@ class Simulation {
     const double m0 = m_fluid_;
     const Kernel K = kernel_;
     const bool boundary = P.size() > nf_;
+    size_filters();
 #pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
-      NeighbourFilter<D> near;
+      NeighbourFilter<D>& near = filter();
       const double* const X[3] = {X0, X1, X2};
       for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
         const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];

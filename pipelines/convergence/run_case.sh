@@ -90,10 +90,10 @@ if [ $status = ok ] && [ $kind = solitary ]; then
   # noise of the fluid force on the block (bodies.csv), from release to its stop
   col=$([ $dim = 2 ] && echo 8 || echo 11); scol=$([ $dim = 2 ] && echo 9 || echo 12)
   tstop=$(awk -F, -v s="$scol" 'NR > 1 && $s == 1 { print $1; exit }' "$dir/run/bodies.csv")
-  read -r _ _ _ _ bnoise < <(awk -F, -v c="$col" -v w=0.02 -v t0=0 -v t1="${tstop:-1e30}" -f pipelines/houses/force_peak.awk "$dir/run/bodies.csv")
+  read -r _ _ _ _ bnoise _ < <(awk -F, -v c="$col" -v w=0.02 -v t0=0 -v t1="${tstop:-1e30}" -f pipelines/houses/force_peak.awk "$dir/run/bodies.csv")
 fi
 if [ $status = ok ] && [ $kind = house ]; then
-  read -r fpeak _ fraw _ fnoise < <(awk -F, -v c=2 -v w=0.02 -f pipelines/houses/force_peak.awk "$dir/run/monitors/front_wall.csv")
+  read -r fpeak _ fraw _ fnoise _ < <(awk -F, -v c=2 -v w=0.02 -f pipelines/houses/force_peak.awk "$dir/run/monitors/front_wall.csv")
 fi
 [ "${CONV_KEEP_FRAMES:-0}" = 1 ] || rm -rf "$dir/run/frames"
 

@@ -18,7 +18,7 @@ done
 # wall) are not a load a structure feels, so peak_N is the peak of a 0.02 s moving average
 # (peaks_raw.csv has the unsmoothed maxima).
 SMOOTH=0.02
-peak_of() {  # file column -> "peak time" of the moving average, the raw maximum, the noise
+peak_of() {  # file column -> "peak time" of the moving average, the raw maximum, the noise, the rise time
   awk -F, -v c="$2" -v w="$SMOOTH" -f "$here/force_peak.awk" "$1"
 }
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks.csv"
@@ -27,7 +27,7 @@ for part in front_wall:2 roof:4 house:2; do
   name=${part%%:*}; col=${part##*:}
   ref=""; rref=""
   for d in $DESIGNS; do
-    read -r peak t raw rt _ < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col")
+    read -r peak t raw rt _ _ < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col")
     [ -z "$ref" ] && ref=$peak && rref=$raw
     awk -v d="$d" -v n="$name" -v p="$peak" -v t="$t" -v r="$ref" \
       'BEGIN { printf "%s,%s,%.3f,%.4f,%.3f\n", d, n, p, t, (r > 0 ? p / r : 0) }' >> "$HO/peaks.csv"
@@ -73,8 +73,8 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "| design | Fx reaches 20 % of peak (s) | Fz reaches 20 % of peak (s) | rise lag (s) | Fx peak (s) | Fz peak (s) | peak lag (s) |"
   echo "|---|---|---|---|---|---|---|"
   for d in $DESIGNS; do
-    read -r fr fp < <(awk -F, -v c=2 -v w="$SMOOTH" -f "$here/force_rise.awk" "$HO/$d/run/monitors/front_wall.csv")
-    read -r rr rp < <(awk -F, -v c=4 -v w="$SMOOTH" -f "$here/force_rise.awk" "$HO/$d/run/monitors/roof.csv")
+    read -r _ fp _ _ _ fr < <(peak_of "$HO/$d/run/monitors/front_wall.csv" 2)
+    read -r _ rp _ _ _ rr < <(peak_of "$HO/$d/run/monitors/roof.csv" 4)
     awk -v d="$d" -v a="$fr" -v b="$rr" -v c="$fp" -v e="$rp" \
       'BEGIN { printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", d, a, b, b - a, c, e, e - c }'
   done
