@@ -294,6 +294,8 @@ struct Builder {
     const double keep_dist = r0 * (1.0 - 1e-6);
     const bool hydro = in["physics"].str("initial_density") == "hydrostatic";
     const double mass = rho0 * std::pow(dx, D);
+    const LatticeKind kind = lattice_kind(in["resolution"].str("lattice"));
+    const auto lattice = make_lattice<D>(kind, dx);
     std::vector<Vec<D>> fpts, fvel;
     std::vector<double> frho;
     double max_height = 0;
@@ -309,7 +311,11 @@ struct Builder {
       const double top = hi[up_axis<D>()];
       max_height = std::max(max_height, hi[up_axis<D>()] - lo[up_axis<D>()]);
       std::size_t kept = 0;
-      for (const auto& p : lattice_points<D>(lo, hi, dx)) {
+      // the square lattice starts at min (its first row off a wall through min is at dx = r0); the
+      // hexagonal one, whose rows are closer than dx, at min + r0 in every axis, so a box drawn to
+      // the walls has whole rows at r0 from them rather than a gap of up to 2 dx
+      const Vec<D> origin = kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
+      for (const auto& p : lattice_points<D>(origin, hi, lattice)) {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fvel.push_back(vel);

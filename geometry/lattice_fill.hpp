@@ -1,34 +1,44 @@
 #pragma once
-// Fluid lattice (Section 2.4): points min + i dx (per axis) inside the box [min, max].
+// Fluid lattice (Section 2.4): the sites min + cell index * cell + motif of a lattice
+// (core/lattice.hpp) inside the box [min, max]; for the square lattice, min + i dx per axis.
+#include <array>
 #include <cmath>
 #include <vector>
 
-#include "core/vec.hpp"
+#include "core/lattice.hpp"
 
 namespace sph {
 
 template <int D>
-std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, double dx) {
+std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, const Lattice<D>& L) {
   std::array<long, D> n;
   std::size_t total = 1;
   for (int d = 0; d < D; ++d) {
-    n[d] = hi[d] >= lo[d] ? static_cast<long>(std::floor((hi[d] - lo[d]) / dx + 1e-9)) + 1 : 0;
+    n[d] = hi[d] >= lo[d] ? static_cast<long>(std::floor((hi[d] - lo[d]) / L.cell[d] + 1e-9)) + 1 : 0;
     total *= static_cast<std::size_t>(n[d]);
   }
   std::vector<Vec<D>> out;
-  out.reserve(total);
-  std::array<long, D> k{};
+  out.reserve(total * L.motif.size());
   for (std::size_t c = 0; c < total; ++c) {
     std::size_t r = c;
-    Vec<D> p;
+    Vec<D> corner;
     for (int d = 0; d < D; ++d) {
-      k[d] = static_cast<long>(r % n[d]);
+      corner[d] = lo[d] + static_cast<double>(r % n[d]) * L.cell[d];
       r /= n[d];
-      p[d] = lo[d] + k[d] * dx;
     }
-    out.push_back(p);
+    for (const auto& m : L.motif) {
+      const Vec<D> p = corner + m;
+      bool inside = true;
+      for (int d = 0; d < D; ++d) inside = inside && p[d] <= hi[d] + 1e-9 * L.cell[d];
+      if (inside) out.push_back(p);
+    }
   }
   return out;
+}
+
+template <int D>
+std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  return lattice_points<D>(lo, hi, make_lattice<D>(LatticeKind::Square, dx));
 }
 
 }  // namespace sph

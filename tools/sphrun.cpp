@@ -156,12 +156,14 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
       zhi = std::max(zhi, sim.P.x[D - 1][i]);
     }
     const double p_bed = prm.rho0 * prm.g * std::max(zhi - zlo + prm.dx, prm.dx);
-    const auto ls = sph::lattice_stability<D>(sim.kernel(), prm.dx, prm.rho0, prm.c, p_bed);
+    const auto lattice = in["resolution"].str("lattice");
+    const auto L = sph::make_lattice<D>(sph::lattice_kind(lattice), prm.dx);
+    const auto ls = sph::lattice_stability<D>(sim.kernel(), L, prm.dx, prm.rho0, prm.c, p_bed);
     if (prm.g > 0 && sim.fluid_count() > 0 && !ls.stable())
-      say(fmt::format("note: kernel {} at h/dx = {:.3g}: the fluid lattice is linearly unstable under the pressure of "
-                      "the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
+      say(fmt::format("note: kernel {} at h/dx = {:.3g}: the {} fluid lattice is linearly unstable under the "
+                      "pressure of the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
                       "at rest does not stay at rest (a still tank keeps moving at several % of sqrt(g d))",
-                      K::name, prm.h / prm.dx, ls.growth_rate(), p_bed));
+                      K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed));
   }
 
   sph::CsvSeries energy((out / "energy.csv").string(),

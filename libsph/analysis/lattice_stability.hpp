@@ -1,6 +1,7 @@
 #pragma once
-// Linear stability of the square (2D) or simple cubic (3D) fluid lattice of spacing dx under a
-// uniform pressure P: the state a still water column must hold, locally, to stay at rest.
+// Linear stability of a fluid lattice (core/lattice.hpp: square / simple cubic, or hexagonal /
+// face-centred cubic) of one particle per dx^D under a uniform pressure P: the state a still
+// water column must hold, locally, to stay at rest.
 //
 // With the momentum equation (1) in its symmetric form, the SPH particles move as a Hamiltonian
 // system of energy E = sum_i m e(rho_i), rho_i = sum_j m W_ij, de/drho = P / rho^2 (continuity,
@@ -17,7 +18,9 @@
 //
 // Result (tests/core/lattice_stability_test.cpp): with the paper's cubic spline at h = dx the
 // square lattice is unstable under any positive pressure (columns sliding against each other,
-// k = pi/dx along a lattice axis, transverse polarisation), while Wendland C2 at h = dx is stable.
+// k = pi/dx along a lattice axis, transverse polarisation), while Wendland C2 at h = dx is stable;
+// the hexagonal 2D lattice is stable with the cubic spline at h = dx (and h/dx 0.975-1.175), the
+// face-centred cubic one at h/dx = 1.025-1.125 (at h = dx it grows at 0.3 of the simple cubic rate).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -26,6 +29,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/lattice.hpp"
 #include "core/vec.hpp"
 
 namespace sph {
@@ -48,7 +52,7 @@ struct LatticeNeighbour {
 };
 
 template <int D, class Kernel>
-std::vector<LatticeNeighbour<D>> lattice_neighbours(const Kernel& K, double dx) {
+std::vector<LatticeNeighbour<D>> lattice_neighbours(const Kernel& K, const Lattice<D>& L) {
   using Mat = Eigen::Matrix<double, D, D>;
   const double support = 2.0 * K.h;
   auto dW = [&](double r) { return K.dW_over_r(r) * r; };
@@ -56,17 +60,20 @@ std::vector<LatticeNeighbour<D>> lattice_neighbours(const Kernel& K, double dx) 
     const double e = 1e-6 * K.h;
     return (dW(r + e) - dW(r - e)) / (2.0 * e);
   };
-  const int n = static_cast<int>(std::ceil(support / dx));
+  // integer coordinates up to n cover the support: |B n| >= |n|_inf / |B^-1|_inf
+  const double inv_norm = L.basis.inverse().cwiseAbs().rowwise().sum().maxCoeff();
+  const int n = static_cast<int>(std::ceil(support * inv_norm)) + 1;
   const int span = 2 * n + 1;
   const int total = D == 2 ? span * span : span * span * span;
   std::vector<LatticeNeighbour<D>> nbs;
   for (int c0 = 0; c0 < total; ++c0) {
     int r = c0;
-    Vec<D> R;
+    Vec<D> ij;
     for (int d = 0; d < D; ++d) {
-      R[d] = (r % span - n) * dx;
+      ij[d] = r % span - n;
       r /= span;
     }
+    const Vec<D> R = L.basis * ij;
     const double len = R.norm();
     if (len == 0.0 || len >= support) continue;
     const Vec<D> e = R / len;
@@ -76,8 +83,8 @@ std::vector<LatticeNeighbour<D>> lattice_neighbours(const Kernel& K, double dx) 
   return nbs;
 }
 
-// Q(k) of a square/cubic lattice of spacing dx at pressure P (linear EOS, eq. 4); its
-// eigenvalues are omega^2 of the Bloch modes of wave vector k.
+// Q(k) of a lattice of one particle per dx^D at pressure P (linear EOS, eq. 4); its eigenvalues
+// are omega^2 of the Bloch modes of wave vector k.
 template <int D>
 Eigen::Matrix<double, D, D> bloch_matrix(const std::vector<LatticeNeighbour<D>>& nbs, double dx, double rho0, double c,
                                          double P, const Vec<D>& k) {
@@ -96,23 +103,27 @@ Eigen::Matrix<double, D, D> bloch_matrix(const std::vector<LatticeNeighbour<D>>&
   return Q;
 }
 
-// The smallest omega^2 over k in [0, pi/dx]^D on an (nk+1)^D grid (the square lattice's
-// symmetry covers the rest of the Brillouin zone).
+// The smallest omega^2 over the Brillouin zone, sampled as k = B s on a (2 nk)^D grid of s in
+// [0, 1)^D, B the reciprocal basis (for the square lattice: steps of pi / (nk dx), k = pi/dx on it).
 template <int D, class Kernel>
-LatticeStability<D> lattice_stability(const Kernel& K, double dx, double rho0, double c, double P, int nk = 12) {
+LatticeStability<D> lattice_stability(const Kernel& K, const Lattice<D>& L, double dx, double rho0, double c,
+                                      double P, int nk = 12) {
   using Mat = Eigen::Matrix<double, D, D>;
-  const auto nbs = lattice_neighbours<D>(K, dx);
+  const auto nbs = lattice_neighbours<D>(K, L);
+  const Mat B = 2.0 * std::numbers::pi * L.basis.inverse().transpose();
   LatticeStability<D> out;
   out.min_omega2 = std::numeric_limits<double>::infinity();
   out.scale = std::pow(c * std::numbers::pi / dx, 2);
-  const int nkt = D == 2 ? (nk + 1) * (nk + 1) : (nk + 1) * (nk + 1) * (nk + 1);
+  const int m = 2 * nk;
+  const int nkt = D == 2 ? m * m : m * m * m;
   for (int c0 = 0; c0 < nkt; ++c0) {
     int r = c0;
-    Vec<D> k;
+    Vec<D> s;
     for (int d = 0; d < D; ++d) {
-      k[d] = std::numbers::pi / dx * (r % (nk + 1)) / nk;
-      r /= nk + 1;
+      s[d] = static_cast<double>(r % m) / m;
+      r /= m;
     }
+    const Vec<D> k = B * s;
     const double lo = Eigen::SelfAdjointEigenSolver<Mat>(bloch_matrix<D>(nbs, dx, rho0, c, P, k)).eigenvalues()[0];
     if (lo < out.min_omega2) {
       out.min_omega2 = lo;
@@ -120,6 +131,12 @@ LatticeStability<D> lattice_stability(const Kernel& K, double dx, double rho0, d
     }
   }
   return out;
+}
+
+// The square (2D) / simple cubic (3D) lattice of spacing dx.
+template <int D, class Kernel>
+LatticeStability<D> lattice_stability(const Kernel& K, double dx, double rho0, double c, double P, int nk = 12) {
+  return lattice_stability<D>(K, make_lattice<D>(LatticeKind::Square, dx), dx, rho0, c, P, nk);
 }
 
 }  // namespace sph

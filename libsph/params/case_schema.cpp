@@ -20,6 +20,11 @@ Schema build() {
       real("h_over_dx", "-", 1.0, 0.5, 3.0, "h divided by the fluid lattice spacing dx (the paper: dx = h)"),
       real("boundary_spacing", "-", 0.5, 0.1, 1.0,
            "spacing of boundary particles as a fraction of dx (the paper: 0.5)"),
+      choice("lattice", "square", {"square", "hexagonal"},
+             "fluid lattice, one particle per dx^D: square in 2D / simple cubic in 3D (the paper), or hexagonal in "
+             "2D / face-centred cubic in 3D, whose rows are closer than dx and which starts at the fluid box's min + r0 "
+             "in every axis; the cubic spline's hexagonal lattice is stable under pressure at h = dx in 2D, the fcc "
+             "one at h/dx 1.025-1.125 (sphrun notes when the lattice is unstable)"),
   }});
 
   s.sections.push_back({"physics", false, "Fluid model, equations (1)-(6).", {

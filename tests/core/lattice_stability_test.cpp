@@ -66,7 +66,7 @@ TEST(LatticeStability, BlochAnalysisMatchesBruteForceEnergy) {
   const double dE2 = lattice_energy(ker, dx, N, P, eps, k2, pol2) - lattice_energy(ker, dx, N, P, 0.0, k2, pol2);
   const double omega2_bf = 2.0 * dE2 / (N * N * m * eps * eps * 0.5);
   // Q(k) at that k: x is an eigenvector by symmetry
-  const auto Q = sph::bloch_matrix<2>(sph::lattice_neighbours<2>(ker, dx), dx, rho0, c, P, k2);
+  const auto Q = sph::bloch_matrix<2>(sph::lattice_neighbours<2>(ker, sph::make_lattice<2>(sph::LatticeKind::Square, dx)), dx, rho0, c, P, k2);
   EXPECT_NEAR(Q(0, 1), 0.0, 1e-9 * Q(0, 0));
   EXPECT_NEAR(omega2_bf / Q(0, 0), 1.0, 0.02) << "brute force " << omega2_bf << ", Bloch " << Q(0, 0);
   std::printf("omega^2: transverse k = pi/dx %.1f (brute force %.1f), longitudinal k = pi/2dx %.4g (%.4g) 1/s^2\n",
@@ -91,4 +91,31 @@ TEST(LatticeStability, CubicSplineUnstableWendlandStableAtHEqualsDx) {
   EXPECT_TRUE((sph::lattice_stability<2>(sph::CubicSpline<2>(h), h, rho0, c, 0.0).stable()));
   // the cubic spline is stable at h = 1.2 dx in 2D (not the paper's resolution)
   EXPECT_TRUE((sph::lattice_stability<2>(sph::CubicSpline<2>(h), h / 1.2, rho0, c, P).stable()));
+}
+
+// The hexagonal (2D) and face-centred cubic (3D) lattices at the same particle volume dx^D: with
+// the cubic spline, the hexagonal one is stable at h = dx, the fcc one unstable at h = dx but
+// growing much slower than the simple cubic one, and stable at h/dx = 1.05-1.1; with Wendland C2
+// the hexagonal one is unstable at h = dx (its stable lattice is the square one).
+TEST(LatticeStability, HexagonalAndFccLattices) {
+  const double dx = 0.01, P = rho0 * g * d;
+  const auto hex = sph::make_lattice<2>(sph::LatticeKind::Hexagonal, dx);
+  const auto fcc = sph::make_lattice<3>(sph::LatticeKind::Hexagonal, dx);
+  const auto c2 = sph::lattice_stability<2>(sph::CubicSpline<2>(dx), hex, dx, rho0, c, P, 16);
+  const auto w2 = sph::lattice_stability<2>(sph::WendlandC2<2>(dx), hex, dx, rho0, c, P, 16);
+  const auto c3 = sph::lattice_stability<3>(sph::CubicSpline<3>(dx), fcc, dx, rho0, c, P, 8);
+  const auto sc = sph::lattice_stability<3>(sph::CubicSpline<3>(dx), dx, rho0, c, P, 8);
+  std::printf("growth rates at %.0f Pa, h = dx: cubic spline hexagonal %.1f 1/s, fcc %.1f 1/s (simple cubic %.1f); "
+              "Wendland C2 hexagonal %.1f 1/s\n", P, c2.growth_rate(), c3.growth_rate(), sc.growth_rate(),
+              w2.growth_rate());
+  EXPECT_TRUE(c2.stable());
+  EXPECT_FALSE(w2.stable());
+  EXPECT_FALSE(c3.stable());
+  EXPECT_LT(c3.growth_rate(), 0.5 * sc.growth_rate());
+  for (double hdx : {1.05, 1.1})
+    EXPECT_TRUE((sph::lattice_stability<3>(sph::CubicSpline<3>(hdx * dx), fcc, dx, rho0, c, P, 8).stable())) << hdx;
+  // the square lattice through the general path: the same verdict and rate as before
+  const auto sq = sph::lattice_stability<2>(sph::CubicSpline<2>(dx), sph::make_lattice<2>(sph::LatticeKind::Square, dx),
+                                            dx, rho0, c, P);
+  EXPECT_NEAR(sq.growth_rate(), 63, 3);
 }

@@ -10,10 +10,12 @@
 
 namespace {
 
-std::string tank(int dim, double h, double end, const std::string& kernel) {
+std::string tank(int dim, double h, double end, const std::string& kernel, const std::string& lattice,
+                 double h_over_dx, double delta) {
   std::string s = "[case]\nname = \"still\"\ndim = " + std::to_string(dim) + "\n";
-  s += "[resolution]\nh = " + std::to_string(h) + "\n";
-  s += "[physics]\nkernel = \"" + kernel + "\"\n";
+  s += "[resolution]\nh = " + std::to_string(h) + "\nlattice = \"" + lattice + "\"\nh_over_dx = " +
+       std::to_string(h_over_dx) + "\n";
+  s += "[physics]\nkernel = \"" + kernel + "\"\ndelta = " + std::to_string(delta) + "\n";
   s += "[time]\nend = " + std::to_string(end) + "\n[output]\ninterval = 0.25\n";
   s += "[damping]\nmax_time = 2.0\n";
   if (dim == 2) {
@@ -41,9 +43,10 @@ struct Stillness {
 
 // Runs the tank and checks walls, mass and particle count; returns speeds and bottom pressure.
 template <int D, class K>
-Stillness still_water(double h, double end) {
+Stillness still_water(double h, double end, const std::string& lattice = "square", double h_over_dx = 1.0,
+                      double delta = 0.0) {
   const double d = 0.21, g = 9.8, rho0 = 1000;
-  sph::test::CaseRun<D, K> c(tank(D, h, end, K::name));
+  sph::test::CaseRun<D, K> c(tank(D, h, end, K::name, lattice, h_over_dx, delta));
   auto& s = *c.sim;
   const std::size_t n0 = s.P.size();
   const double m0 = s.fluid_mass();
@@ -89,8 +92,9 @@ Stillness still_water(double h, double end) {
   const double pb = ps / std::max(k, 1);
   const double ref = std::sqrt(g * d);
   ::testing::Test::RecordProperty("max_speed_over_sqrt_gd", std::to_string(vmax / ref));
-  std::printf("%dD still water, %s: damping %.2f s (%s); after it, max speed %.4f m/s = %.2f %% of sqrt(g d), "
+  std::printf("%dD still water, %s, %s lattice, h/dx = %g, delta %g: damping %.2f s (%s); after it, max speed %.4f m/s = %.2f %% of sqrt(g d), "
               "RMS %.3f %%, 99th percentile %.3f %%; bottom pressure %.1f Pa (rho g d = %.1f)\n", D, K::name,
+              lattice.c_str(), h_over_dx, delta,
               r.damping_time, r.damp_equilibrium ? "static equilibrium" : "max_time", vmax, 100 * vmax / ref,
               100 * rms_sum / std::max(steps, 1L) / ref, 100 * p99max / ref, pb, rho0 * g * d);
   return {vmax / ref, rms_sum / std::max(steps, 1L) / ref, p99max / ref, pb / (rho0 * g * d)};
@@ -159,7 +163,7 @@ TEST(StillWater, Tank3DWendlandMaxSpeedOnePercent) {
 // at a turning point of the bed bounce, with the forces far from balanced.
 TEST(StillWater, DampingEndsAtStaticEquilibrium) {
   auto run = [](const std::string& a_tol) {
-    std::string toml = tank(2, 0.02, 0.0, "wendland_c2");
+    std::string toml = tank(2, 0.02, 0.0, "wendland_c2", "square", 1.0, 0.0);
     toml.replace(toml.find("[damping]\n"), 10, "[damping]\na_tol = " + a_tol + "\n");
     sph::test::CaseRun<2, sph::WendlandC2<2>> c(toml);
     c.opt.out_dir.clear();
@@ -174,4 +178,28 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
   EXPECT_LT(eq.damp_end_rms, 2e-3);
   EXPECT_LT(rms_only.damping_time, eq.damping_time);
   EXPECT_GT(rms_only.damp_end_accel, 0.1);
+}
+
+// The criterion met with the paper's cubic spline at h = dx, in 2D, by two changes that are not
+// the paper's: the hexagonal fluid lattice (resolution.lattice), which is stable under the
+// column's pressure (analysis/lattice_stability.hpp), and delta-SPH 0.1 (physics.delta).
+// Measured: max 0.51 % of sqrt(g d) (RMS 0.075 %, 99th percentile 0.36 %), bottom pressure -0.3 %.
+// Each alone is not enough: the hexagonal lattice without delta-SPH keeps its interior quiet
+// (max 0.05 % at the end of the damping phase, against 1.3 % for the square lattice) but the
+// top corners, where the free surface meets a wall, start moving and reach 14 % of sqrt(g d);
+// delta-SPH on the square lattice leaves 5.9 %.
+// In 3D the face-centred cubic lattice does not reach it (max 11 % with delta-SPH 0.1 at h = dx,
+// where it is unstable at 0.3 times the simple cubic rate; 41 % at h/dx = 1.05, where the
+// analysis finds it stable): the motion starts at the walls, which cut its rows with gaps of r0
+// and r0 + 0.79 dx, and the 0.1 m wide tank at h = 0.02 is walls throughout (14 % at h = 0.01).
+TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
+  const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_LT(s.p99, 0.005);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
+}
+TEST(StillWater, DISABLED_Tank3DCubicFccDeltaMaxSpeedOnePercent) {
+  const auto s = still_water<3, sph::CubicSpline<3>>(0.02, 1.0, "hexagonal", 1.0, 0.1);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
 }
