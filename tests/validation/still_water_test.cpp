@@ -188,10 +188,11 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // (max 0.05 % at the end of the damping phase, against 1.3 % for the square lattice) but the
 // top corners, where the free surface meets a wall, start moving and reach 14 % of sqrt(g d);
 // delta-SPH on the square lattice leaves 5.9 %.
-// In 3D the face-centred cubic lattice does not reach it (max 11 % with delta-SPH 0.1 at h = dx,
-// where it is unstable at 0.3 times the simple cubic rate; 41 % at h/dx = 1.05, where the
-// analysis finds it stable): the motion starts at the walls, which cut its rows with gaps of r0
-// and r0 + 0.79 dx, and the 0.1 m wide tank at h = 0.02 is walls throughout (14 % at h = 0.01).
+// In 3D the face-centred cubic lattice does not reach it: max 11 % with delta-SPH 0.1 at h = dx,
+// where it is unstable (at 0.3 times the simple cubic rate), 14 % at h = 0.01; and at h/dx = 1.05,
+// where the analysis finds it stable, 41 % here and 46 % in a 0.6 x 0.6 m tank, as much as the
+// simple cubic lattice there: the fastest particles are then in the two bottom layers, whose fcc
+// order the bed's compression has broken (layer counts no longer alternate regularly).
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
