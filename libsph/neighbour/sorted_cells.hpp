@@ -55,7 +55,8 @@ class SortedCells {
 
   // The kRows ranges of sorted particles in the cells around cell c that can hold a particle
   // within the interaction radius (clipped at the grid edge; rows outside the grid are empty).
-  std::array<Range, kRows> neighbour_rows(std::size_t c) const {
+  // (Always inlined: called once per cell of the pair passes, and the ranges then stay in registers.)
+  [[gnu::always_inline]] std::array<Range, kRows> neighbour_rows(std::size_t c) const {
     std::array<std::int64_t, D> k;
     std::int64_t cc = static_cast<std::int64_t>(c);
     for (int d = 0; d < D; ++d) {

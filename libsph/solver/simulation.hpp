@@ -20,6 +20,7 @@
 #include "neighbour/cell_list.hpp"
 #include "neighbour/neighbour_filter.hpp"
 #include "neighbour/sorted_cells.hpp"
+#include "solver/cell_schedule.hpp"
 #include "solver/solver_params.hpp"
 
 namespace sph {
@@ -31,11 +32,6 @@ class Simulation {
   // than the cost of waking and joining threads (measured: 1600 particles ran 3x slower on 2
   // threads than on 1 when the second core was busy).
   static constexpr std::size_t kParallelMin = 4096;
-  // The same for the reordering of the arrays after the cell sort (a gather per array): on the
-  // 2D solitary case (6.2 k fluid) it took 0.10 s on 1 thread and 0.19 s on 2. (The kicks and
-  // the drift stay parallel: run on one thread they got slower on 2, 0.08 -> 0.15 s, as their
-  // arrays were then in the other core's cache.)
-  static constexpr std::size_t kParallelLight = 32768;
   // Fluid cells per 2h along x (sorted_cells.hpp): 4 gives 25 % fewer candidates to filter
   // than 1; on the 3D dam break the two ran equally fast within the noise of this machine.
   static constexpr int kCellSub = 4;
@@ -204,15 +200,19 @@ class Simulation {
     grid_.build(P.x, nf_, 2.0 * prm.h, kCellSub);
     if (!grid_.identity()) {
       const auto& order = grid_.order();
-      for (int d = 0; d < D; ++d) {
-        gather_prefix(P.x[d], order);
-        gather_prefix(P.v[d], order);
-        gather_prefix(xsph[d], order);  // the XSPH velocities of the last evaluation (eq. 3)
+      if (scratch_.size() < order.size() * sizeof(double)) scratch_.resize(order.size() * sizeof(double));
+#pragma omp parallel if (order.size() > kParallelMin)
+      {
+        for (int d = 0; d < D; ++d) {
+          reorder(P.x[d], order);
+          reorder(P.v[d], order);
+          reorder(xsph[d], order);  // the XSPH velocities of the last evaluation (eq. 3)
+        }
+        reorder(P.rho, order);
+        reorder(P.p, order);
+        reorder(P.m, order);
+        reorder(P.id, order);
       }
-      gather_prefix(P.rho, order);
-      gather_prefix(P.p, order);
-      gather_prefix(P.m, order);
-      gather_prefix(P.id, order);
     }
     t_neigh += omp_get_wtime() - t0;
   }
@@ -264,17 +264,25 @@ class Simulation {
     if (P.size() > nf_) bgrid_.build(P.x, nf_, P.size(), std::max(prm.r0, 1e-6));
     t_neigh += omp_get_wtime() - t0;
   }
-  // a[0, order.size()) = a[order[...]], through a scratch buffer kept between calls
+  // a[0, order.size()) = a[order[...]], through the scratch buffer; called by every thread of
+  // the parallel region in sort_particles(). Both loops split as the other fluid loops
+  // (static), so each thread moves the particles it works on; the gather ends with a barrier
+  // (all of a read before it is overwritten), the copy back without: the next array's gather
+  // writes only the calling thread's own part of the buffer, which it has already copied back.
+  // (Element i sits at byte 8 i whatever its type, so that the parts of float and double arrays
+  // are the same bytes.)
   template <class T>
-  void gather_prefix(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+  void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+    static_assert(sizeof(double) % sizeof(T) == 0);
+    constexpr std::size_t stride = sizeof(double) / sizeof(T);
     const std::size_t n = order.size();
-    if (scratch_.size() < n * sizeof(T)) scratch_.resize(n * sizeof(T));
     T* tmp = reinterpret_cast<T*>(scratch_.data());
-    const T* src = a.data();
+    T* dst = a.data();
     const std::uint32_t* o = order.data();
-#pragma omp parallel for schedule(static) if (n > kParallelLight)
-    for (std::size_t i = 0; i < n; ++i) tmp[i] = src[o[i]];
-    std::memcpy(a.data(), tmp, n * sizeof(T));
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) tmp[stride * i] = dst[o[i]];
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) dst[i] = tmp[stride * i];
   }
 
  public:
@@ -398,6 +406,7 @@ class Simulation {
   std::array<std::vector<float>, D> xsph_new_;
   std::vector<std::byte> scratch_;  // for reordering, kept between steps
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
+  CellSchedule schedule_;                     // the cells of the pair passes among the threads
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
   double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
   bool uniform_mass_ = false;
@@ -420,9 +429,8 @@ class Simulation {
   // zero: r_ij = 0, v_ij = 0) and candidates beyond 2h (the kernel and its gradient are exactly
   // zero there). Branch-free bodies, so that the compiler vectorises them (omp simd).
 
-  // Cells per work unit of the pair passes: about 128 units per thread, each a run of
-  // consecutive cells (measured, 3D dam break, 2 threads: 64 cells per unit scaled 1.7x,
-  // units of ~1000 cells 1.9x: the threads then sweep neighbouring rows, which stay in cache).
+  // Cells per chunk of the pair passes' runs (solver/cell_schedule.hpp): about 128 chunks per
+  // thread, the unit of work stealing.
   std::size_t pass_chunk() const {
     return std::max<std::size_t>(64, grid_.cells() / (128 * static_cast<std::size_t>(omp_get_max_threads())));
   }
@@ -430,24 +438,28 @@ class Simulation {
   // The calling thread's neighbour filter: kept between passes, so that its index buffer is
   // allocated once, not in every pass of every step.
   NeighbourFilter<D>& filter() { return filters_[static_cast<std::size_t>(omp_get_thread_num())]; }
-  void size_filters() {  // before a parallel region
-    const auto nt = static_cast<std::size_t>(omp_get_max_threads());
-    if (filters_.size() < nt) filters_.resize(nt);
+  // Before the parallel region of a pair pass: a filter per thread, and the cells shared out.
+  void prepare_pass() {
+    const int nt = nf_ > kParallelMin ? omp_get_max_threads() : 1;
+    if (filters_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+      filters_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    schedule_.plan(grid_.cells(), nf_, [&](std::size_t c) { return grid_.begin(c); }, nt, pass_chunk());
   }
 
-  // The loop of the pair passes, called inside their parallel region: body(i, rows) for every
-  // fluid particle i, in cell order, with the grid rows around its cell; the cells are shared
-  // among the threads in runs of pass_chunk() (dynamic schedule).
+  // The loop of the pair passes, called inside their parallel region by every thread: body(i,
+  // rows) for every fluid particle i, in cell order, with the grid rows around its cell; each
+  // thread sweeps its own run of cells, then helps with the others' (CellSchedule). No barrier
+  // at the end (the parallel region's).
   template <class Body>
-  void for_each_fluid(Body&& body) const {
-    const std::size_t nc = grid_.cells(), chunk = pass_chunk();
-#pragma omp for schedule(dynamic, chunk)
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
-      if (b == e) continue;
-      const auto rows = grid_.neighbour_rows(c);
-      for (std::uint32_t i = b; i < e; ++i) body(i, rows);
-    }
+  void for_each_fluid(Body&& body) {
+    schedule_.run([&](std::size_t c0, std::size_t c1) {
+      for (std::size_t c = c0; c < c1; ++c) {
+        const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
+        if (b == e) continue;
+        const auto rows = grid_.neighbour_rows(c);
+        for (std::uint32_t i = b; i < e; ++i) body(i, rows);
+      }
+    });
   }
 
   // XSPH correction of eq. (2), vbar_i - v_i = -eps sum_j m_j / rho_i (v_i - v_j) W_ij, into
@@ -479,7 +491,7 @@ class Simulation {
     const double eps = prm.epsilon;
     const double* const X[3] = {X0, X1, X2};
     const double h2max = 4.0 * prm.h * prm.h;
-    size_filters();
+    prepare_pass();
 #pragma omp parallel if (nf_ > kParallelMin)
     {
     NeighbourFilter<D>& near = filter();
@@ -543,7 +555,7 @@ class Simulation {
     const double m0 = m_fluid_;
     const Kernel K = kernel_;
     const bool boundary = P.size() > nf_;
-    size_filters();
+    prepare_pass();
 #pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
       std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
