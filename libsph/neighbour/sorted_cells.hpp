@@ -42,12 +42,20 @@ class SortedCells {
       order_[q] = static_cast<std::uint32_t>(i);
       identity_ = identity_ && q == i;
     }
+    find_moved(n);
   }
 
   // The permutation that puts the particles in cell order (position q holds particle order()[q]).
   const std::vector<std::uint32_t>& order() const { return order_; }
   // True when the particles were already in cell order (no reordering needed).
   bool identity() const { return identity_; }
+  // The positions q with order()[q] != q, as runs [begin, end) (fixed positions between them
+  // closer than kMovedGap are included; runs are at most kMovedRun long), and the offset of
+  // each run in a packed buffer (moved_offset()[k], with moved_offset().back() the total).
+  // Between two steps few particles change cell (a fifth to a quarter of them in the bench
+  // cases, in a few runs), and only those positions need reordering.
+  const std::vector<Range>& moved() const { return moved_; }
+  const std::vector<std::size_t>& moved_offset() const { return moved_off_; }
 
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::uint32_t begin(std::size_t c) const { return start_[c]; }
@@ -84,16 +92,39 @@ class SortedCells {
   }
 
   std::size_t memory_bytes() const {
-    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4 + fill_.capacity() * 4;
+    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4 + fill_.capacity() * 4 +
+           moved_.capacity() * sizeof(Range) + moved_off_.capacity() * sizeof(std::size_t);
   }
 
  private:
+  static constexpr std::size_t kMovedGap = 32, kMovedRun = 4096;
+  void find_moved(std::size_t n) {
+    moved_.clear();
+    moved_off_.assign(1, 0);
+    if (identity_) return;
+    for (std::size_t q = 0; q < n;) {
+      if (order_[q] == q) {
+        ++q;
+        continue;
+      }
+      const std::size_t a = q;
+      std::size_t e = q + 1;  // one past the last moved position of the run
+      for (++q; q < n && q < e + kMovedGap && q < a + kMovedRun; ++q)
+        if (order_[q] != q) e = q + 1;
+      moved_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(e)});
+      moved_off_.push_back(moved_off_.back() + (e - a));
+      q = std::max(q, e);
+    }
+  }
+
   std::array<double, D> inv_{};
   int sub_ = 1;
   bool identity_ = true;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};
   std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
+  std::vector<Range> moved_;
+  std::vector<std::size_t> moved_off_;
 };
 
 }  // namespace sph

@@ -199,19 +199,19 @@ class Simulation {
     const double t0 = omp_get_wtime();
     grid_.build(P.x, nf_, 2.0 * prm.h, kCellSub);
     if (!grid_.identity()) {
-      const auto& order = grid_.order();
-      if (scratch_.size() < order.size() * sizeof(double)) scratch_.resize(order.size() * sizeof(double));
-#pragma omp parallel if (order.size() > kParallelMin)
+      const std::size_t moved = grid_.moved_offset().back();
+      if (scratch_.size() < moved * sizeof(double)) scratch_.resize(moved * sizeof(double));
+#pragma omp parallel if (nf_ > kParallelMin)
       {
         for (int d = 0; d < D; ++d) {
-          reorder(P.x[d], order);
-          reorder(P.v[d], order);
-          reorder(xsph[d], order);  // the XSPH velocities of the last evaluation (eq. 3)
+          reorder(P.x[d]);
+          reorder(P.v[d]);
+          reorder(xsph[d]);  // the XSPH velocities of the last evaluation (eq. 3)
         }
-        reorder(P.rho, order);
-        reorder(P.p, order);
-        reorder(P.m, order);
-        reorder(P.id, order);
+        reorder(P.rho);
+        reorder(P.p);
+        reorder(P.m);
+        reorder(P.id);
       }
     }
     t_neigh += omp_get_wtime() - t0;
@@ -264,25 +264,36 @@ class Simulation {
     if (P.size() > nf_) bgrid_.build(P.x, nf_, P.size(), std::max(prm.r0, 1e-6));
     t_neigh += omp_get_wtime() - t0;
   }
-  // a[0, order.size()) = a[order[...]], through the scratch buffer; called by every thread of
-  // the parallel region in sort_particles(). Both loops split as the other fluid loops
-  // (static), so each thread moves the particles it works on; the gather ends with a barrier
-  // (all of a read before it is overwritten), the copy back without: the next array's gather
-  // writes only the calling thread's own part of the buffer, which it has already copied back.
-  // (Element i sits at byte 8 i whatever its type, so that the parts of float and double arrays
-  // are the same bytes.)
+  // a[q] = a[order[q]] for the moved positions q of the cell sort (SortedCells::moved(); the
+  // others have order[q] = q), through the scratch buffer; called by every thread of the
+  // parallel region in sort_particles(). Each thread moves the positions of its share of the
+  // static fluid loops (whose data are in its cache), in both loops: the gather ends with a
+  // barrier (all of a read before it is overwritten), the copy back without, since the next
+  // array's gather writes only the parts of the buffer the calling thread has already copied
+  // back. (Element k sits at byte 8 k whatever its type, so that the parts of float and double
+  // arrays are the same bytes.)
   template <class T>
-  void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
+  void reorder(std::vector<T>& a) {
     static_assert(sizeof(double) % sizeof(T) == 0);
     constexpr std::size_t stride = sizeof(double) / sizeof(T);
-    const std::size_t n = order.size();
+    const auto& runs = grid_.moved();
+    const std::size_t* off = grid_.moved_offset().data();
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t per = (nf_ + nt - 1) / nt, lo = t * per, hi = std::min(nf_, lo + per);
     T* tmp = reinterpret_cast<T*>(scratch_.data());
     T* dst = a.data();
-    const std::uint32_t* o = order.data();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) tmp[stride * i] = dst[o[i]];
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < n; ++i) dst[i] = tmp[stride * i];
+    const std::uint32_t* o = grid_.order().data();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
+      T* w = tmp + stride * (off[k] - runs[k].begin);
+      for (std::size_t q = b; q < e; ++q) w[stride * q] = dst[o[q]];
+    }
+#pragma omp barrier
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
+      const T* w = tmp + stride * (off[k] - runs[k].begin);
+      for (std::size_t q = b; q < e; ++q) dst[q] = w[stride * q];
+    }
   }
 
  public:

@@ -86,3 +86,56 @@ TEST(SortedCells, CrowdedCellsOverflowTheFilterBuffer) {
   // 400 particles within one radius: the filter's buffer (256) is flushed mid-row
   check<3>(400, 0.9, 1, 5);
 }
+
+// After a small displacement of sorted particles, the moved runs cover every position with
+// order[q] != q, hold no position twice, and have consistent packed offsets; reordering only
+// them gives the full permutation.
+TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
+  constexpr int D = 3;
+  const std::size_t n = 20000;
+  const double radius = 0.05;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0), jitter(-1e-5, 1e-5);
+  std::array<std::vector<double>, D> x;
+  for (int d = 0; d < D; ++d) {
+    x[d].resize(n);
+    for (auto& v : x[d]) v = u(rng) * (d == 0 ? 1.0 : 0.5);
+  }
+  sph::SortedCells<D> g;
+  g.build(x, n, radius, 4);
+  for (int d = 0; d < D; ++d) {  // sorted, then moved a little
+    std::vector<double> t(n);
+    for (std::size_t q = 0; q < n; ++q) t[q] = x[d][g.order()[q]] + jitter(rng);
+    x[d] = t;
+  }
+  g.build(x, n, radius, 4);
+  ASSERT_FALSE(g.identity());
+  const auto& runs = g.moved();
+  const auto& off = g.moved_offset();
+  ASSERT_EQ(off.size(), runs.size() + 1);
+  std::vector<int> in_run(n, 0);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    ASSERT_LT(runs[k].begin, runs[k].end);
+    if (k > 0) EXPECT_GE(runs[k].begin, runs[k - 1].end);
+    EXPECT_EQ(off[k + 1] - off[k], runs[k].end - runs[k].begin);
+    for (auto q = runs[k].begin; q < runs[k].end; ++q) ++in_run[q];
+  }
+  std::size_t non_fixed = 0;
+  for (std::size_t q = 0; q < n; ++q) {
+    EXPECT_LE(in_run[q], 1);
+    if (g.order()[q] != q) {
+      ++non_fixed;
+      EXPECT_EQ(in_run[q], 1) << "position " << q;
+    }
+  }
+  EXPECT_LT(off.back(), n / 2);  // a partial reorder
+  std::printf("%zu of %zu positions moved, %zu in %zu runs\n", non_fixed, n, off.back(), runs.size());
+  std::vector<double> full(n), part = x[0];
+  for (std::size_t q = 0; q < n; ++q) full[q] = x[0][g.order()[q]];
+  std::vector<double> tmp(off.back());
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    for (auto q = runs[k].begin; q < runs[k].end; ++q) tmp[off[k] + q - runs[k].begin] = part[g.order()[q]];
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    for (auto q = runs[k].begin; q < runs[k].end; ++q) part[q] = tmp[off[k] + q - runs[k].begin];
+  EXPECT_EQ(part, full);
+}
