@@ -10,9 +10,14 @@
 # (XSPH + continuity, then momentum).
 # scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
 # particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each.
-# The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run); the
-# summary (summary.awk) prints the medians and the speed-up of 2 threads over 1, of the whole
-# run and of the time stepping alone (wall less output_s: the frame writes are serial).
+# The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
+# 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
+# medians and the speed-up of 2 threads over 1, of the whole run and of the time stepping alone
+# (wall less output_s: the frame writes are serial).
+# Threads "1+1": two 1-thread runs side by side (two rows per repeat). Their stepping time
+# against one run alone is what the machine gives two busy cores at that moment (a busy
+# second core, a lower clock with both cores loaded, shared cache and memory bandwidth): the
+# ceiling of the 2-thread speed-up, printed next to it. It varied from x1.7 to x2.0 here.
 BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
 BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle
@@ -27,12 +32,16 @@ bench: build
 	  --set mesh.file=\"../../meshes/house_traditional.obj\" > /dev/null
 	@echo "$(BENCH_HEADER)" > $(BE)/bench.csv
 	@for c in dambreak3d:0.01 solitary2d:0.2 house:0.05; do \
-	  n=$${c%%:*}; e=$${c##*:}; \
-	  for t in 1 2; do for k in $$(seq $(BENCH_REPEAT)); do \
-	    $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$$n -q -t $$t --set time.end=$$e --set damping.enabled=false \
-	      --set output.interval=1 || exit 1; \
-	    echo "$$n,$$t,$$k,$$(tail -1 $(BE)/run_$$n/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; \
-	  done; done; \
+	  n=$${c%%:*}; e=$${c##*:}; run="--set time.end=$$e --set damping.enabled=false --set output.interval=1"; \
+	  for k in $$(seq $(BENCH_REPEAT)); do \
+	    for t in 1 2; do \
+	      $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$$n -q -t $$t $$run || exit 1; \
+	      echo "$$n,$$t,$$k,$$(tail -1 $(BE)/run_$$n/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; \
+	    done; \
+	    $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$${n}_a -q -t 1 $$run & \
+	    $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$${n}_b -q -t 1 $$run || exit 1; wait $$! || exit 1; \
+	    for r in a b; do echo "$$n,1+1,$$k,$$(tail -1 $(BE)/run_$${n}_$$r/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; done; \
+	  done; \
 	done
 	@echo "case,particles,h_m,ns_per_particle_step,pair_interactions_per_s,bytes_per_particle,peak_rss_MB" > $(BE)/scaling.csv
 	@for h in $(SCALE_H); do \

@@ -1,6 +1,8 @@
 # Summary of bench.csv (see bench.mk): per case and thread count the medians over the repeated
 # runs, and the speed-up of 2 threads over 1, of the whole run (wall) and of the time
-# stepping alone (wall less the frame output, which is serial: HDF5 + deflate).
+# stepping alone (wall less the frame output, which is serial: HDF5 + deflate); and the
+# ceiling of that speed-up, 2 x the 1-thread stepping time over that of two 1-thread runs side
+# by side (threads "1+1").
 function median(a, n,    i, j, t) {
   for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
   return n % 2 ? a[(n + 1) / 2] : 0.5 * (a[n / 2] + a[n / 2 + 1])
@@ -24,7 +26,10 @@ END {
   }
   for (k in line) {
     split(k, ck, SUBSEP); k1 = ck[1] SUBSEP 1
-    su = (ck[2] != 1 && (k1 in mw)) ? sprintf("x%.2f wall, x%.2f stepping", mw[k1] / mw[k], msw[k1] / msw[k]) : ""
+    kp = ck[1] SUBSEP "1+1"
+    su = (ck[2] == 2 && (k1 in mw)) ? sprintf("x%.2f wall, x%.2f stepping", mw[k1] / mw[k], msw[k1] / msw[k]) : ""
+    if (ck[2] == 2 && (kp in msw)) su = su sprintf(" (ceiling x%.2f)", 2 * msw[k1] / msw[kp])
+    if (ck[2] == "1+1" && (k1 in msw)) su = sprintf("each at x%.2f of one alone", msw[k1] / msw[kp])
     print line[k], su | "sort"
   }
   close("sort")
