@@ -7,6 +7,9 @@
 // (work stealing), so an uneven run (a splash, a dense corner) does not leave a thread idle.
 // Measured on the 3D dam break, 2 threads: the pair passes scaled 1.96x, against 1.7x with
 // interleaved chunks handed out dynamically (each thread then lost the rows its neighbour swept).
+// The chunks are fixed blocks of cells whatever the thread count (a run is a range of whole
+// chunks), so that sums accumulated per chunk and added in chunk order are the same bits on any
+// number of threads.
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -19,7 +22,7 @@ namespace sph {
 class CellSchedule {
  public:
   // Before the parallel region: cells [0, nc), cell c holding the particles [first(c),
-  // first(c + 1)) of n, shared among `threads` runs of chunks of at most `chunk` cells.
+  // first(c + 1)) of n, in chunks of `chunk` cells, shared among `threads` runs of chunks.
   template <class First>
   void plan(std::size_t nc, std::size_t n, First&& first, int threads, std::size_t chunk) {
     threads = std::max(threads, 1);
@@ -29,35 +32,35 @@ class CellSchedule {
     }
     nt_ = threads;
     chunk_ = std::max<std::size_t>(chunk, 1);
-    std::size_t c0 = 0;
+    nc_ = nc;
+    chunks_ = (nc + chunk_ - 1) / chunk_;
+    std::size_t k0 = 0;
     for (int t = 0; t < threads; ++t) {
-      std::size_t c1 = nc;
-      if (t + 1 < threads) {  // the first cell whose particles start at or after (t + 1) n / T
+      std::size_t k1 = chunks_;
+      if (t + 1 < threads) {  // the first chunk whose particles start at or after (t + 1) n / T
         const std::size_t target = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-        std::size_t lo = c0, hi = nc;
+        std::size_t lo = k0, hi = chunks_;
         while (lo < hi) {
           const std::size_t mid = lo + (hi - lo) / 2;
-          if (first(mid) < target) lo = mid + 1; else hi = mid;
+          if (first(mid * chunk_) < target) lo = mid + 1; else hi = mid;
         }
-        c1 = lo;
+        k1 = lo;
       }
       Run& r = runs_[static_cast<std::size_t>(t)];
-      r.c0 = c0;
-      r.c1 = c1;
-      const std::uint64_t chunks = (c1 - c0 + chunk_ - 1) / chunk_;
-      r.span.store(chunks, std::memory_order_relaxed);  // front 0, back `chunks`
-      c0 = c1;
+      r.k0 = k0;
+      r.span.store(k1 - k0, std::memory_order_relaxed);  // front 0, back k1 - k0
+      k0 = k1;
     }
   }
 
-  // Inside the parallel region, by every thread: f(b, e) for each chunk of cells [b, e) the
-  // calling thread takes; every cell is taken by exactly one thread. No barrier at the end.
+  // Inside the parallel region, by every thread: f(b, e, k) for each chunk k of cells [b, e)
+  // the calling thread takes; every chunk is taken by exactly one thread. No barrier at the end.
   template <class F>
   void run(F&& f) {
     const int me = omp_get_thread_num() % nt_;
-    auto cells = [&](const Run& r, std::uint64_t k) {
-      const std::size_t b = r.c0 + k * chunk_;
-      f(b, std::min(r.c1, b + chunk_));
+    auto cells = [&](const Run& r, std::uint64_t j) {
+      const std::size_t k = r.k0 + j, b = k * chunk_;
+      f(b, std::min(nc_, b + chunk_), k);
     };
     Run& own = runs_[static_cast<std::size_t>(me)];
     for (std::uint64_t k; take(own, true, k);) cells(own, k);
@@ -70,13 +73,18 @@ class CellSchedule {
   }
 
   int runs() const { return nt_; }
-  std::size_t run_begin(int t) const { return runs_[static_cast<std::size_t>(t)].c0; }
-  std::size_t run_end(int t) const { return runs_[static_cast<std::size_t>(t)].c1; }
+  std::size_t chunks() const { return chunks_; }
+  // The cells of run t, [run_begin(t), run_end(t)) (before run() starts taking them).
+  std::size_t run_begin(int t) const { return std::min(nc_, runs_[static_cast<std::size_t>(t)].k0 * chunk_); }
+  std::size_t run_end(int t) const {
+    const Run& r = runs_[static_cast<std::size_t>(t)];
+    return std::min(nc_, (r.k0 + (r.span.load(std::memory_order_relaxed) & 0xffffffffu)) * chunk_);
+  }
 
  private:
   struct alignas(64) Run {  // a cache line each: the owner and the thieves update `span`
-    std::atomic<std::uint64_t> span{0};  // front chunk << 32 | back chunk (one past the last)
-    std::size_t c0 = 0, c1 = 0;
+    std::atomic<std::uint64_t> span{0};  // front << 32 | back: chunks [k0 + front, k0 + back) are left
+    std::size_t k0 = 0;                  // first chunk of the run
   };
 
   // Takes the front (owner) or back (thief) chunk of r into k; false once r is exhausted.
@@ -95,7 +103,7 @@ class CellSchedule {
 
   std::unique_ptr<Run[]> runs_;
   int cap_ = 0, nt_ = 1;
-  std::size_t chunk_ = 1;
+  std::size_t chunk_ = 1, nc_ = 0, chunks_ = 0;
 };
 
 }  // namespace sph

@@ -404,7 +404,7 @@ class Simulation {
     for (int d = 0; d < D; ++d) {
       add(P.x[d]); add(P.v[d]); add(acc[d]); add(xsph[d]); add(xsph_new_[d]);
     }
-    add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(drho);
+    add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(drho); add(chunk_force_);
     return b + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes();
   }
 
@@ -418,6 +418,7 @@ class Simulation {
   std::vector<std::byte> scratch_;  // for reordering, kept between steps
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   CellSchedule schedule_;                     // the cells of the pair passes among the threads
+  std::vector<Vec<D>> chunk_force_;           // eq. (8) per chunk of cells and boundary group
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
   double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
   bool uniform_mass_ = false;
@@ -440,11 +441,9 @@ class Simulation {
   // zero: r_ij = 0, v_ij = 0) and candidates beyond 2h (the kernel and its gradient are exactly
   // zero there). Branch-free bodies, so that the compiler vectorises them (omp simd).
 
-  // Cells per chunk of the pair passes' runs (solver/cell_schedule.hpp): about 128 chunks per
-  // thread, the unit of work stealing.
-  std::size_t pass_chunk() const {
-    return std::max<std::size_t>(64, grid_.cells() / (128 * static_cast<std::size_t>(omp_get_max_threads())));
-  }
+  // Cells per chunk of the pair passes (solver/cell_schedule.hpp): about 256 chunks, the unit of
+  // work stealing and of the boundary-group force sums; the same for any thread count.
+  std::size_t pass_chunk() const { return std::max<std::size_t>(64, grid_.cells() / 256); }
 
   // The calling thread's neighbour filter: kept between passes, so that its index buffer is
   // allocated once, not in every pass of every step.
@@ -458,17 +457,17 @@ class Simulation {
   }
 
   // The loop of the pair passes, called inside their parallel region by every thread: body(i,
-  // rows) for every fluid particle i, in cell order, with the grid rows around its cell; each
-  // thread sweeps its own run of cells, then helps with the others' (CellSchedule). No barrier
-  // at the end (the parallel region's).
+  // rows, k) for every fluid particle i, in cell order, with the grid rows around its cell and
+  // the chunk k of cells it is in; each thread sweeps its own run of chunks, then helps with the
+  // others' (CellSchedule). No barrier at the end (the parallel region's).
   template <class Body>
   void for_each_fluid(Body&& body) {
-    schedule_.run([&](std::size_t c0, std::size_t c1) {
+    schedule_.run([&](std::size_t c0, std::size_t c1, std::size_t k) {
       for (std::size_t c = c0; c < c1; ++c) {
         const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
         if (b == e) continue;
         const auto rows = grid_.neighbour_rows(c);
-        for (std::uint32_t i = b; i < e; ++i) body(i, rows);
+        for (std::uint32_t i = b; i < e; ++i) body(i, rows, k);
       }
     });
   }
@@ -506,7 +505,7 @@ class Simulation {
 #pragma omp parallel if (nf_ > kParallelMin)
     {
     NeighbourFilter<D>& near = filter();
-    for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
+    for_each_fluid([&](std::uint32_t i, const auto& rows, std::size_t) __attribute__((always_inline)) {
       const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
       const double xi[3] = {xi0, xi1, xi2};
       const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
@@ -556,7 +555,6 @@ class Simulation {
     const double r02 = prm.r0 * prm.r0;
     const ArtificialViscosity visc{alpha, prm.c, prm.h};
     const std::size_t ntag = tag_names.size();
-    std::vector<Vec<D>> tf(ntag, Vec<D>::Zero());
     std::int64_t pairs = 0;
     const double* X0 = P.x[0].data(); const double* X1 = P.x[1].data(); const double* X2 = P.x[D - 1].data();
     const double* V0 = P.v[0].data(); const double* V1 = P.v[1].data(); const double* V2 = P.v[D - 1].data();
@@ -567,12 +565,16 @@ class Simulation {
     const Kernel K = kernel_;
     const bool boundary = P.size() > nf_;
     prepare_pass();
+    // eq. (8) per chunk of cells, added up in chunk order below: the same bits on any number of
+    // threads
+    chunk_force_.assign(schedule_.chunks() * ntag, Vec<D>::Zero());
+    Vec<D>* const CF = chunk_force_.data();
 #pragma omp parallel reduction(+ : pairs) if (nf_ > kParallelMin)
     {
-      std::vector<Vec<D>> local(ntag, Vec<D>::Zero());
       NeighbourFilter<D>& near = filter();
       const double* const X[3] = {X0, X1, X2};
-      for_each_fluid([&](std::uint32_t i, const auto& rows) __attribute__((always_inline)) {
+      for_each_fluid([&](std::uint32_t i, const auto& rows, std::size_t chunk) __attribute__((always_inline)) {
+        Vec<D>* const local = CF + chunk * ntag;
         const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
         const double xi[3] = {xi0, xi1, xi2};
         const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
@@ -621,10 +623,11 @@ class Simulation {
         }
         for (int d = 0; d < D; ++d) acc[d][i] = static_cast<float>(a[d]);
       });
-#pragma omp critical
-      for (std::size_t t = 0; t < ntag; ++t) tf[t] += local[t];
     }
-    tag_force = tf;
+    std::vector<Vec<D>>& tf = tag_force;
+    std::fill(tf.begin(), tf.end(), Vec<D>::Zero());
+    for (std::size_t k = 0; k < schedule_.chunks(); ++k)
+      for (std::size_t t = 0; t < ntag; ++t) tf[t] += CF[k * ntag + t];
     pair_count = pairs;
     for (auto& b : bodies) b.force = b.tag >= 0 ? tf[b.tag] : Vec<D>::Zero();
   }

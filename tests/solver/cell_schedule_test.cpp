@@ -32,7 +32,7 @@ std::vector<int> run(sph::CellSchedule& s, std::size_t nc, int threads, std::vec
   std::vector<std::atomic<int>> taken(nc);
   if (owner) owner->assign(nc, -1);
 #pragma omp parallel num_threads(threads)
-  s.run([&](std::size_t b, std::size_t e) {
+  s.run([&](std::size_t b, std::size_t e, std::size_t) {
     if (omp_get_thread_num() == slow_thread) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     for (std::size_t c = b; c < e; ++c) {
       taken[c].fetch_add(1);
@@ -73,7 +73,24 @@ TEST(CellSchedule, RunsHoldEqualParticleCounts) {
   for (int t = 0; t < threads; ++t) {
     if (t > 0) EXPECT_EQ(s.run_begin(t), s.run_end(t - 1));
     const double share = double(g.first[s.run_end(t)] - g.first[s.run_begin(t)]) / g.n();
-    EXPECT_NEAR(share, 1.0 / threads, 10.0 / g.n()) << "run " << t;  // within one cell's particles
+    EXPECT_NEAR(share, 1.0 / threads, 64 * 10.0 / g.n()) << "run " << t;  // within one chunk's particles
+  }
+}
+
+TEST(CellSchedule, ChunksDoNotDependOnTheThreadCount) {
+  const Cells g(3000, 4);
+  sph::CellSchedule s;
+  std::vector<std::size_t> ref;
+  for (int threads : {1, 2, 3}) {
+    s.plan(g.cells(), g.n(), [&](std::size_t c) { return g.first[c]; }, threads, 50);
+    std::vector<std::size_t> chunk_of(g.cells());
+#pragma omp parallel num_threads(threads)
+    s.run([&](std::size_t b, std::size_t e, std::size_t k) {
+      for (std::size_t c = b; c < e; ++c) chunk_of[c] = k;
+    });
+    EXPECT_EQ(s.chunks(), (g.cells() + 49) / 50);
+    if (ref.empty()) ref = chunk_of;
+    EXPECT_EQ(chunk_of, ref) << threads << " threads";
   }
 }
 
@@ -89,7 +106,7 @@ TEST(CellSchedule, OwnRunFirstAndSlowThreadHelped) {
   std::size_t stolen = 0;
   for (std::size_t c = mid; c < g.cells(); ++c) stolen += owner[c] == 0;
   EXPECT_GT(stolen, (g.cells() - mid) / 2) << "of " << g.cells() - mid;
-  // the front of each run is its owner's
+  // the front of thread 0's run is its own (thread 1 reaches it only after its whole run, at 2 ms
+  // per chunk); thread 1's front is not checked: a thread that starts late may find its run taken
   EXPECT_EQ(owner[0], 0);
-  EXPECT_EQ(owner[mid], 1);
 }

@@ -1,7 +1,9 @@
 // The solver gives the same state, bit for bit, on 1, 2 and 3 threads: every particle's sums are
-// taken by one thread in the same order whatever the thread count (the pair passes' work
-// sharing, solver/cell_schedule.hpp, and the reordering after the cell sort change who does the
-// work, not what is summed). The suite's other tests run on one thread (OMP_NUM_THREADS=1).
+// taken by one thread in the same order whatever the thread count, and the forces on the
+// boundary groups (eq. 8) are summed per chunk of cells and then in chunk order (the pair
+// passes' work sharing, solver/cell_schedule.hpp, and the reordering after the cell sort change
+// who does the work, not what is summed). The suite's other tests run on one thread
+// (OMP_NUM_THREADS=1).
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -34,6 +36,7 @@ void same_on_any_thread_count(const std::string& file, const std::vector<std::st
     }
     EXPECT_EQ(a.rho, b.rho) << threads << " threads";
     EXPECT_EQ(a.id, b.id) << threads << " threads";
+    EXPECT_EQ(one->sim->tag_force, many->sim->tag_force) << threads << " threads: forces on the boundary groups";
     for (const auto& bd : many->sim->bodies) EXPECT_EQ(bd.pos, one->sim->bodies[&bd - &many->sim->bodies[0]].pos);
   }
   omp_set_num_threads(saved);
