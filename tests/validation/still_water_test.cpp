@@ -192,7 +192,10 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // where it is unstable (at 0.3 times the simple cubic rate), 14 % at h = 0.01; and at h/dx = 1.05,
 // where the analysis finds it stable, 41 % here and 46 % in a 0.6 x 0.6 m tank, as much as the
 // simple cubic lattice there: the fastest particles are then in the two bottom layers, whose fcc
-// order the bed's compression has broken (layer counts no longer alternate regularly).
+// order the bed's compression has broken (layer counts no longer alternate regularly). The fcc
+// lattice turned with its close-packed planes on the bed (ABC stacking) does no better (44-45 %
+// in the wide tank at h/dx = 1.0-1.1), while Wendland C2 on the square lattice holds that tank at
+// 0.87 %: what the cubic spline lacks in 3D is not only a lattice that is stable in the bulk.
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
