@@ -12,7 +12,8 @@ HOUSE_H_paper = 0.01
 HOUSE_H   = $(HOUSE_H_$(RES))
 DESIGNS   = traditional original modified
 HOUSE_THREADS ?= 1
-.PHONY: houses $(addprefix houses-,$(DESIGNS))
+ENSEMBLE_N ?= 4
+.PHONY: houses houses-ensemble $(addprefix houses-,$(DESIGNS))
 .PRECIOUS: $(HO)/%/done
 
 $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
@@ -29,3 +30,10 @@ $(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done
 houses: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)
 	@cat $(HO)/report.md
+
+# The scatter of the peaks under round-off-level perturbations (pipelines/houses/ensemble.sh):
+# ENSEMBLE_N runs per design, two side by side; RESULTS/houses/ensemble/ensemble.md.
+# Quick resolution: 4 runs x 3 designs x about 80 s of one core, so about 8 min with -j2's 2 cores.
+houses-ensemble: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
+	bash pipelines/houses/ensemble.sh $(HO) $(BIN) "$(DESIGNS)" $(ENSEMBLE_N) 2
+	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)

@@ -105,6 +105,17 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "|---|---|---|---|---|"
   awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5 }' "$HO/peaks_raw.csv"
   echo
+  echo "Scatter: the solitary wave comes from the falling block, moved by the fluid force on it, so"
+  echo "round-off-level differences grow into different peaks. The peaks above are one sample:"
+  if [ -f "$HO/ensemble/ensemble.md" ]; then
+    echo "from \`make houses-ensemble\` (ensemble/ensemble.md):"
+    echo
+    tail -n +3 "$HO/ensemble/ensemble.md"
+  else
+    echo "\`make -f Makefile.cases houses-ensemble\` reruns each design with round-off-level perturbations"
+    echo "and reports mean, spread and ratios (quick resolution: about 8 min on 2 cores)."
+  fi
+  echo
   echo "Files: fig10.png / fig10.csv (front-wall Fx and roof Fz, three designs), peaks.csv, <design>/side_t*.png"
   echo "(Fig. 9-style side views), <design>/vtk/series.pvd (ParaView), <design>/run/monitors/*.csv."
 } > "$HO/report.md"
