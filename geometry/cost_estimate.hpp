@@ -84,8 +84,8 @@ CostEstimate estimate_cost(const CaseInput& in, const Particles<D>& P, int threa
   const double p_bed = rho0 * g * std::max(zfhi - zlo + dx, dx);  // at the bed of the column
   const auto L = make_lattice<D>(lattice_kind(in["resolution"].str("lattice")), dx);
   const bool unstable = g > 0 && e.fluid > 0 &&
-                        !(wendland ? lattice_stability<D>(WendlandC2<D>(h), L, dx, rho0, c, p_bed).stable()
-                                   : lattice_stability<D>(CubicSpline<D>(h), L, dx, rho0, c, p_bed).stable());
+                        !(wendland ? lattice_stability<D>(WendlandC2<D>(h), L, rho0, c, p_bed).stable()
+                                   : lattice_stability<D>(CubicSpline<D>(h), L, rho0, c, p_bed).stable());
   const double t_damp = unstable ? in["damping"].real("max_time")
                                  : 0.5 * (in["damping"].real("min_time") + in["damping"].real("max_time"));
   e.damping_steps = in["damping"].flag("enabled") ? std::ceil(t_damp / dt_rest) : 0.0;

@@ -36,9 +36,4 @@ std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, const Lat
   return out;
 }
 
-template <int D>
-std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, double dx) {
-  return lattice_points<D>(lo, hi, make_lattice<D>(LatticeKind::Square, dx));
-}
-
 }  // namespace sph

@@ -25,13 +25,8 @@ namespace {
 
 sph::Frame fluid_part(const sph::Frame& f) {
   sph::Frame r;
-  r.dim = f.dim;
-  r.time = f.time;
-  r.step = f.step;
+  sph::copy_header(f, r);
   r.tag_names = f.tag_names;
-  r.h = f.h;
-  r.dx = f.dx;
-  r.fields = f.fields;
   r.path = f.path;
   const std::size_t D = static_cast<std::size_t>(f.dim);
   for (std::size_t i = 0; i < f.size(); ++i) {

@@ -158,7 +158,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     const double p_bed = prm.rho0 * prm.g * std::max(zhi - zlo + prm.dx, prm.dx);
     const auto lattice = in["resolution"].str("lattice");
     const auto L = sph::make_lattice<D>(sph::lattice_kind(lattice), prm.dx);
-    const auto ls = sph::lattice_stability<D>(sim.kernel(), L, prm.dx, prm.rho0, prm.c, p_bed);
+    const auto ls = sph::lattice_stability<D>(sim.kernel(), L, prm.rho0, prm.c, p_bed);
     if (prm.g > 0 && sim.fluid_count() > 0 && !ls.stable())
       say(fmt::format("note: kernel {} at h/dx = {:.3g}: the {} fluid lattice is linearly unstable under the "
                       "pressure of the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "

@@ -106,9 +106,10 @@ Eigen::Matrix<double, D, D> bloch_matrix(const std::vector<LatticeNeighbour<D>>&
 // The smallest omega^2 over the Brillouin zone, sampled as k = B s on a (2 nk)^D grid of s in
 // [0, 1)^D, B the reciprocal basis (for the square lattice: steps of pi / (nk dx), k = pi/dx on it).
 template <int D, class Kernel>
-LatticeStability<D> lattice_stability(const Kernel& K, const Lattice<D>& L, double dx, double rho0, double c,
-                                      double P, int nk = 12) {
+LatticeStability<D> lattice_stability(const Kernel& K, const Lattice<D>& L, double rho0, double c, double P,
+                                      int nk = 12) {
   using Mat = Eigen::Matrix<double, D, D>;
+  const double dx = L.spacing();
   const auto nbs = lattice_neighbours<D>(K, L);
   const Mat B = 2.0 * std::numbers::pi * L.basis.inverse().transpose();
   LatticeStability<D> out;
@@ -136,7 +137,7 @@ LatticeStability<D> lattice_stability(const Kernel& K, const Lattice<D>& L, doub
 // The square (2D) / simple cubic (3D) lattice of spacing dx.
 template <int D, class Kernel>
 LatticeStability<D> lattice_stability(const Kernel& K, double dx, double rho0, double c, double P, int nk = 12) {
-  return lattice_stability<D>(K, make_lattice<D>(LatticeKind::Square, dx), dx, rho0, c, P, nk);
+  return lattice_stability<D>(K, make_lattice<D>(LatticeKind::Square, dx), rho0, c, P, nk);
 }
 
 }  // namespace sph

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "core/vec.hpp"
 
@@ -32,6 +33,8 @@ struct Lattice {
   Eigen::Matrix<double, D, D> basis;  // primitive vectors (columns): the sites are integer combinations
   Vec<D> cell;                        // sides of the axis-aligned conventional cell
   std::vector<Vec<D>> motif;          // the sites in one conventional cell
+  // The spacing dx of one particle per dx^D (the volume of the primitive cell).
+  double spacing() const { return std::pow(std::abs(basis.determinant()), 1.0 / D); }
 };
 
 template <int D>

@@ -52,11 +52,7 @@ double frame_bytes(std::size_t n, int dim, const std::vector<std::string>& field
 
 FrameView view_of(const Frame& f) {
   FrameView w;
-  w.dim = f.dim;
-  w.time = f.time;
-  w.step = f.step;
-  w.h = f.h;
-  w.dx = f.dx;
+  copy_header(f, w);
   w.n = f.size();
   const std::size_t d = static_cast<std::size_t>(f.dim);
   for (std::size_t c = 0; c < d; ++c) {
@@ -64,18 +60,12 @@ FrameView view_of(const Frame& f) {
     w.v[c] = {f.v.data() + c, d};
   }
   w.bind(f, f.tag_names);
-  w.fields = f.fields;
   return w;
 }
 
 Frame frame_of(const FrameView& w) {
   Frame f;
-  f.dim = w.dim;
-  f.time = w.time;
-  f.step = w.step;
-  f.h = w.h;
-  f.dx = w.dx;
-  f.fields = w.fields;
+  copy_header(w, f);
   const std::size_t d = static_cast<std::size_t>(w.dim);
   const bool with_v = f.has("v");
   f.x.resize(w.n * d);

@@ -69,6 +69,19 @@ struct FrameView {
     tag_names = &names;
   }
 };
+
+// The header of a frame (dimension, time, step, h, dx, field list), from a Frame or a
+// FrameView into either.
+template <class From, class To>
+void copy_header(const From& from, To& to) {
+  to.dim = from.dim;
+  to.time = from.time;
+  to.step = from.step;
+  to.h = from.h;
+  to.dx = from.dx;
+  to.fields = from.fields;
+}
+
 FrameView view_of(const Frame& f);
 Frame frame_of(const FrameView& w);  // a copy into a Frame (row-major x and v)
 

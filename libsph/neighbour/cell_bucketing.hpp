@@ -39,11 +39,13 @@ void bucket_by_cell(const std::array<std::vector<double>, D>& x, std::size_t fir
       hi0 = std::max(hi0, x0[i]);
       lo1 = std::min(lo1, x1[i]);
       hi1 = std::max(hi1, x1[i]);
-      lo2 = std::min(lo2, x2[i]);
-      hi2 = std::max(hi2, x2[i]);
+      if constexpr (D == 3) {
+        lo2 = std::min(lo2, x2[i]);
+        hi2 = std::max(hi2, x2[i]);
+      }
     }
-    lo[0] = lo0, lo[1] = lo1, lo[D - 1] = lo2;
-    hi[0] = hi0, hi[1] = hi1, hi[D - 1] = hi2;
+    lo[0] = lo0, lo[1] = lo1, hi[0] = hi0, hi[1] = hi1;
+    if constexpr (D == 3) lo[2] = lo2, hi[2] = hi2;
   }
   std::size_t total = 1;
   for (int d = 0; d < D; ++d) {

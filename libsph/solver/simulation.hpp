@@ -3,7 +3,6 @@
 // (kick-drift-kick) time stepping, on particles sorted by cell. One template for 2D and 3D,
 // and for any kernel with W(r) and dW_over_r(r).
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>

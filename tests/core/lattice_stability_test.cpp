@@ -101,9 +101,9 @@ TEST(LatticeStability, HexagonalAndFccLattices) {
   const double dx = 0.01, P = rho0 * g * d;
   const auto hex = sph::make_lattice<2>(sph::LatticeKind::Hexagonal, dx);
   const auto fcc = sph::make_lattice<3>(sph::LatticeKind::Hexagonal, dx);
-  const auto c2 = sph::lattice_stability<2>(sph::CubicSpline<2>(dx), hex, dx, rho0, c, P, 16);
-  const auto w2 = sph::lattice_stability<2>(sph::WendlandC2<2>(dx), hex, dx, rho0, c, P, 16);
-  const auto c3 = sph::lattice_stability<3>(sph::CubicSpline<3>(dx), fcc, dx, rho0, c, P, 8);
+  const auto c2 = sph::lattice_stability<2>(sph::CubicSpline<2>(dx), hex, rho0, c, P, 16);
+  const auto w2 = sph::lattice_stability<2>(sph::WendlandC2<2>(dx), hex, rho0, c, P, 16);
+  const auto c3 = sph::lattice_stability<3>(sph::CubicSpline<3>(dx), fcc, rho0, c, P, 8);
   const auto sc = sph::lattice_stability<3>(sph::CubicSpline<3>(dx), dx, rho0, c, P, 8);
   std::printf("growth rates at %.0f Pa, h = dx: cubic spline hexagonal %.1f 1/s, fcc %.1f 1/s (simple cubic %.1f); "
               "Wendland C2 hexagonal %.1f 1/s\n", P, c2.growth_rate(), c3.growth_rate(), sc.growth_rate(),
@@ -113,9 +113,9 @@ TEST(LatticeStability, HexagonalAndFccLattices) {
   EXPECT_FALSE(c3.stable());
   EXPECT_LT(c3.growth_rate(), 0.5 * sc.growth_rate());
   for (double hdx : {1.05, 1.1})
-    EXPECT_TRUE((sph::lattice_stability<3>(sph::CubicSpline<3>(hdx * dx), fcc, dx, rho0, c, P, 8).stable())) << hdx;
+    EXPECT_TRUE((sph::lattice_stability<3>(sph::CubicSpline<3>(hdx * dx), fcc, rho0, c, P, 8).stable())) << hdx;
   // the square lattice through the general path: the same verdict and rate as before
   const auto sq = sph::lattice_stability<2>(sph::CubicSpline<2>(dx), sph::make_lattice<2>(sph::LatticeKind::Square, dx),
-                                            dx, rho0, c, P);
+                                            rho0, c, P);
   EXPECT_NEAR(sq.growth_rate(), 63, 3);
 }

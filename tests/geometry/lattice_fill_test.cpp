@@ -7,7 +7,8 @@
 #include "lattice_fill.hpp"
 
 TEST(LatticeFill, SquareSitesIncludeBothFaces) {
-  const auto p = sph::lattice_points<2>(sph::Vec<2>(0, 0), sph::Vec<2>(0.4, 0.21), 0.01);
+  const auto p = sph::lattice_points<2>(sph::Vec<2>(0, 0), sph::Vec<2>(0.4, 0.21),
+                                        sph::make_lattice<2>(sph::LatticeKind::Square, 0.01));
   EXPECT_EQ(p.size(), 41u * 22u);
   EXPECT_NEAR(p.front()[0], 0.0, 1e-15);
   EXPECT_NEAR(p.back()[0], 0.4, 1e-12);

@@ -37,7 +37,8 @@ void same_on_any_thread_count(const std::string& file, const std::vector<std::st
     EXPECT_EQ(a.rho, b.rho) << threads << " threads";
     EXPECT_EQ(a.id, b.id) << threads << " threads";
     EXPECT_EQ(one->sim->tag_force, many->sim->tag_force) << threads << " threads: forces on the boundary groups";
-    for (const auto& bd : many->sim->bodies) EXPECT_EQ(bd.pos, one->sim->bodies[&bd - &many->sim->bodies[0]].pos);
+    for (std::size_t k = 0; k < many->sim->bodies.size(); ++k)
+      EXPECT_EQ(many->sim->bodies[k].pos, one->sim->bodies[k].pos);
   }
   omp_set_num_threads(saved);
 }
