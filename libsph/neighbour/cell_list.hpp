@@ -22,16 +22,14 @@ class CellList {
 
   // Build from the particles first..last) only; the indices passed to f stay absolute.
   void build(const std::array<std::vector<double>, D>& x, std::size_t first, std::size_t last, double cell) {
-    const std::size_t n = last - first;
     first_ = first;
     cell_ = cell;
     inv_ = 1.0 / cell;
     std::array<double, D> inv;
     inv.fill(inv_);
-    bucket_by_cell<D>(x, first, last, inv, origin_, dims_, cell_of_, start_, "cell list");
-    order_.resize(n);
-    fill_.assign(start_.begin(), start_.end() - 1);  // kept between builds: no allocation per step
-    for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(first + i);
+    // on one thread: built once for fixed boundaries, and every step only for the few particles
+    // of moving bodies (another thread's counter array would cost memory for nothing)
+    sort_by_cell<D>(x, first, last, inv, origin_, dims_, cell_of_, start_, order_, scratch_, 1, "cell list");
   }
 
   // Calls f(j) for every particle j in the 3^D cells around particle i (i itself included);
@@ -47,14 +45,17 @@ class CellList {
     visit(k, f);
   }
 
-  // The same for an arbitrary point p (any point: outside the grid it is clamped to it).
+  // The same for an arbitrary point p, anywhere: a point more than one cell outside the grid
+  // has no particle within a cell edge and visits nothing; one nearer is clamped to the grid.
   template <class P, class F>
   void for_each_near(const P& p, F&& f) const {
     if (order_.empty()) return;
     std::array<std::int64_t, D> k;
-    for (int d = 0; d < D; ++d)
-      k[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[d] - origin_[d]) * inv_)), 0,
-                                      dims_[d] - 1);
+    for (int d = 0; d < D; ++d) {
+      const double c = std::floor((p[d] - origin_[d]) * inv_);
+      if (!(c >= -1.0 && c <= static_cast<double>(dims_[d]))) return;  // (NaN too)
+      k[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(c), 0, dims_[d] - 1);
+    }
     visit(k, f);
   }
 
@@ -63,7 +64,7 @@ class CellList {
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   double cell_size() const { return cell_; }
   std::size_t memory_bytes() const {
-    return (cell_of_.capacity() + start_.capacity() + order_.capacity() + fill_.capacity()) * 4;
+    return (cell_of_.capacity() + start_.capacity() + order_.capacity()) * 4 + scratch_.bytes();
   }
 
  private:
@@ -89,7 +90,8 @@ class CellList {
   double cell_ = 1.0, inv_ = 1.0;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};
-  std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
+  std::vector<std::uint32_t> cell_of_, start_, order_;
+  CellSortScratch scratch_;  // kept between builds: no allocation per step
 };
 
 }  // namespace sph

@@ -29,20 +29,16 @@ class SortedCells {
   };
 
   // Bucket the particles 0..n) by a counting sort (stable: particles already in order stay
-  // in order). `cell` is the interaction radius, `sub` the number of cells per radius along x.
+  // in order) on `threads` threads (cell_bucketing.hpp). `cell` is the interaction radius, `sub`
+  // the number of cells per radius along x.
   void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub = 1) {
+    build(x, n, cell, sub, sort_threads(n));
+  }
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub, int threads) {
     sub_ = sub;
     for (int d = 0; d < D; ++d) inv_[d] = (d == 0 ? sub : 1) / cell;
-    bucket_by_cell<D>(x, 0, n, inv_, origin_, dims_, cell_of_, start_, "cell grid");
-    order_.resize(n);
-    fill_.assign(start_.begin(), start_.end() - 1);
-    identity_ = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t q = fill_[cell_of_[i]]++;
-      order_[q] = static_cast<std::uint32_t>(i);
-      identity_ = identity_ && q == i;
-    }
-    find_moved(n);
+    sort_by_cell<D>(x, 0, n, inv_, origin_, dims_, cell_of_, start_, order_, scratch_, threads, "cell grid");
+    find_moved(n, threads);
   }
 
   // The permutation that puts the particles in cell order (position q holds particle order()[q]).
@@ -92,29 +88,55 @@ class SortedCells {
   }
 
   std::size_t memory_bytes() const {
-    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4 + fill_.capacity() * 4 +
+    std::size_t runs = 0;
+    for (const auto& r : runs_) runs += r.capacity() * sizeof(Range);
+    return cell_of_.capacity() * 4 + start_.capacity() * 4 + order_.capacity() * 4 + scratch_.bytes() + runs +
            moved_.capacity() * sizeof(Range) + moved_off_.capacity() * sizeof(std::size_t);
   }
 
  private:
   static constexpr std::size_t kMovedGap = 32, kMovedRun = 4096;
-  void find_moved(std::size_t n) {
-    moved_.clear();
-    moved_off_.assign(1, 0);
-    if (identity_) return;
-    for (std::size_t q = 0; q < n;) {
-      if (order_[q] == q) {
-        ++q;
-        continue;
+  // Each thread finds the runs in its share of the positions (runs end at the shares' bounds),
+  // then they are joined in thread order.
+  void find_moved(std::size_t n, int threads) {
+    const std::size_t req = static_cast<std::size_t>(std::max(1, threads));
+    if (runs_.size() < req) runs_.resize(req);
+    const std::uint32_t* o = order_.data();
+    auto part = [&](const std::size_t T, const std::size_t t) {
+      const auto [lo, hi] = thread_share(n, T, t);
+      auto& runs = runs_[t];
+      runs.clear();
+      for (std::size_t q = lo; q < hi;) {
+        if (o[q] == q) {
+          ++q;
+          continue;
+        }
+        const std::size_t a = q;
+        std::size_t e = q + 1;  // one past the last moved position of the run
+        for (++q; q < hi && q < e + kMovedGap && q < a + kMovedRun; ++q)
+          if (o[q] != q) e = q + 1;
+        runs.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(e)});
+        q = std::max(q, e);
       }
-      const std::size_t a = q;
-      std::size_t e = q + 1;  // one past the last moved position of the run
-      for (++q; q < n && q < e + kMovedGap && q < a + kMovedRun; ++q)
-        if (order_[q] != q) e = q + 1;
-      moved_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(e)});
-      moved_off_.push_back(moved_off_.back() + (e - a));
-      q = std::max(q, e);
+#pragma omp barrier
+#pragma omp single
+      {
+        moved_.clear();
+        moved_off_.assign(1, 0);
+        for (std::size_t k = 0; k < T; ++k)
+          for (const Range& r : runs_[k]) {
+            moved_.push_back(r);
+            moved_off_.push_back(moved_off_.back() + (r.end - r.begin));
+          }
+      }
+    };
+    if (req > 1) {
+#pragma omp parallel num_threads(req)
+      part(static_cast<std::size_t>(omp_get_num_threads()), static_cast<std::size_t>(omp_get_thread_num()));
+    } else {
+      part(1, 0);
     }
+    identity_ = moved_.empty();
   }
 
   std::array<double, D> inv_{};
@@ -122,7 +144,9 @@ class SortedCells {
   bool identity_ = true;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};
-  std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
+  std::vector<std::uint32_t> cell_of_, start_, order_;
+  CellSortScratch scratch_;
+  std::vector<std::vector<Range>> runs_;  // per thread (find_moved)
   std::vector<Range> moved_;
   std::vector<std::size_t> moved_off_;
 };

@@ -2,8 +2,11 @@
 // The weakly-compressible SPH solver of Section 2: equations (1)-(6) with leapfrog
 // (kick-drift-kick) time stepping, on particles sorted by cell. One template for 2D and 3D,
 // and for any kernel with W(r) and dW_over_r(r).
+#include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,7 @@ class Simulation {
   // Fluid cells per 2h along x (sorted_cells.hpp): 4 gives 25 % fewer candidates to filter
   // than 1; on the 3D dam break the two ran equally fast within the noise of this machine.
   static constexpr int kCellSub = 4;
+  static constexpr double kFiniteMax = std::numeric_limits<double>::max();
   // Fluid particles first, [0, fluid_count()), kept in cell order (re-sorted every step);
   // boundary and body particles after them.
   Particles<D> P;
@@ -116,8 +120,9 @@ class Simulation {
       P.p[i] = eos_.pressure(P.rho[i]);
       for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
     }
-    move_bodies(dt);
+    const bool bodies_moved = move_bodies(dt);
     t_integrate += omp_get_wtime() - t0;
+    if (bodies_moved) build_body_grid();
     ++steps;
     time += dt;
     sort_particles();
@@ -161,6 +166,7 @@ class Simulation {
     const std::size_t removed = P.size() - keep.size();
     P.permute(keep);  // the kept indices in order: a compaction; the fluid stays in cell order
     nf_ -= removed;
+    nstatic_ -= removed;
     keep.resize(nf_);
     for (int d = 0; d < D; ++d) {
       gather(acc[d], keep);
@@ -200,46 +206,55 @@ class Simulation {
     if (!grid_.identity()) {
       const std::size_t moved = grid_.moved_offset().back();
       if (scratch_.size() < moved * sizeof(double)) scratch_.resize(moved * sizeof(double));
+      int crossing = 0;
 #pragma omp parallel if (nf_ > kParallelMin)
       {
-        for (int d = 0; d < D; ++d) {
-          reorder(P.x[d]);
-          reorder(P.v[d]);
-          reorder(xsph[d]);  // the XSPH velocities of the last evaluation (eq. 3)
+        const auto [lo, hi] = thread_share(nf_, static_cast<std::size_t>(omp_get_num_threads()),
+                                           static_cast<std::size_t>(omp_get_thread_num()));
+        if (gather_moved(P.x[0], lo, hi)) {
+#pragma omp atomic write
+          crossing = 1;
         }
-        reorder(P.rho);
-        reorder(P.p);
-        reorder(P.m);
-        reorder(P.id);
+#pragma omp barrier
+        put_back_moved(P.x[0], lo, hi);
+        int any;  // read after the barrier: the same on every thread
+#pragma omp atomic read
+        any = crossing;
+        const bool sync = any != 0;
+        for (int d = 0; d < D; ++d) {
+          if (d > 0) reorder(P.x[d], lo, hi, sync);
+          reorder(P.v[d], lo, hi, sync);
+          reorder(xsph[d], lo, hi, sync);  // the XSPH velocities of the last evaluation (eq. 3)
+        }
+        reorder(P.rho, lo, hi, sync);
+        reorder(P.p, lo, hi, sync);
+        reorder(P.m, lo, hi, sync);
+        reorder(P.id, lo, hi, sync);
       }
     }
     t_neigh += omp_get_wtime() - t0;
   }
 
  private:
-  // Drift of the rigid bodies and their particles by dt V(n+1/2).
-  void move_bodies(double dt) {
+  // Drift of the rigid bodies and their particles by dt V(n+1/2); true if any moved.
+  bool move_bodies(double dt) {
     bool moved = false;
     for (auto& b : bodies) {
       if (!b.moving()) continue;
       moved = true;
       const Vec<D> dxb = dt * b.vel;
       b.pos += dxb;
-      const std::size_t n = P.size();
-      for (std::size_t i = nf_; i < n; ++i)
-        if (P.kind[i] == static_cast<std::uint8_t>(Kind::Body) && P.tag[i] == b.tag)
+      for (std::size_t i = nstatic_; i < P.size(); ++i)
+        if (P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];
     }
-    if (moved) build_boundary_grid();
+    return moved;
   }
   void set_body_particle_velocities() {
-    if (bodies.empty()) return;
-    for (std::size_t i = nf_; i < P.size(); ++i) {
-      if (P.kind[i] != static_cast<std::uint8_t>(Kind::Body)) continue;
+    for (std::size_t i = nstatic_; i < P.size(); ++i)
       for (const auto& b : bodies)
         if (P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
-    }
   }
   void kick(double h) {
     const std::size_t n = nf_;
@@ -247,52 +262,85 @@ class Simulation {
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < D; ++d) P.v[d][i] += h * acc[d][i];
   }
-  // Stable partition: fluid particles first.
+  // Stable partition: fluid particles first, then the fixed boundary particles, then those of
+  // the bodies.
   void fluid_first() {
     std::vector<std::uint32_t> perm;
     perm.reserve(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(i)) perm.push_back(static_cast<std::uint32_t>(i));
-    nf_ = perm.size();
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (!is_fluid(i)) perm.push_back(static_cast<std::uint32_t>(i));
+    for (Kind k : {Kind::Fluid, Kind::Boundary, Kind::Body}) {
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == static_cast<std::uint8_t>(k)) perm.push_back(static_cast<std::uint32_t>(i));
+      if (k == Kind::Fluid) nf_ = perm.size();
+      if (k == Kind::Boundary) nstatic_ = perm.size();
+    }
+    if (perm.size() != P.size()) throw std::invalid_argument("particles of an unknown kind");
     P.permute(perm);
   }
+  // The grids of the boundary particles: the fixed ones, built once, and those of the bodies,
+  // rebuilt whenever a body moves (only its own few particles then).
   void build_boundary_grid() {
     const double t0 = omp_get_wtime();
-    if (P.size() > nf_) bgrid_.build(P.x, nf_, P.size(), std::max(prm.r0, 1e-6));
+    bgrid_.build(P.x, nf_, nstatic_, std::max(prm.r0, 1e-6));
+    t_neigh += omp_get_wtime() - t0;
+    build_body_grid();
+  }
+  void build_body_grid() {
+    const double t0 = omp_get_wtime();
+    body_grid_.build(P.x, nstatic_, P.size(), std::max(prm.r0, 1e-6));
     t_neigh += omp_get_wtime() - t0;
   }
   // a[q] = a[order[q]] for the moved positions q of the cell sort (SortedCells::moved(); the
   // others have order[q] = q), through the scratch buffer; called by every thread of the
-  // parallel region in sort_particles(). Each thread moves the positions of its share of the
-  // static fluid loops (whose data are in its cache), in both loops: the gather ends with a
-  // barrier (all of a read before it is overwritten), the copy back without, since the next
-  // array's gather writes only the parts of the buffer the calling thread has already copied
-  // back. (Element k sits at byte 8 k whatever its type, so that the parts of float and double
-  // arrays are the same bytes.)
+  // parallel region in sort_particles(), which moves the positions [lo, hi) of its share of the
+  // static fluid loops (whose data are in its cache): gather_moved() into the buffer, then
+  // put_back_moved().
+  // Where a source order[q] lies in another thread's share (gather_moved() says so, for the first
+  // array), a barrier between the two keeps it from being overwritten before it is read; the
+  // put-back needs none, since the next array's gather writes only the parts of the buffer the
+  // calling thread has already put back. Most steps no source crosses a share (the particles
+  // that change places do so within a few positions), and then no thread waits for another.
+  // (Element k sits at byte 8 k of the buffer whatever its type, so that the parts of float and
+  // double arrays are the same bytes.)
   template <class T>
-  void reorder(std::vector<T>& a) {
+  bool gather_moved(const std::vector<T>& a, std::size_t lo, std::size_t hi) {
+    constexpr std::size_t stride = sizeof(double) / sizeof(T);
+    const auto& runs = grid_.moved();
+    const std::size_t* off = grid_.moved_offset().data();
+    T* tmp = reinterpret_cast<T*>(scratch_.data());
+    const T* src = a.data();
+    const std::uint32_t* o = grid_.order().data();
+    bool outside = false;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
+      T* w = tmp + stride * (off[k] - runs[k].begin);
+      for (std::size_t q = b; q < e; ++q) {
+        outside |= o[q] < lo || o[q] >= hi;
+        w[stride * q] = src[o[q]];
+      }
+    }
+    return outside;
+  }
+  template <class T>
+  void put_back_moved(std::vector<T>& a, std::size_t lo, std::size_t hi) {
     static_assert(sizeof(double) % sizeof(T) == 0);
     constexpr std::size_t stride = sizeof(double) / sizeof(T);
     const auto& runs = grid_.moved();
     const std::size_t* off = grid_.moved_offset().data();
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t per = (nf_ + nt - 1) / nt, lo = t * per, hi = std::min(nf_, lo + per);
-    T* tmp = reinterpret_cast<T*>(scratch_.data());
+    const T* tmp = reinterpret_cast<const T*>(scratch_.data());
     T* dst = a.data();
-    const std::uint32_t* o = grid_.order().data();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
-      T* w = tmp + stride * (off[k] - runs[k].begin);
-      for (std::size_t q = b; q < e; ++q) w[stride * q] = dst[o[q]];
-    }
-#pragma omp barrier
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
       const T* w = tmp + stride * (off[k] - runs[k].begin);
       for (std::size_t q = b; q < e; ++q) dst[q] = w[stride * q];
     }
+  }
+  template <class T>
+  void reorder(std::vector<T>& a, std::size_t lo, std::size_t hi, bool crossing) {
+    gather_moved(a, lo, hi);
+    if (crossing) {
+#pragma omp barrier
+    }
+    put_back_moved(a, lo, hi);
   }
 
  public:
@@ -350,20 +398,72 @@ class Simulation {
   // A description of what went wrong, or nothing: NaN/Inf, a density far from rho0, a fluid
   // particle outside the domain or behind a wall plane.
   std::optional<std::string> check_state() const {
-    // a parallel scan for the first suspicious particle, then the serial check of it (below)
+    // a parallel, vectorised scan for the first suspicious particle (branch-free: the planes
+    // of the active plane walls, up to kScanPlanes of them, as normal and offset; the other
+    // walls are checked particle by particle below), then the serial check of it
+    constexpr int kScanPlanes = 16;
+    std::array<std::array<double, D + 1>, kScanPlanes> plane;
+    int planes = 0;
+    bool more_walls = false;
+    for (const auto& w : walls) {
+      if (!w.active || w.type != AnalyticWall<D>::Type::Plane) continue;
+      if (planes == kScanPlanes) {
+        more_walls = true;
+        break;
+      }
+      for (int d = 0; d < D; ++d) plane[planes][d] = w.normal[d];
+      plane[planes++][D] = w.point.dot(w.normal) - 0.5 * prm.dx;
+    }
     const std::size_t n = nf_;
     std::size_t first = n;
+    const double rho_lo = 0.7 * prm.rho0, rho_hi = 1.3 * prm.rho0;
+    const double* rho = P.rho.data();
+    std::array<const double*, D> x, v;
+    for (int d = 0; d < D; ++d) x[d] = P.x[d].data(), v[d] = P.v[d].data();
+    constexpr std::size_t B = 256;  // particles per block: each test is one vectorised loop over it
+    const std::size_t blocks = (n + B - 1) / B;
 #pragma omp parallel for reduction(min : first) schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      bool ok = std::isfinite(P.rho[i]) && P.rho[i] >= 0.7 * prm.rho0 && P.rho[i] <= 1.3 * prm.rho0;
-      for (int d = 0; d < D; ++d)
-        ok = ok && std::isfinite(P.v[d][i]) && P.x[d][i] >= prm.dom_min[d] && P.x[d][i] <= prm.dom_max[d];
-      if (ok) {
-        const Vec<D> r = P.pos(i);
-        for (const auto& w : walls) ok = ok && !w.behind(r, 0.5 * prm.dx);
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      const std::size_t b = blk * B, m = std::min(B, n - b);
+      alignas(64) std::int32_t ok[B];
+#pragma omp simd
+      for (std::size_t l = 0; l < m; ++l) ok[l] = (rho[b + l] >= rho_lo) & (rho[b + l] <= rho_hi);  // false for NaN
+      for (int d = 0; d < D; ++d) {
+        const double* xd = x[d] + b;
+        const double* vd = v[d] + b;
+        const double lo = prm.dom_min[d], hi = prm.dom_max[d];
+#pragma omp simd
+        for (std::size_t l = 0; l < m; ++l) ok[l] &= (xd[l] >= lo) & (xd[l] <= hi) & (std::abs(vd[l]) <= kFiniteMax);
       }
-      if (!ok) first = std::min(first, i);
+      const double* x0 = x[0] + b;
+      const double* x1 = x[1] + b;
+      const double* x2 = x[D - 1] + b;
+      for (int k = 0; k < planes; ++k) {
+        const double n0 = plane[k][0], n1 = plane[k][1], n2 = plane[k][D - 1], off = plane[k][D];
+#pragma omp simd
+        for (std::size_t l = 0; l < m; ++l) {
+          double s = x0[l] * n0 + x1[l] * n1 - off;
+          if constexpr (D == 3) s += x2[l] * n2;
+          ok[l] &= s >= 0.0;
+        }
+      }
+      std::int32_t all = 1;
+#pragma omp simd reduction(& : all)
+      for (std::size_t l = 0; l < m; ++l) all &= ok[l];
+      if (!all)
+        for (std::size_t l = 0; l < m; ++l)
+          if (!ok[l]) {
+            first = std::min(first, b + l);
+            break;
+          }
     }
+    if (more_walls)  // beyond kScanPlanes plane walls: the rest particle by particle
+      for (std::size_t i = 0; i < first; ++i)
+        for (const auto& w : walls)
+          if (w.behind(P.pos(i), 0.5 * prm.dx)) {
+            first = i;
+            break;
+          }
     for (std::size_t i = first; i < n; ++i) {
       bool finite = std::isfinite(P.rho[i]);
       for (int d = 0; d < D; ++d) finite = finite && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
@@ -404,7 +504,7 @@ class Simulation {
       add(P.x[d]); add(P.v[d]); add(acc[d]); add(xsph[d]); add(xsph_new_[d]);
     }
     add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(drho); add(chunk_force_);
-    return b + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes();
+    return b + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes() + body_grid_.memory_bytes();
   }
 
  private:
@@ -412,13 +512,15 @@ class Simulation {
   LinearEOS eos_;
   RepulsiveForce rep_;
   SortedCells<D> grid_;   // fluid particles, which are kept in its cell order
-  CellList<D> bgrid_;     // boundary and body particles (cell edge r0)
+  CellList<D> bgrid_;     // fixed boundary particles (cell edge r0)
+  CellList<D> body_grid_; // body particles (cell edge r0)
   std::array<std::vector<float>, D> xsph_new_;
   std::vector<std::byte> scratch_;  // for reordering, kept between steps
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   CellSchedule schedule_;                     // the cells of the pair passes among the threads
   std::vector<Vec<D>> chunk_force_;           // eq. (8) per chunk of cells and boundary group
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
+  std::size_t nstatic_ = 0;         // fixed boundary particles nf_..nstatic_), body particles after
   double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
   bool uniform_mass_ = false;
 
@@ -562,7 +664,7 @@ class Simulation {
     const double* M = P.m.data();
     const double m0 = m_fluid_;
     const Kernel K = kernel_;
-    const bool boundary = P.size() > nf_;
+    const bool boundary = nstatic_ > nf_, body = P.size() > nstatic_;
     prepare_pass();
     // eq. (8) per chunk of cells, added up in chunk order below: the same bits on any number of
     // threads
@@ -600,17 +702,18 @@ class Simulation {
         if constexpr (D == 3) a[2] = lane_sum(a2);
         a[up] -= prm.g;
         const Vec<D> ri = P.pos(i);
-        if (boundary)
-          bgrid_.for_each_near(ri, [&](std::uint32_t j) {
-            Vec<D> rij;
-            for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
-            const double r2 = rij.squaredNorm();
-            if (r2 >= r02) return;
-            const double r = std::sqrt(r2);
-            const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
-            a += f;
-            if (P.tag[j] >= 0) local[P.tag[j]] -= M[i] * f;  // eq. (8)
-          });
+        auto repel = [&](std::uint32_t j) {
+          Vec<D> rij;
+          for (int d = 0; d < D; ++d) rij[d] = ri[d] - P.x[d][j];
+          const double r2 = rij.squaredNorm();
+          if (r2 >= r02) return;
+          const double r = std::sqrt(r2);
+          const Vec<D> f = (rep_.magnitude(r) / r) * rij;  // eq. (6), n = rij / r
+          a += f;
+          if (P.tag[j] >= 0) local[P.tag[j]] -= M[i] * f;  // eq. (8)
+        };
+        if (boundary) bgrid_.for_each_near(ri, repel);
+        if (body) body_grid_.for_each_near(ri, repel);
         for (const auto& w : walls) {
           if (!w.active) continue;
           Vec<D> nrm;

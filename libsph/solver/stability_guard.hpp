@@ -79,30 +79,44 @@ class StabilityGuard {
     const auto& P = s.P;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::size_t n = s.fluid_count();  // the fluid comes first in the arrays
-    std::int64_t idmax = -1;
-    for (std::size_t i = 0; i < n; ++i) idmax = std::max(idmax, P.id[i]);
-    if (idmax >= static_cast<std::int64_t>(rho_prev_.size())) {
-      rho_prev_.resize(idmax + 1, nan);
-      change_prev_.resize(idmax + 1, nan);
-      streak_.resize(idmax + 1, 0);
-    }
-    // each particle updates its own slot (by id): a parallel loop, then the first failure
+    // each particle updates its own slot (by id): a parallel loop over the ids that have a slot,
+    // then the others (the first call; ids are never added later) once the slots are grown
     double v2 = 0;
     int longest = longest_;
     std::size_t first = n;
-#pragma omp parallel for reduction(max : v2, longest) reduction(min : first) schedule(static) \
-    if (n > Simulation<D, K>::kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      v2 = std::max(v2, P.vel(i).squaredNorm());
-      const auto id = static_cast<std::size_t>(P.id[i]);
+    const std::int64_t slots = static_cast<std::int64_t>(rho_prev_.size());
+    std::int64_t idmax = -1;  // the largest id without a slot
+    auto update = [&](std::size_t i, std::size_t id) {
       const double change = P.rho[i] - rho_prev_[id];
       const double prev = change_prev_[id];
       int& k = streak_[id];
       k = (change * prev < 0 && std::abs(change) > std::abs(prev)) ? k + 1 : 0;
       rho_prev_[id] = P.rho[i];
       change_prev_[id] = change;
+      return k;
+    };
+#pragma omp parallel for reduction(max : v2, longest, idmax) reduction(min : first) schedule(static) \
+    if (n > Simulation<D, K>::kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      v2 = std::max(v2, P.vel(i).squaredNorm());
+      if (P.id[i] >= slots) {
+        idmax = std::max(idmax, P.id[i]);
+        continue;
+      }
+      const int k = update(i, static_cast<std::size_t>(P.id[i]));
       longest = std::max(longest, k);
-      if (k >= o_.osc_steps && std::abs(change) > o_.osc_min * s.prm.rho0) first = std::min(first, i);
+      if (k >= o_.osc_steps && std::abs(change_prev_[P.id[i]]) > o_.osc_min * s.prm.rho0) first = std::min(first, i);
+    }
+    if (idmax >= 0) {
+      rho_prev_.resize(idmax + 1, nan);
+      change_prev_.resize(idmax + 1, nan);
+      streak_.resize(idmax + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (P.id[i] < slots) continue;
+        const int k = update(i, static_cast<std::size_t>(P.id[i]));
+        longest = std::max(longest, k);
+        if (k >= o_.osc_steps && std::abs(change_prev_[P.id[i]]) > o_.osc_min * s.prm.rho0) first = std::min(first, i);
+      }
     }
     longest_ = longest;
     if (first < n) {
