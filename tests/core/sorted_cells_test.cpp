@@ -90,7 +90,8 @@ TEST(SortedCells, CrowdedCellsOverflowTheFilterBuffer) {
 // After a small displacement of sorted particles, the moved runs cover every position with
 // order[q] != q, hold no position twice, and have consistent packed offsets; reordering only
 // them gives the full permutation.
-TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
+// On `threads` threads (the runs then end at the threads' shares of the positions).
+static void moved_runs(int threads) {
   constexpr int D = 3;
   const std::size_t n = 20000;
   const double radius = 0.05;
@@ -102,14 +103,17 @@ TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
     for (auto& v : x[d]) v = u(rng) * (d == 0 ? 1.0 : 0.5);
   }
   sph::SortedCells<D> g;
-  g.build(x, n, radius, 4);
+  g.build(x, n, radius, 4, threads);
   for (int d = 0; d < D; ++d) {  // sorted, then moved a little
     std::vector<double> t(n);
     for (std::size_t q = 0; q < n; ++q) t[q] = x[d][g.order()[q]] + jitter(rng);
     x[d] = t;
   }
-  g.build(x, n, radius, 4);
+  g.build(x, n, radius, 4, threads);
   ASSERT_FALSE(g.identity());
+  sph::SortedCells<D> serial;  // the same order on one thread
+  serial.build(x, n, radius, 4, 1);
+  ASSERT_EQ(g.order(), serial.order());
   const auto& runs = g.moved();
   const auto& off = g.moved_offset();
   ASSERT_EQ(off.size(), runs.size() + 1);
@@ -129,7 +133,8 @@ TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
     }
   }
   EXPECT_LT(off.back(), n / 2);  // a partial reorder
-  std::printf("%zu of %zu positions moved, %zu in %zu runs\n", non_fixed, n, off.back(), runs.size());
+  std::printf("%d threads: %zu of %zu positions moved, %zu in %zu runs\n", threads, non_fixed, n, off.back(),
+              runs.size());
   std::vector<double> full(n), part = x[0];
   for (std::size_t q = 0; q < n; ++q) full[q] = x[0][g.order()[q]];
   std::vector<double> tmp(off.back());
@@ -138,4 +143,7 @@ TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
   for (std::size_t k = 0; k < runs.size(); ++k)
     for (auto q = runs[k].begin; q < runs[k].end; ++q) part[q] = tmp[off[k] + q - runs[k].begin];
   EXPECT_EQ(part, full);
+}
+TEST(SortedCells, MovedRunsCoverTheNonFixedPositions) {
+  for (int t : {1, 2, 3}) moved_runs(t);
 }
