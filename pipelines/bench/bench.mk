@@ -9,7 +9,8 @@
 # pair counts twice (once for i, once for j); each is evaluated in two passes per step
 # (XSPH + continuity, then momentum).
 # scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
-# particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each.
+# particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each, the median of BENCH_REPEAT
+# runs per size.
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
 # 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
 # medians and the speed-up of 2 threads over 1, of the whole run and of the time stepping alone
@@ -47,11 +48,16 @@ bench: build
 	@for h in $(SCALE_H); do \
 	  $(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/scale.h5 --set resolution.h=$$h > /dev/null || exit 1; \
 	  dt=$$(awk -v h=$$h 'BEGIN{printf "%.6g", 0.2 * h / 20}'); \
-	  $(BIN)/sphrun $(BE)/scale.h5 -o $(BE)/run_scale -q -t 1 --set time.dt=$$dt \
-	    --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
-	  awk -F, -v h=$$h 'NR==2{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$15, $$14}' $(BE)/run_scale/perf.csv >> $(BE)/scaling.csv; \
+	  rm -f $(BE)/scale_runs.csv; \
+	  for k in $$(seq $(BENCH_REPEAT)); do \
+	    $(BIN)/sphrun $(BE)/scale.h5 -o $(BE)/run_scale -q -t 1 --set time.dt=$$dt \
+	      --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
+	    sed -n 2p $(BE)/run_scale/perf.csv >> $(BE)/scale_runs.csv; \
+	  done; \
+	  sort -t, -k7 -g $(BE)/scale_runs.csv | sed -n "$$(( ($(BENCH_REPEAT) + 1) / 2 ))p" | \
+	    awk -F, -v h=$$h '{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$15, $$14}' >> $(BE)/scaling.csv; \
 	done
-	@rm -f $(BE)/scale.h5
+	@rm -f $(BE)/scale.h5 $(BE)/scale_runs.csv
 	-gnuplot -e "in='$(BE)/scaling.csv'; out='$(BE)/scaling.png'" pipelines/bench/scaling.gp
 	@echo "pair interactions: ordered pairs (i, j) within 2h per step, so each pair counts twice"
 	@awk -f pipelines/bench/summary.awk $(BE)/bench.csv
