@@ -9,7 +9,7 @@
 # pair counts twice (once for i, once for j); each is evaluated in two passes per step
 # (XSPH + continuity, then momentum).
 # scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
-# particles (h from 0.0114 to 0.0033 m), 10 steps of a fixed dt each, the median of BENCH_REPEAT
+# particles (h from 0.0112 to 0.0033 m), 10 steps of a fixed dt each, the median of BENCH_REPEAT
 # runs per size.
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
 # 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
@@ -22,7 +22,7 @@
 BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
 BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle
-SCALE_H      = 0.01143 0.0072 0.004536 0.00334
+SCALE_H      = 0.0112 0.0072 0.004536 0.00334
 .PHONY: bench
 
 bench: build
