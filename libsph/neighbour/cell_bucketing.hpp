@@ -28,8 +28,9 @@ namespace sph {
 
 // From this many particles on the sort runs on all threads. Below it one thread is faster: the
 // sort's five barriers and the cross-core reads of the prefix sums cost more than the halved
-// loops save (measured on 2 cores: the 2D solitary case, 6.2 k particles, spent 0.128 s sorting
-// on 2 threads against 0.100 s on 1; the 3D dam break, 100 k, 0.041-0.056 s against 0.060).
+// loops save. Measured on 2 cores, neighbour phase of 1708 steps of the 2D solitary case (6.2 k
+// particles) on 2 threads: 0.118-0.131 s with the 2-thread sort, 0.082-0.098 s with the
+// 1-thread one; of 113 steps of the 3D dam break (100 k): 0.045-0.061 s against 0.056-0.083 s.
 constexpr std::size_t kSortParallelMin = 32768;
 
 // The contiguous share [lo, hi) of n items of thread t out of T (the split of the solver's
