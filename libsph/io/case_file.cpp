@@ -136,6 +136,10 @@ CaseData<D> read_case_file(const std::string& path) {
   if ((n && cols != static_cast<std::size_t>(D)) || x.size() != n * D || v.size() != n * D || P.m.size() != n ||
       P.id.size() != n || P.kind.size() != n || P.tag.size() != n)
     throw InputError(fmt::format("{}: inconsistent particle arrays", path));
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] > static_cast<std::uint8_t>(Kind::Body))
+      throw InputError(fmt::format("{}: /particles/kind[{}] = {}: allowed 0 (fluid), 1 (boundary), 2 (body)", path, i,
+                                   static_cast<int>(P.kind[i])));
   P.p.assign(n, 0.0);
   for (int d = 0; d < D; ++d) {
     P.x[d].resize(n);

@@ -4,8 +4,10 @@
 // say what is allowed, and leave no output behind (no case .h5, no frames, no .tmp).
 // tests/bad_input/README.md lists the files and the expected messages.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -299,3 +301,25 @@ TEST_F(BadInput, SphpostUnknownSubcommand) {
 }
 
 }  // namespace
+
+TEST_F(BadInput, SphrunUnknownParticleKind) {
+  const std::string h5 = (tmp / "case.h5").string();
+  ASSERT_EQ(run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o", h5}).code, 0);
+  {  // a corrupt kind: particle 5 of kind 7
+    const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, "/particles/kind", H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    const hid_t space = H5Dget_space(d);
+    std::vector<std::uint8_t> kind(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    ASSERT_GT(kind.size(), 5u);
+    ASSERT_GE(H5Dread(d, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, kind.data()), 0);
+    kind[5] = 7;
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, kind.data()), 0);
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  expect_refused(run("sphrun", {h5, "-o", (out / "run").string()}),
+                 {"case.h5", "/particles/kind[5] = 7", "allowed 0 (fluid), 1 (boundary), 2 (body)"});
+}
