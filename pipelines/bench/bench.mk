@@ -14,7 +14,8 @@
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
 # 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
 # medians and the speed-up of 2 threads over 1, of the whole run and of the time stepping alone
-# (wall less output_s: the frame writes are serial).
+# (wall less output_s: the frame writes are serial), then the time per step of each phase on 1
+# and 2 threads.
 # Threads "1+1": two 1-thread runs side by side (two rows per repeat). Their stepping time
 # against one run alone is what the machine gives two busy cores at that moment (a busy
 # second core, a lower clock with both cores loaded, shared cache and memory bandwidth): the
