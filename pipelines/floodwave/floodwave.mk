@@ -19,7 +19,7 @@ floodwave: build
 	@mkdir -p $(FW_DIR)
 	$(BIN)/sphgeom pipelines/floodwave/floodwave.toml -o $(FW_DIR)/case.h5 --set resolution.h=$(FW_H) $(FW_BED) \
 	  > $(FW_DIR)/sphgeom.txt
-	$(BIN)/sphrun $(FW_DIR)/case.h5 -o $(FW_DIR)/run -q --set time.end=$(FW_END)
+	$(BIN)/sphrun $(FW_DIR)/case.h5 -o $(FW_DIR)/run -q $(SPHRUN_T) --set time.end=$(FW_END)
 	$(BIN)/sphpost monitors $(FW_DIR)/run
 	bash pipelines/floodwave/compare.sh $(FW_DIR)/run $(REF) $(FW_DIR)
 	gnuplot -e "dir='$(FW_DIR)'; ref='$(REF)'; h='$(FW_H)'; fs='$$(grep -o 'force [-0-9.na]*' $(FW_DIR)/time_shift.txt | cut -d' ' -f2)'; vs='$$(grep -o 'velocity [-0-9.na]*' $(FW_DIR)/time_shift.txt | cut -d' ' -f2)'" \

@@ -15,7 +15,7 @@ $(RU)/h_%/run/done: pipelines/runup/runup.toml | build
 	@mkdir -p $(RU)/h_$*
 	$(BIN)/sphgeom $< -o $(RU)/h_$*/case.h5 --set resolution.h=$* \
 	  --set 'monitor[0].point=[$(shell awk 'BEGIN{print 4.5 - 0.5 * $*}'), 0.3]' > $(RU)/h_$*/sphgeom.txt
-	$(BIN)/sphrun $(RU)/h_$*/case.h5 -o $(RU)/h_$*/run -q
+	$(BIN)/sphrun $(RU)/h_$*/case.h5 -o $(RU)/h_$*/run -q $(SPHRUN_T)
 	@touch $@
 
 runup: $(RU_RUN)/done
