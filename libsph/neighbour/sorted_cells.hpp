@@ -44,7 +44,7 @@ class SortedCells {
   // The permutation that puts the particles in cell order (position q holds particle order()[q]).
   const std::vector<std::uint32_t>& order() const { return order_; }
   // True when the particles were already in cell order (no reordering needed).
-  bool identity() const { return identity_; }
+  bool identity() const { return moved_.empty(); }
   // The positions q with order()[q] != q, as runs [begin, end) (fixed positions between them
   // closer than kMovedGap are included; runs are at most kMovedRun long), and the offset of
   // each run in a packed buffer (moved_offset()[k], with moved_offset().back() the total).
@@ -136,12 +136,10 @@ class SortedCells {
     } else {
       part(1, 0);
     }
-    identity_ = moved_.empty();
   }
 
   std::array<double, D> inv_{};
   int sub_ = 1;
-  bool identity_ = true;
   std::array<double, D> origin_{};
   std::array<std::int64_t, D> dims_{};
   std::vector<std::uint32_t> cell_of_, start_, order_;

@@ -38,8 +38,8 @@ class Simulation {
   // than 1; on the 3D dam break the two ran equally fast within the noise of this machine.
   static constexpr int kCellSub = 4;
   static constexpr double kFiniteMax = std::numeric_limits<double>::max();
-  // Fluid particles first, [0, fluid_count()), kept in cell order (re-sorted every step);
-  // boundary and body particles after them.
+  // Fluid particles first, [0, fluid_count()), kept in cell order (re-sorted every step); then
+  // the fixed boundary particles, then those of the bodies (fluid_first()).
   Particles<D> P;
   std::vector<AnalyticWall<D>> walls;
   SolverParams<D> prm;
@@ -301,38 +301,37 @@ class Simulation {
   // that change places do so within a few positions), and then no thread waits for another.
   // (Element k sits at byte 8 k of the buffer whatever its type, so that the parts of float and
   // double arrays are the same bytes.)
-  template <class T>
-  bool gather_moved(const std::vector<T>& a, std::size_t lo, std::size_t hi) {
-    constexpr std::size_t stride = sizeof(double) / sizeof(T);
+  // f(q, s) for the moved positions q in [lo, hi), s being q's slot in the scratch buffer.
+  template <class F>
+  void for_each_moved(std::size_t lo, std::size_t hi, F&& f) const {
     const auto& runs = grid_.moved();
     const std::size_t* off = grid_.moved_offset().data();
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
+      const std::size_t base = off[k] - runs[k].begin;
+      for (std::size_t q = b; q < e; ++q) f(q, base + q);
+    }
+  }
+  template <class T>
+  bool gather_moved(const std::vector<T>& a, std::size_t lo, std::size_t hi) {
+    static_assert(sizeof(double) % sizeof(T) == 0);
+    constexpr std::size_t stride = sizeof(double) / sizeof(T);
     T* tmp = reinterpret_cast<T*>(scratch_.data());
     const T* src = a.data();
     const std::uint32_t* o = grid_.order().data();
     bool outside = false;
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
-      T* w = tmp + stride * (off[k] - runs[k].begin);
-      for (std::size_t q = b; q < e; ++q) {
-        outside |= o[q] < lo || o[q] >= hi;
-        w[stride * q] = src[o[q]];
-      }
-    }
+    for_each_moved(lo, hi, [&](std::size_t q, std::size_t slot) {
+      outside |= o[q] < lo || o[q] >= hi;
+      tmp[stride * slot] = src[o[q]];
+    });
     return outside;
   }
   template <class T>
   void put_back_moved(std::vector<T>& a, std::size_t lo, std::size_t hi) {
-    static_assert(sizeof(double) % sizeof(T) == 0);
     constexpr std::size_t stride = sizeof(double) / sizeof(T);
-    const auto& runs = grid_.moved();
-    const std::size_t* off = grid_.moved_offset().data();
     const T* tmp = reinterpret_cast<const T*>(scratch_.data());
     T* dst = a.data();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
-      const T* w = tmp + stride * (off[k] - runs[k].begin);
-      for (std::size_t q = b; q < e; ++q) dst[q] = w[stride * q];
-    }
+    for_each_moved(lo, hi, [&](std::size_t q, std::size_t slot) { dst[q] = tmp[stride * slot]; });
   }
   template <class T>
   void reorder(std::vector<T>& a, std::size_t lo, std::size_t hi, bool crossing) {
