@@ -23,6 +23,7 @@
 #include "neighbour/neighbour_filter.hpp"
 #include "neighbour/sorted_cells.hpp"
 #include "solver/cell_schedule.hpp"
+#include "solver/density_oscillation.hpp"
 #include "solver/solver_params.hpp"
 
 namespace sph {
@@ -72,6 +73,11 @@ class Simulation {
     compute_rates();
   }
 
+  // The density-oscillation record of the last step (stability_guard.hpp) and the largest fluid
+  // speed at its end.
+  const OscillationStep& oscillation() const { return osc_step_; }
+  double step_end_max_speed() const { return std::sqrt(end_vmax2_); }
+
   bool is_fluid(std::size_t i) const { return P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid); }
   std::size_t fluid_count() const { return nf_; }
   const Kernel& kernel() const { return kernel_; }
@@ -114,11 +120,37 @@ class Simulation {
     std::swap(xsph, xsph_new_);
     t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      P.rho[i] += dt * drho[i];
-      P.p[i] = eos_.pressure(P.rho[i]);
-      for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
+    // the drift also keeps the record of density oscillations (density_oscillation.hpp)
+    const float loud = static_cast<float>(DensityOscillation::kLoudFraction * prm.rho0);
+    int longest = 0, loudest = -1;
+    const LinearEOS eos = eos_;
+#pragma omp parallel reduction(max : longest, loudest) if (n > kParallelMin)
+    {
+      // the density change the drift below makes, into the record (the same static shares:
+      // each thread updates the particles it then drifts, no barrier between the loops)
+      const double* const rho = P.rho.data();
+      const float* const rate = drho.data();
+      float* const prev = osc_.prev().data();
+      std::uint16_t* const streak = osc_.streaks().data();
+#pragma omp for simd schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i) {
+        const float change = static_cast<float>((rho[i] + dt * rate[i]) - rho[i]);  // 0 below rho's resolution
+        const int k = DensityOscillation::update(prev[i], streak[i], change);
+        longest = std::max(longest, k);
+        loudest = std::max(loudest, std::abs(change) > loud ? k : -1);
+      }
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i) {
+        P.rho[i] += dt * drho[i];
+        P.p[i] = eos.pressure(P.rho[i]);
+        for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
+      }
+    }
+    osc_step_ = {longest, loudest, -1, 0.0};
+    if (loudest >= 0) {  // a step with a change above the loud threshold: find the particle
+      const std::size_t i = osc_.first_loud(loudest, loud);
+      osc_step_.loud_id = P.id[i];
+      osc_step_.loud_change = osc_.last_change(i);
     }
     const bool bodies_moved = move_bodies(dt);
     t_integrate += omp_get_wtime() - t0;
@@ -130,7 +162,7 @@ class Simulation {
     force_pass();
     t_force += omp_get_wtime() - t0;
     t0 = omp_get_wtime();
-    kick(0.5 * dt);
+    end_vmax2_ = kick(0.5 * dt);
     for (auto& b : bodies) {
       if (!b.moving()) continue;
       b.vel += 0.5 * dt * b.accel(prm.g);
@@ -174,6 +206,8 @@ class Simulation {
       xsph_new_[d].resize(nf_);
     }
     gather(drho, keep);
+    gather(osc_.prev(), keep);
+    gather(osc_.streaks(), keep);
     sort_particles();
     build_boundary_grid();
     return removed;
@@ -230,6 +264,8 @@ class Simulation {
         reorder(P.p, lo, hi, sync);
         reorder(P.m, lo, hi, sync);
         reorder(P.id, lo, hi, sync);
+        reorder(osc_.prev(), lo, hi, sync);
+        reorder(osc_.streaks(), lo, hi, sync);
       }
     }
     t_neigh += omp_get_wtime() - t0;
@@ -256,11 +292,20 @@ class Simulation {
         if (P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
   }
-  void kick(double h) {
+  // v += h dv/dt over the fluid; returns the largest |v|^2 after it.
+  double kick(double h) {
     const std::size_t n = nf_;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < D; ++d) P.v[d][i] += h * acc[d][i];
+    double v2max = 0;
+#pragma omp parallel for schedule(static) reduction(max : v2max) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      double v2 = 0;
+      for (int d = 0; d < D; ++d) {
+        P.v[d][i] += h * acc[d][i];
+        v2 += P.v[d][i] * P.v[d][i];
+      }
+      v2max = std::max(v2max, v2);
+    }
+    return v2max;
   }
   // Stable partition: fluid particles first, then the fixed boundary particles, then those of
   // the bodies.
@@ -503,7 +548,7 @@ class Simulation {
       add(P.x[d]); add(P.v[d]); add(acc[d]); add(xsph[d]); add(xsph_new_[d]);
     }
     add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(drho); add(chunk_force_);
-    return b + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes() + body_grid_.memory_bytes();
+    return b + osc_.memory_bytes() + scratch_.capacity() + grid_.memory_bytes() + bgrid_.memory_bytes() + body_grid_.memory_bytes();
   }
 
  private:
@@ -518,6 +563,9 @@ class Simulation {
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   CellSchedule schedule_;                     // the cells of the pair passes among the threads
   std::vector<Vec<D>> chunk_force_;           // eq. (8) per chunk of cells and boundary group
+  DensityOscillation osc_;          // density-change record of the fluid, in particle order
+  OscillationStep osc_step_;        // what the last drift found in it
+  double end_vmax2_ = 0;            // largest fluid |v|^2 at the end of the last step
   std::size_t nf_ = 0;              // fluid particles: indices 0..nf_)
   std::size_t nstatic_ = 0;         // fixed boundary particles nf_..nstatic_), body particles after
   double m_fluid_ = 0.0;            // the mass of every fluid particle, if uniform_mass_
@@ -530,6 +578,8 @@ class Simulation {
       xsph_new_[d].assign(nf_, 0.0f);
     }
     drho.assign(nf_, 0.0f);
+    osc_.reset(nf_);
+    osc_step_ = {};
     tag_force.assign(tag_names.size(), Vec<D>::Zero());
     // one fluid mass for all (a lattice fill): the pair loops then need not gather m_j
     m_fluid_ = nf_ > 0 ? P.m[0] : 0.0;

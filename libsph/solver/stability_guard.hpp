@@ -5,7 +5,8 @@
 //  1. growing density oscillation: beyond the stability limit of the leapfrog (dt omega > 2 for
 //     the fastest acoustic mode of eqs. 1, 3, 4) that mode grows by a factor |lambda| > 1 per
 //     step and flips sign every step. A fluid particle whose step-to-step density change flips
-//     sign and grows for `osc_steps` steps in a row, ending above osc_min * rho0, stops the run.
+//     sign and grows for `osc_steps` steps in a row, ending above 1e-3 rho0, stops the run (the
+//     solver keeps the record as it steps: density_oscillation.hpp).
 //     Stable runs show short runs of such steps only (measured: at most 4 in a row, see
 //     tests/stability/README.md).
 //  2. energy: in the main phase the mechanical energy (energy_budget.hpp: fluid kinetic,
@@ -29,7 +30,7 @@ namespace sph {
 
 struct StabilityGuardOptions {
   int osc_steps = 8;             // consecutive growing sign flips that stop a run
-  double osc_min = 1e-3;        // ... once the step change exceeds this fraction of rho0
+  // (once the step change exceeds DensityOscillation::kLoudFraction of rho0)
   double energy_margin = 0.05;  // allowed rise of the mechanical energy, fraction of E_s
   int energy_every = 20;        // steps between energy evaluations (each loops over all particles)
 };
@@ -68,66 +69,26 @@ class StabilityGuard {
 
  private:
   StabilityGuardOptions o_;
-  std::vector<double> rho_prev_, change_prev_;  // by particle id
-  std::vector<int> streak_;
   int longest_ = 0;
   double vmax_ = 0;  // largest fluid speed at the checks that passed
   bool started_ = false;
   double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
 
+  // The solver's drift keeps the record (density_oscillation.hpp); the guard reads its last step.
   std::optional<std::string> check_oscillation(const Simulation<D, K>& s) {
-    const auto& P = s.P;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const std::size_t n = s.fluid_count();  // the fluid comes first in the arrays
-    // each particle updates its own slot (by id): a parallel loop over the ids that have a slot,
-    // then the others (the first call; ids are never added later) once the slots are grown
-    double v2 = 0;
-    int longest = longest_;
-    std::size_t first = n;
-    const std::int64_t slots = static_cast<std::int64_t>(rho_prev_.size());
-    std::int64_t idmax = -1;  // the largest id without a slot
-    auto update = [&](std::size_t i, std::size_t id) {
-      const double change = P.rho[i] - rho_prev_[id];
-      const double prev = change_prev_[id];
-      int& k = streak_[id];
-      k = (change * prev < 0 && std::abs(change) > std::abs(prev)) ? k + 1 : 0;
-      rho_prev_[id] = P.rho[i];
-      change_prev_[id] = change;
-      return k;
-    };
-#pragma omp parallel for reduction(max : v2, longest, idmax) reduction(min : first) schedule(static) \
-    if (n > Simulation<D, K>::kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      v2 = std::max(v2, P.vel(i).squaredNorm());
-      if (P.id[i] >= slots) {
-        idmax = std::max(idmax, P.id[i]);
-        continue;
-      }
-      const int k = update(i, static_cast<std::size_t>(P.id[i]));
-      longest = std::max(longest, k);
-      if (k >= o_.osc_steps && std::abs(change_prev_[P.id[i]]) > o_.osc_min * s.prm.rho0) first = std::min(first, i);
-    }
-    if (idmax >= 0) {
-      rho_prev_.resize(idmax + 1, nan);
-      change_prev_.resize(idmax + 1, nan);
-      streak_.resize(idmax + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (P.id[i] < slots) continue;
-        const int k = update(i, static_cast<std::size_t>(P.id[i]));
-        longest = std::max(longest, k);
-        if (k >= o_.osc_steps && std::abs(change_prev_[P.id[i]]) > o_.osc_min * s.prm.rho0) first = std::min(first, i);
-      }
-    }
-    longest_ = longest;
-    if (first < n) {
-      const std::size_t i = first;
-      const int k = streak_[P.id[i]];
-      return fmt::format("the density of fluid particle {} at ({}) flipped the sign of its step-to-step change "
+    const OscillationStep& o = s.oscillation();
+    longest_ = std::max(longest_, o.longest);
+    if (o.loud_streak >= o_.osc_steps) {
+      std::string where;
+      for (std::size_t i = 0; i < s.fluid_count(); ++i)
+        if (s.P.id[i] == o.loud_id) where = " at (" + Simulation<D, K>::fmt_vec(s.P.pos(i)) + ")";
+      return fmt::format("the density of fluid particle {}{} flipped the sign of its step-to-step change "
                          "and grew for {} steps in a row, to {:+.3g} kg/m^3 per step at t = {:.6f} s: a growing "
                          "oscillation, the signature of a time step above the stability limit",
-                         P.id[i], Simulation<D, K>::fmt_vec(P.pos(i)), k, change_prev_[P.id[i]], s.time);
+                         o.loud_id, where, o.loud_streak, o.loud_change, s.time);
     }
-    if (std::isfinite(v2)) vmax_ = std::max(vmax_, std::sqrt(v2));
+    const double v = s.step_end_max_speed();
+    if (std::isfinite(v)) vmax_ = std::max(vmax_, v);
     return std::nullopt;
   }
 
