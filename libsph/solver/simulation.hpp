@@ -239,7 +239,19 @@ class Simulation {
     grid_.build(P.x, nf_, 2.0 * prm.h, kCellSub);
     if (!grid_.identity()) {
       const std::size_t moved = grid_.moved_offset().back();
-      if (scratch_.size() < moved * sizeof(double)) scratch_.resize(moved * sizeof(double));
+      // the buffer: the XSPH output arrays xsph_new_[0] and [1], dead from the swap after an XSPH
+      // pass to the next pass, which overwrites them (the cell sort comes between the two):
+      // slots [0, half) in the first, [half, 2 half) in the second; scratch_ only where they
+      // cannot hold every moved slot (an odd fluid count with every particle moved)
+      const std::size_t half = xsph_new_[0].size() * sizeof(float) / kSlot;
+      if (moved <= 2 * half) {
+        buf_ = {reinterpret_cast<std::byte*>(xsph_new_[0].data()), reinterpret_cast<std::byte*>(xsph_new_[1].data())};
+        buf_half_ = half;
+      } else {
+        if (scratch_.size() < moved * kSlot) scratch_.resize(moved * kSlot);
+        buf_ = {scratch_.data(), nullptr};
+        buf_half_ = moved;
+      }
       int crossing = 0;
 #pragma omp parallel if (nf_ > kParallelMin)
       {
@@ -335,7 +347,7 @@ class Simulation {
     t_neigh += omp_get_wtime() - t0;
   }
   // a[q] = a[order[q]] for the moved positions q of the cell sort (SortedCells::moved(); the
-  // others have order[q] = q), through the scratch buffer; called by every thread of the
+  // others have order[q] = q), through a buffer (slot()); called by every thread of the
   // parallel region in sort_particles(), which moves the positions [lo, hi) of its share of the
   // static fluid loops (whose data are in its cache): gather_moved() into the buffer, then
   // put_back_moved().
@@ -346,37 +358,47 @@ class Simulation {
   // that change places do so within a few positions), and then no thread waits for another.
   // (Element k sits at byte 8 k of the buffer whatever its type, so that the parts of float and
   // double arrays are the same bytes.)
-  // f(q, s) for the moved positions q in [lo, hi), s being q's slot in the scratch buffer.
-  template <class F>
+  // f(q0, q1, t) for the moved positions [q0, q1) in [lo, hi) whose slots lie in one part of
+  // the buffer, t pointing at the slot of q0 (as T, kSlot bytes apart).
+  template <class T, class F>
   void for_each_moved(std::size_t lo, std::size_t hi, F&& f) const {
+    constexpr std::size_t stride = kSlot / sizeof(T);
+    T* const part0 = reinterpret_cast<T*>(buf_[0]);
+    T* const part1 = reinterpret_cast<T*>(buf_[1]);
+    const std::size_t half = buf_half_;
     const auto& runs = grid_.moved();
     const std::size_t* off = grid_.moved_offset().data();
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const std::size_t b = std::max<std::size_t>(runs[k].begin, lo), e = std::min<std::size_t>(runs[k].end, hi);
-      const std::size_t base = off[k] - runs[k].begin;
-      for (std::size_t q = b; q < e; ++q) f(q, base + q);
+      if (b >= e) continue;
+      const std::size_t s = off[k] + (b - runs[k].begin);  // slot of b
+      const std::size_t split = s < half ? std::min(e, b + (half - s)) : b;  // first q in the second part
+      if (b < split) f(b, split, part0 + stride * s);
+      if (split < e) f(split, e, part1 + stride * (s + (split - b) - half));
     }
   }
   template <class T>
   bool gather_moved(const std::vector<T>& a, std::size_t lo, std::size_t hi) {
-    static_assert(sizeof(double) % sizeof(T) == 0);
-    constexpr std::size_t stride = sizeof(double) / sizeof(T);
-    T* tmp = reinterpret_cast<T*>(scratch_.data());
-    const T* src = a.data();
-    const std::uint32_t* o = grid_.order().data();
+    static_assert(kSlot % sizeof(T) == 0);
+    constexpr std::size_t stride = kSlot / sizeof(T);
+    const T* const src = a.data();
+    const std::uint32_t* const o = grid_.order().data();
     bool outside = false;
-    for_each_moved(lo, hi, [&](std::size_t q, std::size_t slot) {
-      outside |= o[q] < lo || o[q] >= hi;
-      tmp[stride * slot] = src[o[q]];
+    for_each_moved<T>(lo, hi, [&](std::size_t q0, std::size_t q1, T* t) {
+      for (std::size_t q = q0; q < q1; ++q) {
+        outside |= o[q] < lo || o[q] >= hi;
+        t[stride * (q - q0)] = src[o[q]];
+      }
     });
     return outside;
   }
   template <class T>
   void put_back_moved(std::vector<T>& a, std::size_t lo, std::size_t hi) {
-    constexpr std::size_t stride = sizeof(double) / sizeof(T);
-    const T* tmp = reinterpret_cast<const T*>(scratch_.data());
-    T* dst = a.data();
-    for_each_moved(lo, hi, [&](std::size_t q, std::size_t slot) { dst[q] = tmp[stride * slot]; });
+    constexpr std::size_t stride = kSlot / sizeof(T);
+    T* const dst = a.data();
+    for_each_moved<T>(lo, hi, [&](std::size_t q0, std::size_t q1, const T* t) {
+      for (std::size_t q = q0; q < q1; ++q) dst[q] = t[stride * (q - q0)];
+    });
   }
   template <class T>
   void reorder(std::vector<T>& a, std::size_t lo, std::size_t hi, bool crossing) {
@@ -559,7 +581,10 @@ class Simulation {
   CellList<D> bgrid_;     // fixed boundary particles (cell edge r0)
   CellList<D> body_grid_; // body particles (cell edge r0)
   std::array<std::vector<float>, D> xsph_new_;
-  std::vector<std::byte> scratch_;  // for reordering, kept between steps
+  static constexpr std::size_t kSlot = 8;  // bytes per element in the reorder's buffer, whatever its type
+  std::array<std::byte*, 2> buf_{};         // the reorder's buffer (sort_particles()), in two parts:
+  std::size_t buf_half_ = 0;                // slots [0, buf_half_) in the first
+  std::vector<std::byte> scratch_;  // the reorder's buffer where xsph_new_ cannot hold it (rare)
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   CellSchedule schedule_;                     // the cells of the pair passes among the threads
   std::vector<Vec<D>> chunk_force_;           // eq. (8) per chunk of cells and boundary group
