@@ -4,8 +4,8 @@
 // of a particle's step-to-step density change every step and grows. For each fluid particle it
 // keeps the last change and how many steps in a row the change flipped sign and grew.
 // It lives in the solver's particle order (the solver reorders it with the particles) and is
-// updated where the change is made, in the parallel region of the drift: no pass of its own, no lookup by
-// particle id. 6 bytes per fluid particle (the guard's old record by id took 20).
+// updated where the change is made, in the parallel region of the drift: no pass of its own,
+// no lookup by particle id. 6 bytes per fluid particle.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -10,7 +10,8 @@
 # (XSPH + continuity, then momentum).
 # scaling.csv/png: cost per particle-step, 1 thread, of the 3D dam break from about 25 k to 1 M
 # particles (h from 0.0112 to 0.0033 m), 10 steps of a fixed dt each, the median of BENCH_REPEAT
-# runs per size.
+# runs per size; the time stepping only (wall less output_s: the frame sphrun writes at t = 0
+# took 25 % of a 10-step run at 25 k particles, a cost per run and not per step).
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
 # 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
 # medians and the speed-up of 2 threads over 1, of the whole run and of the time stepping alone
@@ -55,8 +56,9 @@ bench: build
 	      --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
 	    sed -n 2p $(BE)/run_scale/perf.csv >> $(BE)/scale_runs.csv; \
 	  done; \
-	  sort -t, -k7 -g $(BE)/scale_runs.csv | sed -n "$$(( ($(BENCH_REPEAT) + 1) / 2 ))p" | \
-	    awk -F, -v h=$$h '{printf "dambreak3d,%s,%s,%.1f,%s,%s,%s\n", $$2, h, 1e9 / $$7, $$8, $$15, $$14}' >> $(BE)/scaling.csv; \
+	  awk -F, '{s = $$6 - $$12; printf "%.6g,%s\n", 1e9 * s / ($$2 * $$5), $$0}' $(BE)/scale_runs.csv | sort -t, -k1 -g | \
+	    sed -n "$$(( ($(BENCH_REPEAT) + 1) / 2 ))p" | \
+	    awk -F, -v h=$$h '{printf "dambreak3d,%s,%s,%.1f,%.4g,%s,%s\n", $$3, h, $$1, $$9 * $$7 / ($$7 - $$13), $$16, $$15}' >> $(BE)/scaling.csv; \
 	done
 	@rm -f $(BE)/scale.h5 $(BE)/scale_runs.csv
 	-gnuplot -e "in='$(BE)/scaling.csv'; out='$(BE)/scaling.png'" pipelines/bench/scaling.gp
