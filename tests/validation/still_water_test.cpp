@@ -196,6 +196,12 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // lattice turned with its close-packed planes on the bed (ABC stacking) does no better (44-45 %
 // in the wide tank at h/dx = 1.0-1.1), while Wendland C2 on the square lattice holds that tank at
 // 0.87 %: what the cubic spline lacks in 3D is not only a lattice that is stable in the bulk.
+// Also measured in this tank (fcc + delta-SPH 0.1 unless said): damping phase 6 s instead of 2,
+// 13 %; D four times the default, 11 %; r0 = dx/2, 33 %; alpha 0.01, 9.3 %; epsilon 0, 7.4 %;
+// the simple cubic lattice with delta-SPH, 21 %; walls of boundary particles (dx/2) instead of
+// analytic planes, 9.1 % (simple cubic without delta-SPH 7.4 %, Wendland C2 14.8 % against its
+// 0.41 % with analytic walls). The mean over the steps of the largest speed is 5-7 % of sqrt(g d)
+// in all of them: a lasting motion of the interior particles, not a spike.
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
