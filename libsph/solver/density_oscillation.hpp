@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace sph {
@@ -34,7 +33,6 @@ class DensityOscillation {
     prev_.assign(n, 0.0f);
     streak_.assign(n, 0);
   }
-  std::size_t size() const { return prev_.size(); }
 
   // Particle i changed its density by `change`: its new streak (saturating at 255).
   int update(std::size_t i, float change) { return update(prev_[i], streak_[i], change); }

@@ -238,46 +238,33 @@ class Simulation {
     const double t0 = omp_get_wtime();
     grid_.build(P.x, nf_, 2.0 * prm.h, kCellSub);
     if (!grid_.identity()) {
-      const std::size_t moved = grid_.moved_offset().back();
-      // the buffer: the XSPH output arrays xsph_new_[0] and [1], dead from the swap after an XSPH
-      // pass to the next pass, which overwrites them (the cell sort comes between the two):
-      // slots [0, half) in the first, [half, 2 half) in the second; scratch_ only where they
-      // cannot hold every moved slot (an odd fluid count with every particle moved)
-      const std::size_t half = xsph_new_[0].size() * sizeof(float) / kSlot;
-      if (moved <= 2 * half) {
-        buf_ = {reinterpret_cast<std::byte*>(xsph_new_[0].data()), reinterpret_cast<std::byte*>(xsph_new_[1].data())};
-        buf_half_ = half;
-      } else {
-        if (scratch_.size() < moved * kSlot) scratch_.resize(moved * kSlot);
-        buf_ = {scratch_.data(), nullptr};
-        buf_half_ = moved;
-      }
+      const ReorderBuffer buf = reorder_buffer(grid_.moved_offset().back());
       int crossing = 0;
 #pragma omp parallel if (nf_ > kParallelMin)
       {
         const auto [lo, hi] = thread_share(nf_, static_cast<std::size_t>(omp_get_num_threads()),
                                            static_cast<std::size_t>(omp_get_thread_num()));
-        if (gather_moved(P.x[0], lo, hi)) {
+        if (gather_moved(buf, P.x[0], lo, hi)) {
 #pragma omp atomic write
           crossing = 1;
         }
 #pragma omp barrier
-        put_back_moved(P.x[0], lo, hi);
+        put_back_moved(buf, P.x[0], lo, hi);
         int any;  // read after the barrier: the same on every thread
 #pragma omp atomic read
         any = crossing;
         const bool sync = any != 0;
         for (int d = 0; d < D; ++d) {
-          if (d > 0) reorder(P.x[d], lo, hi, sync);
-          reorder(P.v[d], lo, hi, sync);
-          reorder(xsph[d], lo, hi, sync);  // the XSPH velocities of the last evaluation (eq. 3)
+          if (d > 0) reorder(buf, P.x[d], lo, hi, sync);
+          reorder(buf, P.v[d], lo, hi, sync);
+          reorder(buf, xsph[d], lo, hi, sync);  // the XSPH velocities of the last evaluation (eq. 3)
         }
-        reorder(P.rho, lo, hi, sync);
-        reorder(P.p, lo, hi, sync);
-        reorder(P.m, lo, hi, sync);
-        reorder(P.id, lo, hi, sync);
-        reorder(osc_.prev(), lo, hi, sync);
-        reorder(osc_.streaks(), lo, hi, sync);
+        reorder(buf, P.rho, lo, hi, sync);
+        reorder(buf, P.p, lo, hi, sync);
+        reorder(buf, P.m, lo, hi, sync);
+        reorder(buf, P.id, lo, hi, sync);
+        reorder(buf, osc_.prev(), lo, hi, sync);
+        reorder(buf, osc_.streaks(), lo, hi, sync);
       }
     }
     t_neigh += omp_get_wtime() - t0;
@@ -346,8 +333,24 @@ class Simulation {
     body_grid_.build(P.x, nstatic_, P.size(), std::max(prm.r0, 1e-6));
     t_neigh += omp_get_wtime() - t0;
   }
+  // The reorder's buffer, kSlot bytes per moved position, in two parts: the XSPH output arrays
+  // xsph_new_[0] and [1], which hold nothing from the swap after an XSPH pass to the next pass
+  // (the cell sort comes between the two), slots [0, half) in the first and [half, 2 half) in
+  // the second; scratch_ only where they cannot hold every moved slot (an odd fluid count with
+  // every particle moved).
+  struct ReorderBuffer {
+    std::array<std::byte*, 2> part{};
+    std::size_t half = 0;  // slots in the first part
+  };
+  ReorderBuffer reorder_buffer(std::size_t moved) {
+    const std::size_t half = xsph_new_[0].size() * sizeof(float) / kSlot;
+    if (moved <= 2 * half)
+      return {{reinterpret_cast<std::byte*>(xsph_new_[0].data()), reinterpret_cast<std::byte*>(xsph_new_[1].data())}, half};
+    if (scratch_.size() < moved * kSlot) scratch_.resize(moved * kSlot);
+    return {{scratch_.data(), nullptr}, moved};
+  }
   // a[q] = a[order[q]] for the moved positions q of the cell sort (SortedCells::moved(); the
-  // others have order[q] = q), through a buffer (slot()); called by every thread of the
+  // others have order[q] = q), through the reorder buffer; called by every thread of the
   // parallel region in sort_particles(), which moves the positions [lo, hi) of its share of the
   // static fluid loops (whose data are in its cache): gather_moved() into the buffer, then
   // put_back_moved().
@@ -361,11 +364,11 @@ class Simulation {
   // f(q0, q1, t) for the moved positions [q0, q1) in [lo, hi) whose slots lie in one part of
   // the buffer, t pointing at the slot of q0 (as T, kSlot bytes apart).
   template <class T, class F>
-  void for_each_moved(std::size_t lo, std::size_t hi, F&& f) const {
+  void for_each_moved(const ReorderBuffer& buf, std::size_t lo, std::size_t hi, F&& f) const {
     constexpr std::size_t stride = kSlot / sizeof(T);
-    T* const part0 = reinterpret_cast<T*>(buf_[0]);
-    T* const part1 = reinterpret_cast<T*>(buf_[1]);
-    const std::size_t half = buf_half_;
+    T* const part0 = reinterpret_cast<T*>(buf.part[0]);
+    T* const part1 = reinterpret_cast<T*>(buf.part[1]);
+    const std::size_t half = buf.half;
     const auto& runs = grid_.moved();
     const std::size_t* off = grid_.moved_offset().data();
     for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -378,13 +381,13 @@ class Simulation {
     }
   }
   template <class T>
-  bool gather_moved(const std::vector<T>& a, std::size_t lo, std::size_t hi) {
+  bool gather_moved(const ReorderBuffer& buf, const std::vector<T>& a, std::size_t lo, std::size_t hi) {
     static_assert(kSlot % sizeof(T) == 0);
     constexpr std::size_t stride = kSlot / sizeof(T);
     const T* const src = a.data();
     const std::uint32_t* const o = grid_.order().data();
     bool outside = false;
-    for_each_moved<T>(lo, hi, [&](std::size_t q0, std::size_t q1, T* t) {
+    for_each_moved<T>(buf, lo, hi, [&](std::size_t q0, std::size_t q1, T* t) {
       for (std::size_t q = q0; q < q1; ++q) {
         outside |= o[q] < lo || o[q] >= hi;
         t[stride * (q - q0)] = src[o[q]];
@@ -393,20 +396,20 @@ class Simulation {
     return outside;
   }
   template <class T>
-  void put_back_moved(std::vector<T>& a, std::size_t lo, std::size_t hi) {
+  void put_back_moved(const ReorderBuffer& buf, std::vector<T>& a, std::size_t lo, std::size_t hi) {
     constexpr std::size_t stride = kSlot / sizeof(T);
     T* const dst = a.data();
-    for_each_moved<T>(lo, hi, [&](std::size_t q0, std::size_t q1, const T* t) {
+    for_each_moved<T>(buf, lo, hi, [&](std::size_t q0, std::size_t q1, const T* t) {
       for (std::size_t q = q0; q < q1; ++q) dst[q] = t[stride * (q - q0)];
     });
   }
   template <class T>
-  void reorder(std::vector<T>& a, std::size_t lo, std::size_t hi, bool crossing) {
-    gather_moved(a, lo, hi);
+  void reorder(const ReorderBuffer& buf, std::vector<T>& a, std::size_t lo, std::size_t hi, bool crossing) {
+    gather_moved(buf, a, lo, hi);
     if (crossing) {
 #pragma omp barrier
     }
-    put_back_moved(a, lo, hi);
+    put_back_moved(buf, a, lo, hi);
   }
 
  public:
@@ -582,9 +585,7 @@ class Simulation {
   CellList<D> body_grid_; // body particles (cell edge r0)
   std::array<std::vector<float>, D> xsph_new_;
   static constexpr std::size_t kSlot = 8;  // bytes per element in the reorder's buffer, whatever its type
-  std::array<std::byte*, 2> buf_{};         // the reorder's buffer (sort_particles()), in two parts:
-  std::size_t buf_half_ = 0;                // slots [0, buf_half_) in the first
-  std::vector<std::byte> scratch_;  // the reorder's buffer where xsph_new_ cannot hold it (rare)
+  std::vector<std::byte> scratch_;  // the reorder's buffer where xsph_new_ cannot hold it (reorder_buffer())
   std::vector<NeighbourFilter<D>> filters_;  // one per thread (filter())
   CellSchedule schedule_;                     // the cells of the pair passes among the threads
   std::vector<Vec<D>> chunk_force_;           // eq. (8) per chunk of cells and boundary group

@@ -29,8 +29,8 @@
 namespace sph {
 
 struct StabilityGuardOptions {
-  int osc_steps = 8;             // consecutive growing sign flips that stop a run
-  // (once the step change exceeds DensityOscillation::kLoudFraction of rho0)
+  int osc_steps = 8;            // consecutive growing sign flips that stop a run (ending in a change
+                                // above DensityOscillation::kLoudFraction of rho0)
   double energy_margin = 0.05;  // allowed rise of the mechanical energy, fraction of E_s
   int energy_every = 20;        // steps between energy evaluations (each loops over all particles)
 };
