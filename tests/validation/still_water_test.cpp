@@ -202,6 +202,21 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // analytic planes, 9.1 % (simple cubic without delta-SPH 7.4 %, Wendland C2 14.8 % against its
 // 0.41 % with analytic walls). The mean over the steps of the largest speed is 5-7 % of sqrt(g d)
 // in all of them: a lasting motion of the interior particles, not a spike.
+// Then (simple cubic lattice unless said): h/dx = 1.2, 1.3 and 1.5, where the Bloch analysis
+// still finds the lattice unstable (at every h/dx from 1 to 2 in 3D, least at 1.3: 6.4 1/s
+// against 37 at h = dx, h = 0.02), 89, 71 and 74 % without delta-SPH, 18, 39 and 41 % with it.
+// And the pressure of the fluid missing behind each analytic wall added back: 2 p_i / rho_i
+// times the kernel's integral over the wall plane at z - dx/2, which cancels the pull that the
+// truncated pressure sum exerts on a wall-adjacent particle at rest (202 m/s^2 on the bottom
+// row of the 2D tank at h = 0.01, down to 13; it goes as p / h; eq. 6 holds the particle against
+// it in the paper's setup), with the matching wall term in the continuity
+// equation (without it the particle's own pressure drives it away from the wall, the run blows
+// up within 0.03 s): 50-57 % with delta-SPH, 270-320 % without, and Wendland C2 272 % against
+// its 0.41 %. The stiff pull of the truncated sum against eq. (6) is what holds the wall layers.
+// Starting from the hydrostatic density instead of rho0 (no initial collapse of the column):
+// fcc + delta-SPH 11.8 %, simple cubic 8.5 % (30 % with delta-SPH). The body-centred cubic
+// lattice, which the Bloch analysis finds stable at h/dx = 1.1-1.2: 32-39 % with delta-SPH,
+// 52-60 % without. (Wendland C2 on the simple cubic lattice is stable only for h/dx = 1.0-1.05.)
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
