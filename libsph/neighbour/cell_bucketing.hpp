@@ -131,14 +131,24 @@ void sort_by_cell(const std::array<std::vector<double>, D>& x, std::size_t first
       std::uint32_t* mine = F[t];
       std::fill(mine, mine + total, 0u);
       std::uint32_t* co = cell_of.data();
-      for (std::size_t i = lo; i < hi; ++i) {
-        std::int64_t c = 0;
-        for (int d = D - 1; d >= 0; --d) {
-          std::int64_t k = static_cast<std::int64_t>((x[d][first + i] - origin[d]) * inv[d]);
-          k = std::clamp<std::int64_t>(k, 0, dims[d] - 1);
-          c = c * dims[d] + k;
+      {  // the cell of each particle (plain pointers and constants: one vectorised loop)
+        const double* const X0 = x[0].data() + first;
+        const double* const X1 = x[1].data() + first;
+        const double* const X2 = x[D - 1].data() + first;
+        const double o0 = origin[0], o1 = origin[1], o2 = origin[D - 1];
+        const double s0 = inv[0], s1 = inv[1], s2 = inv[D - 1];
+        const std::int64_t n0 = dims[0], n1 = dims[1], n2 = dims[D - 1];
+#pragma omp simd
+        for (std::size_t i = lo; i < hi; ++i) {
+          const std::int64_t k0 = std::clamp<std::int64_t>(static_cast<std::int64_t>((X0[i] - o0) * s0), 0, n0 - 1);
+          const std::int64_t k1 = std::clamp<std::int64_t>(static_cast<std::int64_t>((X1[i] - o1) * s1), 0, n1 - 1);
+          std::int64_t c = k1 * n0 + k0;
+          if constexpr (D == 3) {
+            const std::int64_t k2 = std::clamp<std::int64_t>(static_cast<std::int64_t>((X2[i] - o2) * s2), 0, n2 - 1);
+            c += k2 * n1 * n0;
+          }
+          co[i] = static_cast<std::uint32_t>(c);
         }
-        co[i] = static_cast<std::uint32_t>(c);
       }
       for (std::size_t i = lo; i < hi; ++i) ++mine[co[i]];
 #pragma omp barrier

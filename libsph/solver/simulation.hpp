@@ -88,12 +88,20 @@ class Simulation {
     if (prm.dt_fixed > 0) return prm.dt_fixed;
     double vmax2 = 0, amax2 = 0;
     const std::size_t n = nf_;
-#pragma omp parallel for reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
+    const double* const V0 = P.v[0].data(); const double* const V1 = P.v[1].data();
+    const double* const V2 = P.v[D - 1].data();
+    const float* const A0 = acc[0].data(); const float* const A1 = acc[1].data(); const float* const A2 = acc[D - 1].data();
+#pragma omp parallel for simd reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
+      // the sums in the order of the dimensions (the same roundings as a loop over d)
       double v2 = 0, a2 = 0;
-      for (int d = 0; d < D; ++d) {
-        v2 += P.v[d][i] * P.v[d][i];
-        a2 += double(acc[d][i]) * acc[d][i];
+      v2 += V0[i] * V0[i];
+      a2 += double(A0[i]) * A0[i];
+      v2 += V1[i] * V1[i];
+      a2 += double(A1[i]) * A1[i];
+      if constexpr (D == 3) {
+        v2 += V2[i] * V2[i];
+        a2 += double(A2[i]) * A2[i];
       }
       vmax2 = std::max(vmax2, v2);
       amax2 = std::max(amax2, a2);
@@ -139,11 +147,21 @@ class Simulation {
         longest = std::max(longest, k);
         loudest = std::max(loudest, std::abs(change) > loud ? k : -1);
       }
-#pragma omp for schedule(static) nowait
+      double* const R = P.rho.data();
+      double* const Pp = P.p.data();
+      double* const X0 = P.x[0].data(); double* const X1 = P.x[1].data(); double* const X2 = P.x[D - 1].data();
+      const double* const V0 = P.v[0].data(); const double* const V1 = P.v[1].data();
+      const double* const V2 = P.v[D - 1].data();
+      const float* const W0 = xsph[0].data(); const float* const W1 = xsph[1].data();
+      const float* const W2 = xsph[D - 1].data();
+#pragma omp for simd schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
-        P.rho[i] += dt * drho[i];
-        P.p[i] = eos.pressure(P.rho[i]);
-        for (int d = 0; d < D; ++d) P.x[d][i] += dt * (P.v[d][i] + xsph[d][i]);
+        const double r = R[i] + dt * rate[i];
+        R[i] = r;
+        Pp[i] = eos.pressure(r);
+        X0[i] += dt * (V0[i] + W0[i]);
+        X1[i] += dt * (V1[i] + W1[i]);
+        if constexpr (D == 3) X2[i] += dt * (V2[i] + W2[i]);
       }
     }
     osc_step_ = {longest, loudest, -1, 0.0};
@@ -291,16 +309,25 @@ class Simulation {
         if (P.tag[i] == b.tag)
           for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
   }
-  // v += h dv/dt over the fluid; returns the largest |v|^2 after it.
+  // v += h dv/dt over the fluid; returns the largest |v|^2 after it. (Through plain pointers, as
+  // in the drift and stable_dt(): written over P.v[d][i] the loop stayed scalar.)
   double kick(double h) {
     const std::size_t n = nf_;
     double v2max = 0;
-#pragma omp parallel for schedule(static) reduction(max : v2max) if (n > kParallelMin)
+    double* const V0 = P.v[0].data(); double* const V1 = P.v[1].data(); double* const V2 = P.v[D - 1].data();
+    const float* const A0 = acc[0].data(); const float* const A1 = acc[1].data(); const float* const A2 = acc[D - 1].data();
+#pragma omp parallel for simd schedule(static) reduction(max : v2max) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      double v2 = 0;
-      for (int d = 0; d < D; ++d) {
-        P.v[d][i] += h * acc[d][i];
-        v2 += P.v[d][i] * P.v[d][i];
+      const double u0 = V0[i] + h * A0[i], u1 = V1[i] + h * A1[i];
+      V0[i] = u0;
+      V1[i] = u1;
+      double v2 = 0;  // the sums in the order of the dimensions (the same roundings as a loop over d)
+      v2 += u0 * u0;
+      v2 += u1 * u1;
+      if constexpr (D == 3) {
+        const double u2 = V2[i] + h * A2[i];
+        V2[i] = u2;
+        v2 += u2 * u2;
       }
       v2max = std::max(v2max, v2);
     }

@@ -21,6 +21,11 @@
 # against one run alone is what the machine gives two busy cores at that moment (a busy
 # second core, a lower clock with both cores loaded, shared cache and memory bandwidth): the
 # ceiling of the 2-thread speed-up, printed next to it. It varied from x1.7 to x2.0 here.
+# Threads "cpu0", "cpu1": the house case on one thread pinned to each core in turn (taskset;
+# skipped without it or with one core). On a virtual machine the cores need not be equally fast
+# (here one was 20-30 % slower than the other, alone, for a whole session): a 2-thread run
+# balanced perfectly over them is then at most 1 + t_fast / t_slow times the fast core alone,
+# which the summary prints.
 BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
 BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle
@@ -46,6 +51,15 @@ bench: build
 	    for r in a b; do echo "$$n,1+1,$$k,$$(tail -1 $(BE)/run_$${n}_$$r/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; done; \
 	  done; \
 	done
+	@if command -v taskset > /dev/null && [ "$$(nproc)" -ge 2 ]; then \
+	  run="--set time.end=0.05 --set damping.enabled=false --set output.interval=1"; \
+	  for k in $$(seq $(BENCH_REPEAT)); do \
+	    for c in 0 1; do \
+	      taskset -c $$c $(BIN)/sphrun $(BE)/house.h5 -o $(BE)/run_house -q -t 1 $$run || exit 1; \
+	      echo "house,cpu$$c,$$k,$$(tail -1 $(BE)/run_house/perf.csv | cut -d, -f2-)" >> $(BE)/bench.csv; \
+	    done; \
+	  done; \
+	fi
 	@echo "case,particles,h_m,ns_per_particle_step,pair_interactions_per_s,bytes_per_particle,peak_rss_MB" > $(BE)/scaling.csv
 	@for h in $(SCALE_H); do \
 	  $(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/scale.h5 --set resolution.h=$$h > /dev/null || exit 1; \

@@ -28,6 +28,7 @@ END {
   }
   for (k in line) {
     split(k, ck, SUBSEP); k1 = ck[1] SUBSEP 1
+    if (ck[2] ~ /^cpu/) continue
     kp = ck[1] SUBSEP "1+1"
     su = (ck[2] == 2 && (k1 in mw)) ? sprintf("x%.2f wall, x%.2f stepping", mw[k1] / mw[k], msw[k1] / msw[k]) : ""
     if (ck[2] == 2 && (kp in msw)) su = su sprintf(" (ceiling x%.2f)", 2 * msw[k1] / msw[kp])
@@ -35,6 +36,16 @@ END {
     print line[k], su | "sort"
   }
   close("sort")
+  # the cores alone (threads "cpu0", "cpu1"): how unequal they are, and the 2-thread ceiling
+  # that follows for a perfectly balanced run
+  for (c in cases) {
+    k0 = c SUBSEP "cpu0"; k1 = c SUBSEP "cpu1"
+    if (!(k0 in msw) || !(k1 in msw)) continue
+    fast = msw[k0] < msw[k1] ? msw[k0] : msw[k1]; slow = msw[k0] < msw[k1] ? msw[k1] : msw[k0]
+    printf "\n%s, one thread pinned to each core: cpu0 %.3f s, cpu1 %.3f s stepping (medians); the slower core " \
+           "takes x%.2f the time of the faster, so a 2-thread run balanced perfectly over them is at most x%.2f the " \
+           "faster core alone\n", c, msw[k0], msw[k1], slow / fast, 1 + fast / slow
+  }
   split("neighbour forces integration output other", pname, " ")
   printf "\nper time step (us):\n%-11s %-12s %14s %14s %8s\n", "case", "phase", "1 thread", "2 threads", "ratio"
   for (c in cases) {
