@@ -217,6 +217,11 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // fcc + delta-SPH 11.8 %, simple cubic 8.5 % (30 % with delta-SPH). The body-centred cubic
 // lattice, which the Bloch analysis finds stable at h/dx = 1.1-1.2: 32-39 % with delta-SPH,
 // 52-60 % without. (Wendland C2 on the simple cubic lattice is stable only for h/dx = 1.0-1.05.)
+// A damping phase of velocity relaxation with the normal viscosity (alpha 0.001, relaxation 20
+// or 60 1/s, 3 s): the simple cubic lattice reaches static equilibrium (1.3 s) and 1 s later is
+// at 31 % (a perfect lattice is an unstable equilibrium: its rounding noise grows); fcc +
+// delta-SPH 12-17 %, 7.8 % with alpha 0.05. Positions jittered by 0.02-0.1 dx at the start, so
+// that the lattice rearranges during the damping phase: 5.7-40 %, never at equilibrium by 3 s.
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
