@@ -31,24 +31,19 @@ inline double repulsive_potential(double D_rep, double r0, double r) {
   return D_rep * (0.25 * (q2 * q2 - 1.0) - 0.5 * (q2 - 1.0));
 }
 
+// `cells` holds the grid of the boundary and body particles between calls, so that a caller
+// that evaluates the budget often (the stability guard) allocates nothing once it has grown.
 template <int D, class K>
-EnergyBudget energy_budget(const Simulation<D, K>& s) {
+EnergyBudget energy_budget(const Simulation<D, K>& s, CellList<D>& cells) {
   EnergyBudget e;
   const auto& P = s.P;
   const auto& p = s.prm;
   const double c2 = p.c * p.c;
-  // boundary and body particles, for the wall potential
-  std::array<std::vector<double>, D> bx;
-  std::vector<std::uint32_t> bidx;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (!s.is_fluid(i)) {
-      bidx.push_back(static_cast<std::uint32_t>(i));
-      for (int d = 0; d < D; ++d) bx[d].push_back(P.x[d][i]);
-    }
-  CellList<D> cells;
-  if (!bidx.empty()) cells.build(bx, bidx.size(), p.r0);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!s.is_fluid(i)) continue;
+  // the fluid particles come first (then the boundary and body particles, for the wall
+  // potential, gridded where they are)
+  const std::size_t nf = s.fluid_count(), n = P.size();
+  if (n > nf) cells.build(P.x, nf, n, p.r0);
+  for (std::size_t i = 0; i < nf; ++i) {
     const Vec<D> r = P.pos(i);
     e.kinetic += 0.5 * P.m[i] * P.vel(i).squaredNorm();
     e.potential += P.m[i] * p.g * r[up_axis<D>()];
@@ -57,19 +52,24 @@ EnergyBudget energy_budget(const Simulation<D, K>& s) {
     double phi = 0;
     for (const auto& w : s.walls) {
       if (!w.active) continue;
-      Vec<D> n;
-      phi += repulsive_potential(p.D_rep, p.r0, w.distance(r, n));
+      Vec<D> nrm;
+      phi += repulsive_potential(p.D_rep, p.r0, w.distance(r, nrm));
     }
-    if (!bidx.empty())
+    if (n > nf)
       cells.for_each_near(r, [&](std::uint32_t k) {
         double r2 = 0;
-        for (int d = 0; d < D; ++d) r2 += (r[d] - bx[d][k]) * (r[d] - bx[d][k]);
+        for (int d = 0; d < D; ++d) r2 += (r[d] - P.x[d][k]) * (r[d] - P.x[d][k]);
         if (r2 < p.r0 * p.r0) phi += repulsive_potential(p.D_rep, p.r0, std::sqrt(r2));
       });
     e.wall += P.m[i] * phi;
   }
   for (const auto& b : s.bodies) e.bodies += 0.5 * b.mass * b.vel.squaredNorm() + b.mass * p.g * b.pos[up_axis<D>()];
   return e;
+}
+template <int D, class K>
+EnergyBudget energy_budget(const Simulation<D, K>& s) {
+  CellList<D> cells;
+  return energy_budget(s, cells);
 }
 
 }  // namespace sph

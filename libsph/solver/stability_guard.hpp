@@ -73,6 +73,7 @@ class StabilityGuard {
   double vmax_ = 0;  // largest fluid speed at the checks that passed
   bool started_ = false;
   double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
+  CellList<D> energy_cells_;  // kept between the energy checks (no allocation once grown)
 
   // The solver's drift keeps the record (density_oscillation.hpp); the guard reads its last step.
   std::optional<std::string> check_oscillation(const Simulation<D, K>& s) {
@@ -93,7 +94,7 @@ class StabilityGuard {
   }
 
   std::optional<std::string> check_energy(const Simulation<D, K>& s) {
-    const EnergyBudget e = energy_budget(s);
+    const EnergyBudget e = energy_budget(s, energy_cells_);
     if (!started_) {
       started_ = true;
       e0_ = e.total();

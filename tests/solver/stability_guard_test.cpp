@@ -33,6 +33,40 @@ TEST(EnergyBudget, WallPotentialIsTheIntegralOfTheRepulsiveForce) {
   }
 }
 
+// The budget with a grid kept between calls (as the guard keeps it) is the budget computed
+// afresh, to the bit, while a body and its boundary particles move.
+TEST(EnergyBudget, KeptGridGivesTheSameBudget) {
+  const std::string toml = "[case]\nname = \"block\"\ndim = 2\n[resolution]\nh = 0.02\n[time]\nend = 0.15\n"
+                           "[damping]\nenabled = false\n[domain]\nmin = [-0.1, -0.1]\nmax = [1.2, 0.8]\n" +
+                           sph::test::tank_walls_2d(1.0) + "[[fluid]]\nmin = [0, 0]\nmax = [1.0, 0.2]\n"
+                           "[[body]]\ntag = \"block\"\nmin = [0.0, 0.2]\nmax = [0.2, 0.4]\nmass = 20.0\n"
+                           "width = 0.4\nmotion = \"vertical\"\n";
+  sph::test::CaseRun<2> c(toml);
+  c.opt.out_dir.clear();
+  ASSERT_GT(c.sim->P.size(), c.sim->fluid_count());  // boundary particles: the block's
+  const double z0 = c.sim->bodies.at(0).pos[1];
+  sph::CellList<2> kept;
+  int checks = 0;
+  double wall_max = 0;
+  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  hooks.on_step = [&](const auto& s) {
+    if (s.steps % 25) return;
+    const sph::EnergyBudget a = sph::energy_budget(s, kept), b = sph::energy_budget(s);
+    EXPECT_EQ(a.kinetic, b.kinetic);
+    EXPECT_EQ(a.potential, b.potential);
+    EXPECT_EQ(a.elastic, b.elastic);
+    EXPECT_EQ(a.wall, b.wall);
+    EXPECT_EQ(a.bodies, b.bodies);
+    wall_max = std::max(wall_max, a.wall);
+    ++checks;
+  };
+  const auto r = sph::run_case(*c.sim, c.opt, hooks);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_GT(checks, 5);
+  EXPECT_GT(wall_max, 0.0);  // the walls and the block's particles did push
+  EXPECT_LT(c.sim->bodies[0].pos[1], z0 - 0.01);  // the block fell: its particles were regridded
+}
+
 // Still water: the guard lets it run, and its energy does not rise.
 TEST(StabilityGuard, StillWaterPasses) {
   sph::test::CaseRun<2> c(still_tank(1.0));
