@@ -136,18 +136,17 @@ class Simulation {
     {
       // the density change the drift below makes, into the record (the same static shares:
       // each thread updates the particles it then drifts, no barrier between the loops)
-      const double* const rho = P.rho.data();
+      double* const R = P.rho.data();
       const float* const rate = drho.data();
       float* const prev = osc_.prev().data();
       std::uint16_t* const streak = osc_.streaks().data();
 #pragma omp for simd schedule(static) nowait
       for (std::size_t i = 0; i < n; ++i) {
-        const float change = static_cast<float>((rho[i] + dt * rate[i]) - rho[i]);  // 0 below rho's resolution
+        const float change = static_cast<float>((R[i] + dt * rate[i]) - R[i]);  // 0 below rho's resolution
         const int k = DensityOscillation::update(prev[i], streak[i], change);
         longest = std::max(longest, k);
         loudest = std::max(loudest, std::abs(change) > loud ? k : -1);
       }
-      double* const R = P.rho.data();
       double* const Pp = P.p.data();
       double* const X0 = P.x[0].data(); double* const X1 = P.x[1].data(); double* const X2 = P.x[D - 1].data();
       const double* const V0 = P.v[0].data(); const double* const V1 = P.v[1].data();
