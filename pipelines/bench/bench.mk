@@ -30,6 +30,9 @@ BE           = $(RESULTS)/bench
 BENCH_REPEAT ?= 3
 BENCH_HEADER = case,threads,run,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle
 SCALE_H      = 0.0112 0.0072 0.004536 0.00334
+# simulated time of each case's runs (the pinned house runs use the house's), main phase only
+BENCH_END    = dambreak3d:0.01 solitary2d:0.2 house:0.05
+BENCH_RUN    = --set damping.enabled=false --set output.interval=1
 .PHONY: bench
 
 bench: build
@@ -39,8 +42,8 @@ bench: build
 	$(BIN)/sphgeom pipelines/houses/houses.toml -o $(BE)/house.h5 --set resolution.h=0.02 \
 	  --set mesh.file=\"../../meshes/house_traditional.obj\" > /dev/null
 	@echo "$(BENCH_HEADER)" > $(BE)/bench.csv
-	@for c in dambreak3d:0.01 solitary2d:0.2 house:0.05; do \
-	  n=$${c%%:*}; e=$${c##*:}; run="--set time.end=$$e --set damping.enabled=false --set output.interval=1"; \
+	@for c in $(BENCH_END); do \
+	  n=$${c%%:*}; e=$${c##*:}; run="--set time.end=$$e $(BENCH_RUN)"; \
 	  for k in $$(seq $(BENCH_REPEAT)); do \
 	    for t in 1 2; do \
 	      $(BIN)/sphrun $(BE)/$$n.h5 -o $(BE)/run_$$n -q -t $$t $$run || exit 1; \
@@ -52,7 +55,7 @@ bench: build
 	  done; \
 	done
 	@if command -v taskset > /dev/null && [ "$$(nproc)" -ge 2 ]; then \
-	  run="--set time.end=0.05 --set damping.enabled=false --set output.interval=1"; \
+	  run="--set time.end=$(patsubst house:%,%,$(filter house:%,$(BENCH_END))) $(BENCH_RUN)"; \
 	  for k in $$(seq $(BENCH_REPEAT)); do \
 	    for c in 0 1; do \
 	      taskset -c $$c $(BIN)/sphrun $(BE)/house.h5 -o $(BE)/run_house -q -t 1 $$run || exit 1; \
@@ -67,7 +70,7 @@ bench: build
 	  rm -f $(BE)/scale_runs.csv; \
 	  for k in $$(seq $(BENCH_REPEAT)); do \
 	    $(BIN)/sphrun $(BE)/scale.h5 -o $(BE)/run_scale -q -t 1 --set time.dt=$$dt \
-	      --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') --set damping.enabled=false --set output.interval=1 || exit 1; \
+	      --set time.end=$$(awk -v d=$$dt 'BEGIN{printf "%.6g", 10 * d}') $(BENCH_RUN) || exit 1; \
 	    sed -n 2p $(BE)/run_scale/perf.csv >> $(BE)/scale_runs.csv; \
 	  done; \
 	  awk -F, '{s = $$6 - $$12; printf "%.6g,%s\n", 1e9 * s / ($$2 * $$5), $$0}' $(BE)/scale_runs.csv | sort -t, -k1 -g | \
