@@ -12,6 +12,7 @@
 
 #include "crop.hpp"
 #include "lattice_fill.hpp"
+#include "lattice_jitter.hpp"
 #include "neighbour/cell_list.hpp"
 #include "params/input_error.hpp"
 #include "patch_sampler.hpp"
@@ -297,7 +298,8 @@ struct Builder {
     const LatticeKind kind = lattice_kind(in["resolution"].str("lattice"));
     const auto lattice = make_lattice<D>(kind, dx);
     std::vector<Vec<D>> fpts, fvel;
-    std::vector<double> frho;
+    std::vector<double> ftop;                     // the top of each point's fluid box
+    std::vector<std::pair<Vec<D>, Vec<D>>> fbox;  // and the box
     double max_height = 0;
     for (const ParamSet& f : in.list("fluid")) {
       const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
@@ -319,7 +321,8 @@ struct Builder {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fvel.push_back(vel);
-        frho.push_back(hydro ? rho0 + rho0 * g * (top - p[up_axis<D>()]) / (c * c) : rho0);
+        ftop.push_back(top);
+        fbox.emplace_back(lo, hi);
         ++kept;
       }
       if (kept == 0)
@@ -328,6 +331,19 @@ struct Builder {
     }
     // overlapping fluid boxes: keep the first particle at a site
     const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
+    // resolution.jitter: each kept site moved by its random offset, unless that takes it out of
+    // its box or within r0 of a boundary
+    const ParamSet& res = in["resolution"];
+    const double jitter_amp = res.real("jitter") * dx;
+    LatticeJitter<D> jitter(jitter_amp, static_cast<std::uint64_t>(res.integer("seed")));
+    if (jitter_amp > 0)
+      for (auto k : fkeep) {
+        const Vec<D> moved = fpts[k] + jitter.next();
+        const auto& [lo, hi] = fbox[k];
+        if ((moved.array() >= lo.array()).all() && (moved.array() <= hi.array()).all() &&
+            clear_of_boundaries(moved, bp, bcells, keep_dist))
+          fpts[k] = moved;
+      }
 
     CaseData<D> cd;
     cd.dx = dx;
@@ -336,7 +352,10 @@ struct Builder {
     cd.walls = walls;
     cd.tags = tags;
     auto& P = cd.particles;
-    for (auto k : fkeep) P.push(fpts[k], fvel[k], mass, frho[k], Kind::Fluid, -1);
+    for (auto k : fkeep) {
+      const double rho = hydro ? rho0 + rho0 * g * (ftop[k] - fpts[k][up_axis<D>()]) / (c * c) : rho0;
+      P.push(fpts[k], fvel[k], mass, rho, Kind::Fluid, -1);
+    }
     for (std::size_t k = 0; k < bp.size(); ++k)
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
     cd.bodies = bodies;

@@ -162,8 +162,15 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     if (prm.g > 0 && sim.fluid_count() > 0 && !ls.stable())
       say(fmt::format("note: kernel {} at h/dx = {:.3g}: the {} fluid lattice is linearly unstable under the "
                       "pressure of the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
-                      "at rest does not stay at rest (a still tank keeps moving at several % of sqrt(g d))",
-                      K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed));
+                      "at rest does not stay at rest after the default damping phase (a still tank keeps moving at several % of "
+                      "sqrt(g d)); {}",
+                      K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed,
+                      in["resolution"].real("jitter") > 0
+                          ? "with the lattice jittered, a damping phase run to a tight static equilibrium relaxes it into a "
+                            "stable arrangement (damping.alpha = physics.alpha, relaxation 5, v_tol 2e-4, a_tol 0.01: "
+                            "pipelines/stillwater/still3d_settled.toml)"
+                          : "resolution.jitter = 0.1 with a damping phase run to a tight static equilibrium holds it at rest "
+                            "(pipelines/stillwater/still3d_settled.toml)"));
   }
 
   sph::CsvSeries energy((out / "energy.csv").string(),

@@ -25,6 +25,12 @@ Schema build() {
              "2D / face-centred cubic in 3D, whose rows are closer than dx and which starts at the fluid box's min + r0 "
              "in every axis; the cubic spline's hexagonal lattice is stable under pressure at h = dx in 2D, the fcc "
              "one at h/dx 1.025-1.125 (sphrun notes when the lattice is unstable)"),
+      real("jitter", "-", 0.0, 0.0, 0.25,
+           "random displacement of every fluid lattice point, uniform in [-jitter, jitter] dx along each axis (a point "
+           "it would bring within r0 of a boundary or out of its fluid box stays on the lattice); 0 = none, as in the "
+           "paper. 0.1 lets the damping phase leave the cubic spline's lattice, an unstable equilibrium under "
+           "pressure, for a stable one (see pipelines/stillwater)"),
+      integer("seed", 1, 0, 1e9, "seed of the jitter: the same seed gives the same particles on any machine"),
   }});
 
   s.sections.push_back({"physics", false, "Fluid model, equations (1)-(6).", {

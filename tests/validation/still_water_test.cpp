@@ -10,14 +10,32 @@
 
 namespace {
 
+// How the water is brought to rest before t = 0: the lattice jitter (resolution.jitter, .seed)
+// and the keys of the [damping] section.
+struct Preparation {
+  double jitter = 0.0;
+  int seed = 1;
+  std::string damping = "max_time = 2.0\n";
+};
+
+// Off the lattice, then relaxed to a tight static equilibrium: the lattice jittered by 0.1 dx,
+// and a damping phase of velocity relaxation (5 1/s) with the normal viscosity (the large one
+// of the default damping phase slows the particles' rearrangement: with it the 2D tank is not at
+// this equilibrium after 30 s, largest acceleration 0.056 m/s^2, though the second after it is as
+// still, 0.15 %), until the RMS speed is
+// below 2e-4 m/s and the largest acceleration below 0.01 m/s^2 (the defaults, 2e-3 and 0.1, end
+// it where the arrangement still creeps).
+const Preparation kSettled{0.1, 1, "alpha = 0.001\nrelaxation = 5\nv_tol = 2e-4\na_tol = 0.01\nmax_time = 30\n"};
+
 std::string tank(int dim, double h, double end, const std::string& kernel, const std::string& lattice,
-                 double h_over_dx, double delta) {
+                 double h_over_dx, double delta, const Preparation& prep = {}) {
   std::string s = "[case]\nname = \"still\"\ndim = " + std::to_string(dim) + "\n";
   s += "[resolution]\nh = " + std::to_string(h) + "\nlattice = \"" + lattice + "\"\nh_over_dx = " +
-       std::to_string(h_over_dx) + "\n";
+       std::to_string(h_over_dx) + "\njitter = " + std::to_string(prep.jitter) + "\nseed = " +
+       std::to_string(prep.seed) + "\n";
   s += "[physics]\nkernel = \"" + kernel + "\"\ndelta = " + std::to_string(delta) + "\n";
   s += "[time]\nend = " + std::to_string(end) + "\n[output]\ninterval = 0.25\n";
-  s += "[damping]\nmax_time = 2.0\n";
+  s += "[damping]\n" + prep.damping;
   if (dim == 2) {
     s += "[domain]\nmin = [-0.1, -0.1]\nmax = [0.5, 0.5]\n";
     s += sph::test::tank_walls_2d(0.4);
@@ -39,14 +57,15 @@ std::string tank(int dim, double h, double end, const std::string& kernel, const
 // bottom pressure at the end over rho g d.
 struct Stillness {
   double max = 1e9, rms = 1e9, p99 = 1e9, bottom = 1e9;
+  bool equilibrium = false;  // the damping phase ended at static equilibrium
 };
 
 // Runs the tank and checks walls, mass and particle count; returns speeds and bottom pressure.
 template <int D, class K>
 Stillness still_water(double h, double end, const std::string& lattice = "square", double h_over_dx = 1.0,
-                      double delta = 0.0) {
+                      double delta = 0.0, const Preparation& prep = {}) {
   const double d = 0.21, g = 9.8, rho0 = 1000;
-  sph::test::CaseRun<D, K> c(tank(D, h, end, K::name, lattice, h_over_dx, delta));
+  sph::test::CaseRun<D, K> c(tank(D, h, end, K::name, lattice, h_over_dx, delta, prep));
   auto& s = *c.sim;
   const std::size_t n0 = s.P.size();
   const double m0 = s.fluid_mass();
@@ -92,28 +111,31 @@ Stillness still_water(double h, double end, const std::string& lattice = "square
   const double pb = ps / std::max(k, 1);
   const double ref = std::sqrt(g * d);
   ::testing::Test::RecordProperty("max_speed_over_sqrt_gd", std::to_string(vmax / ref));
-  std::printf("%dD still water, %s, %s lattice, h/dx = %g, delta %g: damping %.2f s (%s); after it, max speed %.4f m/s = %.2f %% of sqrt(g d), "
+  std::printf("%dD still water, %s, %s lattice%s, h/dx = %g, delta %g: damping %.2f s (%s); after it, max speed %.4f m/s = %.2f %% of sqrt(g d), "
               "RMS %.3f %%, 99th percentile %.3f %%; bottom pressure %.1f Pa (rho g d = %.1f)\n", D, K::name,
-              lattice.c_str(), h_over_dx, delta,
+              lattice.c_str(), prep.jitter > 0 ? " (jittered)" : "", h_over_dx, delta,
               r.damping_time, r.damp_equilibrium ? "static equilibrium" : "max_time", vmax, 100 * vmax / ref,
               100 * rms_sum / std::max(steps, 1L) / ref, 100 * p99max / ref, pb, rho0 * g * d);
-  return {vmax / ref, rms_sum / std::max(steps, 1L) / ref, p99max / ref, pb / (rho0 * g * d)};
+  return {vmax / ref, rms_sum / std::max(steps, 1L) / ref, p99max / ref, pb / (rho0 * g * d), r.damp_equilibrium};
 }
 
 }  // namespace
 
 // The foundation issue asks for a max speed below 1 % of sqrt(g d) after the damping phase.
 //
-// With the paper's cubic spline at h = dx (the defaults) it is not reached, and cannot be by
-// damping: the square fluid lattice of that kernel is linearly unstable under the pressure of the
-// column (analysis/lattice_stability.hpp, tests/core/lattice_stability_test.cpp: columns sliding
-// against each other, growth rate 44-63 1/s at 1000-2060 Pa in 2D at h = 0.01; the rate goes as
-// sqrt(P / rho) / h). After any damping the water
+// With the paper's setup (the defaults: cubic spline at h = dx, the square lattice, the damping
+// phase's large viscosity) it is not reached: the square fluid lattice of that kernel is linearly
+// unstable under the pressure of the column (analysis/lattice_stability.hpp,
+// tests/core/lattice_stability_test.cpp: columns sliding against each other, growth rate 44-63
+// 1/s at 1000-2060 Pa in 2D at h = 0.01; the rate goes as sqrt(P / rho) / h), the damping phase
+// ends on or near that unstable equilibrium, and after it the water
 // rearranges and turns potential energy into a noise spread over the whole depth (RMS 1.9 %,
 // 99th percentile 6.5 %, max 9.9 % of sqrt(g d) in 2D; 1.6 %, 11 %, 22 % in 3D, where the max is
 // a single spike near t = 1 s: it is the least repeatable of the three). The enabled tests guard
-// those figures against a regression; the DISABLED_ tests are the criterion
-// (--gtest_also_run_disabled_tests).
+// those figures against a regression; the DISABLED_ tests are the criterion with the paper's
+// setup (--gtest_also_run_disabled_tests). The criterion is met with the same kernel and lattice
+// once the damping phase can leave the lattice and runs to a tight static equilibrium
+// (Tank2DCubicJittered..., Tank3DCubicJittered... at the end of this file).
 // In the 3D tank (10 rows at h = 0.02) the rearrangement ends in a collapse of the bottom rows
 // about 1 s after the damping phase (0.98 s after the 2 s damping phase that the cubic spline
 // always runs, since it never reaches static equilibrium; 1.16 s after the 0.34 s one that the
@@ -222,6 +244,23 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
 // at 31 % (a perfect lattice is an unstable equilibrium: its rounding noise grows); fcc +
 // delta-SPH 12-17 %, 7.8 % with alpha 0.05. Positions jittered by 0.02-0.1 dx at the start, so
 // that the lattice rearranges during the damping phase: 5.7-40 %, never at equilibrium by 3 s.
+// Session 8 (simple cubic lattice, h = 0.02, unless said): jittered by 0.1 and 0.2 dx with a
+// 10 s damping phase (relaxation 5 or 20 1/s, damping alpha 0.5 or 2): 9.0-29 %, still not at
+// static equilibrium after 10 s (largest acceleration about 11 m/s^2 at the end); Monaghan's
+// (2000) artificial pressure R_ij (W / W(dx))^4 added to eq. (1), 0.2 |p| / rho^2 for negative
+// pressures only: 8.7 % (the 22 % spike gone, RMS 1.44 % against 1.56 %), with 0.01 p / rho^2
+// for positive pressures too (as DualSPHysics does with this kernel) 24 %, 0.05: 16 %; the
+// pressure-difference form (p_j - p_i) / (rho_i rho_j) instead of eq. (1)'s symmetric sum, which
+// no uniform pressure can drive: the density blows up (+31 %) within 0.035 s, nothing keeps the
+// particles apart; fcc at h/dx = 1.05 and 1.1 with the hydrostatic start: 40 % with delta-SPH,
+// 51-58 % without. At h = 0.01 (3591 particles) the simple cubic lattice leaves 11 %, the
+// fastest particles in the two bottom layers (z < 0.02: 11 %; mid-depth 5 %). Wendland C2 there
+// is only just at the criterion: 1.34 % after the 2 s damping phase, 1.04 % after 5 s (largest
+// acceleration then 0.105 m/s^2, just above a_tol), again fastest in the bottom layer; on the
+// fcc lattice of this small tank Wendland C2 leaves 21 %. A larger artificial viscosity damps the
+// cubic spline's lattice modes (growth 37 1/s here; eq. (5) with alpha = 0.001 damps a mode of
+// wavelength 2 dx at about 1 1/s): alpha 0.02, 0.05, 0.1, 0.2 leave 6.6, 2.8, 1.6, 0.87 %, but at
+// h = 0.01 alpha 0.2 still leaves 5.4 %, and delta-SPH with alpha 0.05-0.1 brings back 23-26 %.
 TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "hexagonal", 1.0, 0.1);
   EXPECT_LT(s.max, 0.01);
@@ -230,6 +269,37 @@ TEST(StillWater, Tank2DCubicHexagonalDeltaMaxSpeedOnePercent) {
 }
 TEST(StillWater, DISABLED_Tank3DCubicFccDeltaMaxSpeedOnePercent) {
   const auto s = still_water<3, sph::CubicSpline<3>>(0.02, 1.0, "hexagonal", 1.0, 0.1);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
+}
+
+// The criterion met with the paper's cubic spline at h = dx on the paper's square / simple cubic
+// lattice, by bringing the water to rest another way (kSettled): the lattice points jittered by
+// 0.1 dx, so that the damping phase leaves the lattice, which the column's pressure makes an
+// unstable equilibrium of this kernel, and relaxes the particles into a disordered arrangement
+// that is a stable one; with delta-SPH 0.1 (physics.delta), without which the water stays as
+// still (max 0.08-0.31 % in 3D, 0.08-0.25 % in 2D, three seeds) but the pressure of that
+// arrangement is not hydrostatic in 3D (bottom pressure +10 to +13 %; with an earlier version of
+// the jitter the pressure gradient was 8-19 % steeper than rho g); 2D -0.1 to +5.1 %.
+// Measured, five seeds (resolution.seed 1-5): 3D max 0.09-0.20 % of sqrt(g d), bottom pressure
+// -3.0 to -1.8 %, damping phase 15-24 s; 2D max 0.11-0.38 %, bottom pressure +0.5 to +1.2 %,
+// 7.5-14 s. Kept still for 5 s in 3D (max 0.18 %). The same damping phase without the jitter:
+// 3D 0.11 % after 29 s of its 30 (the lattice left only once rounding errors have grown), 2D
+// 0.08 % after 5.3 s. With the jitter (applied after the case was built, in an earlier
+// version) and the default end of the damping phase (v_tol 2e-3, a_tol 0.1) it ends in 3D at
+// 3.9-9.5 s and 4.2-4.5 % remain; at a_tol 0.02 and v_tol 5e-4, 0.18-3.4 % (one seed of five
+// above 1 %). At h = 0.01 (3591 particles, 3D, that earlier jitter): 1.25 % after a 24 s damping
+// phase (mean over the steps of the largest speed 0.48 %); with a_tol 0.005 and v_tol 1e-4 the
+// damping phase does not end within 40 s, and 6.3 % remain.
+TEST(StillWater, Tank2DCubicJitteredMaxSpeedOnePercent) {
+  const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "square", 1.0, 0.1, kSettled);
+  EXPECT_TRUE(s.equilibrium);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
+}
+TEST(StillWater, Tank3DCubicJitteredMaxSpeedOnePercent) {
+  const auto s = still_water<3, sph::CubicSpline<3>>(0.02, 1.0, "square", 1.0, 0.1, kSettled);
+  EXPECT_TRUE(s.equilibrium);
   EXPECT_LT(s.max, 0.01);
   EXPECT_NEAR(s.bottom, 1.0, 0.05);
 }
