@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../validation/case_runner.hpp"  // tank_walls_2d
 #include "case_builder.hpp"
 #include "lattice_jitter.hpp"
 #include "params/case_schema.hpp"
@@ -59,22 +60,13 @@ end = 0.1
 [domain]
 min = [-0.1, -0.1]
 max = [0.5, 0.5]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-[[wall]]
-point = [0.4, 0]
-normal = [-1, 0]
 [[fluid]]
 min = [0, 0]
 max = [0.25, 0.2]
 [[fluid]]
 min = [0.15, 0]
 max = [0.4, 0.15]
-)";
+)" + sph::test::tank_walls_2d(0.4);
   return sph::build_case<2>(sph::parse_case_text(toml, "jitter.toml", sph::case_schema()));
 }
 
