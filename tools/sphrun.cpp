@@ -167,7 +167,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                       K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed,
                       in["resolution"].real("jitter") > 0
                           ? "with the lattice jittered, a damping phase run to a tight static equilibrium relaxes it into a "
-                            "stable arrangement (damping.alpha = physics.alpha, relaxation 5, v_tol 2e-4, a_tol 0.01: "
+                            "stable arrangement (damping.alpha = physics.alpha, relaxation 2, v_tol 2e-4, a_tol 0.01: "
                             "pipelines/stillwater/still3d_settled.toml)"
                           : "resolution.jitter = 0.1 with a damping phase run to a tight static equilibrium holds it at rest "
                             "(pipelines/stillwater/still3d_settled.toml)"));

@@ -19,13 +19,13 @@ struct Preparation {
 };
 
 // Off the lattice, then relaxed to a tight static equilibrium: the lattice jittered by 0.1 dx,
-// and a damping phase of velocity relaxation (5 1/s) with the normal viscosity (the large one
+// and a damping phase of velocity relaxation (2 1/s) with the normal viscosity (the large one
 // of the default damping phase slows the particles' rearrangement: with it the 2D tank is not at
 // this equilibrium after 30 s, largest acceleration 0.056 m/s^2, though the second after it is as
 // still, 0.15 %), until the RMS speed is
 // below 2e-4 m/s and the largest acceleration below 0.01 m/s^2 (the defaults, 2e-3 and 0.1, end
 // it where the arrangement still creeps).
-const Preparation kSettled{0.1, 1, "alpha = 0.001\nrelaxation = 5\nv_tol = 2e-4\na_tol = 0.01\nmax_time = 30\n"};
+const Preparation kSettled{0.1, 1, "alpha = 0.001\nrelaxation = 2\nv_tol = 2e-4\na_tol = 0.01\nmax_time = 40\n"};
 
 std::string tank(int dim, double h, double end, const std::string& kernel, const std::string& lattice,
                  double h_over_dx, double delta, const Preparation& prep = {}) {
@@ -281,16 +281,17 @@ TEST(StillWater, DISABLED_Tank3DCubicFccDeltaMaxSpeedOnePercent) {
 // still (max 0.08-0.31 % in 3D, 0.08-0.25 % in 2D, three seeds) but the pressure of that
 // arrangement is not hydrostatic in 3D (bottom pressure +10 to +13 %; with an earlier version of
 // the jitter the pressure gradient was 8-19 % steeper than rho g); 2D -0.1 to +5.1 %.
-// Measured, five seeds (resolution.seed 1-5): 3D max 0.09-0.20 % of sqrt(g d), bottom pressure
-// -3.0 to -1.8 %, damping phase 15-24 s; 2D max 0.11-0.38 %, bottom pressure +0.5 to +1.2 %,
-// 7.5-14 s. Kept still for 5 s in 3D (max 0.18 %). The same damping phase without the jitter:
-// 3D 0.11 % after 29 s of its 30 (the lattice left only once rounding errors have grown), 2D
-// 0.08 % after 5.3 s. With the jitter (applied after the case was built, in an earlier
-// version) and the default end of the damping phase (v_tol 2e-3, a_tol 0.1) it ends in 3D at
-// 3.9-9.5 s and 4.2-4.5 % remain; at a_tol 0.02 and v_tol 5e-4, 0.18-3.4 % (one seed of five
-// above 1 %). At h = 0.01 (3591 particles, 3D, that earlier jitter): 1.25 % after a 24 s damping
-// phase (mean over the steps of the largest speed 0.48 %); with a_tol 0.005 and v_tol 1e-4 the
-// damping phase does not end within 40 s, and 6.3 % remain.
+// Measured, five seeds (resolution.seed 1-5): 3D max 0.04-0.16 % of sqrt(g d), bottom pressure
+// -2.7 to -1.8 %, damping phase 14-24 s; 2D max 0.06-0.18 %, bottom pressure +0.4 to +1.1 %,
+// 5-18 s. With relaxation 5 1/s: 3D 0.09-0.20 %, 2D 0.11-0.38 %; kept still for 5 s in 3D (max
+// 0.18 %). The same damping phase (relaxation 5) without the jitter: 3D 0.11 % after 29 s of
+// its 30 (the lattice left only once rounding errors have grown), 2D 0.08 % after 5.3 s. With
+// the jitter (applied after the case was built, in an earlier version) and the default end of
+// the damping phase (v_tol 2e-3, a_tol 0.1) it ends in 3D at 3.9-9.5 s and 4.2-4.5 % remain; at
+// a_tol 0.02 and v_tol 5e-4, 0.18-3.4 % (one seed of five above 1 %). At h = 0.01 (3591
+// particles, 3D): relaxation 2, static equilibrium at 26 s, then 0.11 % (at the frames, every
+// 0.1 s); relaxation 5 (the earlier jitter): 1.25 % after a 24 s damping phase, and with a_tol
+// 0.005 and v_tol 1e-4 the damping phase does not end within 40 s and 6.3 % remain.
 TEST(StillWater, Tank2DCubicJitteredMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "square", 1.0, 0.1, kSettled);
   EXPECT_TRUE(s.equilibrium);
