@@ -289,8 +289,8 @@ TEST(StillWater, DISABLED_Tank3DCubicFccDeltaMaxSpeedOnePercent) {
 // the jitter (applied after the case was built, in an earlier version) and the default end of
 // the damping phase (v_tol 2e-3, a_tol 0.1) it ends in 3D at 3.9-9.5 s and 4.2-4.5 % remain; at
 // a_tol 0.02 and v_tol 5e-4, 0.18-3.4 % (one seed of five above 1 %). At h = 0.01 (3591
-// particles, 3D): relaxation 2, static equilibrium at 26 s, then 0.11 % (at the frames, every
-// 0.1 s); relaxation 5 (the earlier jitter): 1.25 % after a 24 s damping phase, and with a_tol
+// particles, 3D): relaxation 2, static equilibrium at 26 s, then 0.11 % (RMS 0.006 %), bottom
+// pressure +0.1 % (a 5 min run, not a test); relaxation 5 (the earlier jitter): 1.25 % after a 24 s damping phase, and with a_tol
 // 0.005 and v_tol 1e-4 the damping phase does not end within 40 s and 6.3 % remain.
 TEST(StillWater, Tank2DCubicJitteredMaxSpeedOnePercent) {
   const auto s = still_water<2, sph::CubicSpline<2>>(0.01, 1.0, "square", 1.0, 0.1, kSettled);
