@@ -298,8 +298,8 @@ struct Builder {
     const LatticeKind kind = lattice_kind(in["resolution"].str("lattice"));
     const auto lattice = make_lattice<D>(kind, dx);
     std::vector<Vec<D>> fpts, fvel;
-    std::vector<double> ftop;                     // the top of each point's fluid box
-    std::vector<std::pair<Vec<D>, Vec<D>>> fbox;  // and the box
+    std::vector<std::uint32_t> fsrc;                // the fluid box of each point
+    std::vector<std::pair<Vec<D>, Vec<D>>> boxes;   // the fluid boxes (min, max)
     double max_height = 0;
     for (const ParamSet& f : in.list("fluid")) {
       const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
@@ -310,7 +310,6 @@ struct Builder {
                                        f.where("min"), str(lo), str(hi), str(dlo), str(dhi)));
       }
       const Vec<D> vel = f.has("velocity") ? f.vec<D>("velocity") : Vec<D>::Zero();
-      const double top = hi[up_axis<D>()];
       max_height = std::max(max_height, hi[up_axis<D>()] - lo[up_axis<D>()]);
       std::size_t kept = 0;
       // the square lattice starts at min (its first row off a wall through min is at dx = r0); the
@@ -321,13 +320,13 @@ struct Builder {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fvel.push_back(vel);
-        ftop.push_back(top);
-        fbox.emplace_back(lo, hi);
+        fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
         ++kept;
       }
       if (kept == 0)
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within r0 = {:g} m of a "
                                      "boundary are removed", f.where("min"), r0));
+      boxes.emplace_back(lo, hi);
     }
     // overlapping fluid boxes: keep the first particle at a site
     const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
@@ -339,7 +338,7 @@ struct Builder {
     if (jitter_amp > 0)
       for (auto k : fkeep) {
         const Vec<D> moved = fpts[k] + jitter.next();
-        const auto& [lo, hi] = fbox[k];
+        const auto& [lo, hi] = boxes[fsrc[k]];
         if ((moved.array() >= lo.array()).all() && (moved.array() <= hi.array()).all() &&
             clear_of_boundaries(moved, bp, bcells, keep_dist))
           fpts[k] = moved;
@@ -353,7 +352,8 @@ struct Builder {
     cd.tags = tags;
     auto& P = cd.particles;
     for (auto k : fkeep) {
-      const double rho = hydro ? rho0 + rho0 * g * (ftop[k] - fpts[k][up_axis<D>()]) / (c * c) : rho0;
+      const double top = boxes[fsrc[k]].second[up_axis<D>()];
+      const double rho = hydro ? rho0 + rho0 * g * (top - fpts[k][up_axis<D>()]) / (c * c) : rho0;
       P.push(fpts[k], fvel[k], mass, rho, Kind::Fluid, -1);
     }
     for (std::size_t k = 0; k < bp.size(); ++k)
