@@ -120,7 +120,9 @@ static void moved_runs(int threads) {
   std::vector<int> in_run(n, 0);
   for (std::size_t k = 0; k < runs.size(); ++k) {
     ASSERT_LT(runs[k].begin, runs[k].end);
-    if (k > 0) EXPECT_GE(runs[k].begin, runs[k - 1].end);
+    if (k > 0) {
+      EXPECT_GE(runs[k].begin, runs[k - 1].end);
+    }
     EXPECT_EQ(off[k + 1] - off[k], runs[k].end - runs[k].begin);
     for (auto q = runs[k].begin; q < runs[k].end; ++q) ++in_run[q];
   }

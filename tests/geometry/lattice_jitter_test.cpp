@@ -88,7 +88,9 @@ TEST(LatticeJitter, CaseParticlesStayNearTheirSitesClearOfTheWalls) {
     EXPECT_GE(P.x[0][i], r0 * (1 - 1e-6));
     EXPECT_LE(P.x[0][i], 0.4 - r0 * (1 - 1e-6));
     EXPECT_LE(P.x[1][i], 0.2 + 1e-12);  // inside the boxes
-    if (P.x[0][i] > 0.25 + 1e-12) EXPECT_LE(P.x[1][i], 0.15 + 1e-12);
+    if (P.x[0][i] > 0.25 + 1e-12) {
+      EXPECT_LE(P.x[1][i], 0.15 + 1e-12);
+    }
   }
   // the sites at r0 from a wall or on a box face move only where the offset points inwards
   EXPECT_GT(moved, P.size() * 8 / 10);

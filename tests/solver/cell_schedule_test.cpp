@@ -71,7 +71,9 @@ TEST(CellSchedule, RunsHoldEqualParticleCounts) {
   EXPECT_EQ(s.run_begin(0), 0u);
   EXPECT_EQ(s.run_end(threads - 1), g.cells());
   for (int t = 0; t < threads; ++t) {
-    if (t > 0) EXPECT_EQ(s.run_begin(t), s.run_end(t - 1));
+    if (t > 0) {
+      EXPECT_EQ(s.run_begin(t), s.run_end(t - 1));
+    }
     const double share = double(g.first[s.run_end(t)] - g.first[s.run_begin(t)]) / g.n();
     EXPECT_NEAR(share, 1.0 / threads, 64 * 10.0 / g.n()) << "run " << t;  // within one chunk's particles
   }

@@ -255,7 +255,9 @@ max = [0.5, 0.5]
   EXPECT_NEAR(r.removed_mass, m_in, 1e-12 * m0);
   EXPECT_NEAR(s.fluid_mass() + r.removed_mass, m0, 1e-12 * m0);
   for (std::size_t i = 0; i < s.P.size(); ++i)
-    if (s.is_fluid(i)) EXPECT_LT(s.P.x[0][i], 0.305);
+    if (s.is_fluid(i)) {
+      EXPECT_LT(s.P.x[0][i], 0.305);
+    }
 }
 
 // A probe or gauge without 'point' is refused, naming the monitor.
