@@ -134,9 +134,8 @@ TEST(DamBreak, SurgeFrontWithinTenPercentOfMartinMoyceToT3WithFittedReleaseTime)
 // 0.125 and their three later ones are then up to 13.6 % behind the simulated front: their
 // front slows between T = 1.9 and 2.7, Martin & Moyce's does not.
 namespace {
-sph::FrontComparison predicted_from_early(const std::string& source, double T_fit) {
+sph::FrontComparison predicted_from_early(const sph::FrontCurve& sim, const std::string& source, double T_fit) {
   const auto ref = to_curve(reference(source));
-  const auto sim = run_dam_break();
   const auto early = sph::fit_front_time_origin(sim, ref, 0.5, T_fit, 0.3);
   const auto late = sph::compare_front(sim, ref, T_fit + 1e-9, 3.0, early.t0);
   std::printf("%s: t0 = %.3f fitted to %d points with T <= %.2f (largest deviation there %.1f %%); at the %d later "
@@ -146,9 +145,10 @@ sph::FrontComparison predicted_from_early(const std::string& source, double T_fi
 }
 }  // namespace
 TEST(DamBreak, ReleaseDelayFittedEarlyPredictsLaterFront) {
-  const auto mm = predicted_from_early("mm", 1.25);
+  const auto sim = run_dam_break();
+  const auto mm = predicted_from_early(sim, "mm", 1.25);
   EXPECT_GE(mm.points, 2);
   EXPECT_LT(mm.worst, 0.10);
   EXPECT_GT(mm.t0, 0.0);
-  EXPECT_GE(predicted_from_early("ko", 1.6).points, 3);
+  EXPECT_GE(predicted_from_early(sim, "ko", 1.6).points, 3);
 }
