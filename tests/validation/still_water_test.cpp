@@ -19,12 +19,12 @@ struct Preparation {
 };
 
 // Off the lattice, then relaxed to a tight static equilibrium: the lattice jittered by 0.1 dx,
-// and a damping phase of velocity relaxation (2 1/s) with the normal viscosity (the large one
-// of the default damping phase slows the particles' rearrangement: with it the 2D tank is not at
-// this equilibrium after 30 s, largest acceleration 0.056 m/s^2, though the second after it is as
-// still, 0.15 %), until the RMS speed is
-// below 2e-4 m/s and the largest acceleration below 0.01 m/s^2 (the defaults, 2e-3 and 0.1, end
-// it where the arrangement still creeps).
+// and a damping phase of velocity relaxation (2 1/s) with the normal viscosity until the RMS
+// speed is below 2e-4 m/s and the largest acceleration below 0.01 m/s^2 (the defaults, 2e-3 and
+// 0.1, end it where the arrangement still creeps). The large viscosity of the default damping
+// phase slows the particles' rearrangement: with it (and relaxation 5 1/s) the 2D tank is not
+// at this equilibrium after 30 s (largest acceleration 0.056 m/s^2), though the second after
+// it is as still (0.15 %).
 const Preparation kSettled{0.1, 1, "alpha = 0.001\nrelaxation = 2\nv_tol = 2e-4\na_tol = 0.01\nmax_time = 40\n"};
 
 std::string tank(int dim, double h, double end, const std::string& kernel, const std::string& lattice,
