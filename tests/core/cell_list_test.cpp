@@ -36,7 +36,9 @@ void compare_brute_force(std::size_t n, double radius, unsigned seed, bool expec
     ASSERT_EQ(found, expect) << "particle " << i;
     total += expect.size();
   }
-  if (expect_pairs) EXPECT_GT(total, n);  // the test exercised real neighbourhoods
+  if (expect_pairs) {
+    EXPECT_GT(total, n);  // the test exercised real neighbourhoods
+  }
   // query at arbitrary points (inside and outside the grid)
   for (int t = 0; t < 50; ++t) {
     std::array<double, D> p;
