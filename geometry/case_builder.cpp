@@ -297,9 +297,12 @@ struct Builder {
     const double mass = rho0 * std::pow(dx, D);
     const LatticeKind kind = lattice_kind(in["resolution"].str("lattice"));
     const auto lattice = make_lattice<D>(kind, dx);
-    std::vector<Vec<D>> fpts, fvel;
-    std::vector<std::uint32_t> fsrc;                // the fluid box of each point
-    std::vector<std::pair<Vec<D>, Vec<D>>> boxes;   // the fluid boxes (min, max)
+    struct FluidBox {
+      Vec<D> lo, hi, vel;
+    };
+    std::vector<FluidBox> boxes;
+    std::vector<Vec<D>> fpts;
+    std::vector<std::uint32_t> fsrc;  // the fluid box of each point
     double max_height = 0;
     for (const ParamSet& f : in.list("fluid")) {
       const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
@@ -319,14 +322,13 @@ struct Builder {
       for (const auto& p : lattice_points<D>(origin, hi, lattice)) {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
-        fvel.push_back(vel);
         fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
         ++kept;
       }
       if (kept == 0)
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within r0 = {:g} m of a "
                                      "boundary are removed", f.where("min"), r0));
-      boxes.emplace_back(lo, hi);
+      boxes.push_back({lo, hi, vel});
     }
     // overlapping fluid boxes: keep the first particle at a site
     const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
@@ -338,8 +340,8 @@ struct Builder {
     if (jitter_amp > 0)
       for (auto k : fkeep) {
         const Vec<D> moved = fpts[k] + jitter.next();
-        const auto& [lo, hi] = boxes[fsrc[k]];
-        if ((moved.array() >= lo.array()).all() && (moved.array() <= hi.array()).all() &&
+        const FluidBox& b = boxes[fsrc[k]];
+        if ((moved.array() >= b.lo.array()).all() && (moved.array() <= b.hi.array()).all() &&
             clear_of_boundaries(moved, bp, bcells, keep_dist))
           fpts[k] = moved;
       }
@@ -352,9 +354,9 @@ struct Builder {
     cd.tags = tags;
     auto& P = cd.particles;
     for (auto k : fkeep) {
-      const double top = boxes[fsrc[k]].second[up_axis<D>()];
-      const double rho = hydro ? rho0 + rho0 * g * (top - fpts[k][up_axis<D>()]) / (c * c) : rho0;
-      P.push(fpts[k], fvel[k], mass, rho, Kind::Fluid, -1);
+      const FluidBox& b = boxes[fsrc[k]];
+      const double rho = hydro ? rho0 + rho0 * g * (b.hi[up_axis<D>()] - fpts[k][up_axis<D>()]) / (c * c) : rho0;
+      P.push(fpts[k], b.vel, mass, rho, Kind::Fluid, -1);
     }
     for (std::size_t k = 0; k < bp.size(); ++k)
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);

@@ -163,14 +163,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
       say(fmt::format("note: kernel {} at h/dx = {:.3g}: the {} fluid lattice is linearly unstable under the "
                       "pressure of the water column (growth rate {:.0f} 1/s at {:.0f} Pa; analysis/lattice_stability.hpp), so water "
                       "at rest does not stay at rest after the default damping phase (a still tank keeps moving at several % of "
-                      "sqrt(g d)); {}",
-                      K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed,
-                      in["resolution"].real("jitter") > 0
-                          ? "with the lattice jittered, a damping phase run to a tight static equilibrium relaxes it into a "
-                            "stable arrangement (damping.alpha = physics.alpha, relaxation 2, v_tol 2e-4, a_tol 0.01: "
-                            "pipelines/stillwater/still3d_settled.toml)"
-                          : "resolution.jitter = 0.1 with a damping phase run to a tight static equilibrium holds it at rest "
-                            "(pipelines/stillwater/still3d_settled.toml)"));
+                      "sqrt(g d)); a jittered lattice (resolution.jitter) with a damping phase run to a tight static "
+                      "equilibrium holds it at rest: pipelines/stillwater/still3d_settled.toml",
+                      K::name, prm.h / prm.dx, lattice, ls.growth_rate(), p_bed));
   }
 
   sph::CsvSeries energy((out / "energy.csv").string(),

@@ -99,6 +99,17 @@ sph::FrontComparison dam_break(const std::string& source, double tol, double t_m
   EXPECT_LT(cmp.worst, tol);
   return cmp;
 }
+
+// Compared with a time origin fitted to the points with T <= T_fit only: the later points.
+sph::FrontComparison predicted_from_early(const sph::FrontCurve& sim, const std::string& source, double T_fit) {
+  const auto ref = to_curve(reference(source));
+  const auto early = sph::fit_front_time_origin(sim, ref, 0.5, T_fit, 0.3);
+  const auto late = sph::compare_front(sim, ref, T_fit + 1e-9, 3.0, early.t0);
+  std::printf("%s: t0 = %.3f fitted to %d points with T <= %.2f (largest deviation there %.1f %%); at the %d later "
+              "points up to T = 3: largest deviation %.1f %%, RMS %.1f %%\n", source.c_str(), early.t0, early.points, T_fit,
+              100 * early.worst, late.points, 100 * late.worst, 100 * late.rms);
+  return late;
+}
 }  // namespace
 
 // The foundation issue asks for the front within 10 % of Martin & Moyce (1952) or Koshizuka &
@@ -133,17 +144,6 @@ TEST(DamBreak, SurgeFrontWithinTenPercentOfMartinMoyceToT3WithFittedReleaseTime)
 // 0.8 %. For Koshizuka & Oka (printed, not asserted) the three points with T <= 1.6 give t0 =
 // 0.125 and their three later ones are then up to 13.6 % behind the simulated front: their
 // front slows between T = 1.9 and 2.7, Martin & Moyce's does not.
-namespace {
-sph::FrontComparison predicted_from_early(const sph::FrontCurve& sim, const std::string& source, double T_fit) {
-  const auto ref = to_curve(reference(source));
-  const auto early = sph::fit_front_time_origin(sim, ref, 0.5, T_fit, 0.3);
-  const auto late = sph::compare_front(sim, ref, T_fit + 1e-9, 3.0, early.t0);
-  std::printf("%s: t0 = %.3f fitted to %d points with T <= %.2f (largest deviation there %.1f %%); at the %d later "
-              "points up to T = 3: largest deviation %.1f %%, RMS %.1f %%\n", source.c_str(), early.t0, early.points, T_fit,
-              100 * early.worst, late.points, 100 * late.worst, 100 * late.rms);
-  return late;
-}
-}  // namespace
 TEST(DamBreak, ReleaseDelayFittedEarlyPredictsLaterFront) {
   const auto sim = run_dam_break();
   const auto mm = predicted_from_early(sim, "mm", 1.25);
