@@ -1,16 +1,20 @@
 #pragma once
-// A rigid body made of boundary particles (Section 2.3): Newton's law, eq. (7),
-// M dV/dt = F_fluid + M g, with the fluid force of eq. (8) summed over its particles.
-// Translation only, with a mask of the free axes (the paper's block moves vertically only);
-// held fixed until released (after the damping phase); stopped for good once its bottom comes
-// within `stop_gap` of the floor.
+// Eq. (7), a rigid body (Section 2.3): M dV/dt = F_fluid + M g, the fluid force F of eq. (8)
+// summed over its particles. Translation only, with a mask of the free axes (the paper's block
+// moves vertically only); held fixed until released (after the damping phase); stopped for good
+// once its bottom comes within `stop_gap` of the floor. How it moves is its BodyMotion
+// (body_motion.hpp): free under eq. (7) unless a prescribed motion is given.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/vec.hpp"
 
 namespace sph {
+
+template <int D>
+class BodyMotion;
 
 template <int D>
 struct RigidBody {
@@ -23,6 +27,8 @@ struct RigidBody {
   Vec<D> force = Vec<D>::Zero();      // fluid force of eq. (8) at the last evaluation [N, N/m in 2D]
   double floor = 0.0, stop_gap = 0.0; // stop when pos[up] - floor < stop_gap
   bool held = true, stopped = false;
+  std::shared_ptr<const BodyMotion<D>> motion;  // null: free, eq. (7)
+  double work_in = 0.0;  // work a prescribed motion has done on the fluid [J, J/m in 2D]
 
   bool moving() const { return !held && !stopped; }
 

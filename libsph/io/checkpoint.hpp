@@ -5,7 +5,7 @@
 //       current order, each in the element type the solver keeps it in
 //   /rates/{acc,xsph} (fluid particles x dim), /rates/drho (fluid particles): the rates of the last evaluation, which the
 //       next step starts from; /rates/tag_force (groups x dim)
-//   /bodies/{pos,vel,force} (bodies x dim), /bodies/{held,stopped}; /walls/active (gates)
+//   /bodies/{pos,vel,force} (bodies x dim), /bodies/{held,stopped,work_in}; /walls/active (gates)
 //   /monitors/{name,next}: each monitor's next sample time
 //   /series/{file,bytes,lines}: the mark of every CSV series (truncated to it on a restart)
 //   root attributes: format, dim, kernel, time, steps, alpha, pair_count, the run state
@@ -149,16 +149,16 @@ double bytes_of(const std::array<std::vector<T>, D>& a) {
 }  // namespace ckpt
 
 // Bytes of a checkpoint of `s` (uncompressed; an upper bound less a few kB).
-template <int D, class K>
-double checkpoint_bytes(const Simulation<D, K>& s) {
+template <int D>
+double checkpoint_bytes(const SolverState<D>& s) {
   using ckpt::bytes_of;
   const auto& P = s.P;
   return bytes_of(P.x) + bytes_of(P.v) + bytes_of(P.rho) + bytes_of(P.p) + bytes_of(P.m) + bytes_of(P.id) +
          bytes_of(P.kind) + bytes_of(P.tag) + bytes_of(s.acc) + bytes_of(s.xsph) + bytes_of(s.drho) + 65536.0;
 }
 
-template <int D, class K>
-void write_checkpoint(const std::string& path, const Simulation<D, K>& s, const CheckpointMeta& m, int deflate) {
+template <int D>
+void write_checkpoint(const std::string& path, const SolverState<D>& s, const CheckpointMeta& m, int deflate) {
   h5::write_atomically(path, [&](h5::File& f) {
     using ckpt::put;
     const auto& P = s.P;
@@ -176,7 +176,9 @@ void write_checkpoint(const std::string& path, const Simulation<D, K>& s, const 
     put(f, "/rates/tag_force", s.tag_force);
     std::vector<Vec<D>> pos, vel, force;
     std::vector<std::uint8_t> held, stopped, active;
+    std::vector<double> work_in;
     for (const auto& b : s.bodies) {
+      work_in.push_back(b.work_in);
       pos.push_back(b.pos);
       vel.push_back(b.vel);
       force.push_back(b.force);
@@ -189,11 +191,12 @@ void write_checkpoint(const std::string& path, const Simulation<D, K>& s, const 
     put(f, "/bodies/force", force);
     put(f, "/bodies/held", held);
     put(f, "/bodies/stopped", stopped);
+    put(f, "/bodies/work_in", work_in);
     for (const auto& w : s.walls) active.push_back(w.active ? 1 : 0);
     f.group("/walls");
     put(f, "/walls/active", active);
     f.attr("/", "dim", static_cast<std::int64_t>(D));
-    f.attr("/", "kernel", std::string(K::name));
+    f.attr("/", "kernel", std::string(kernel_name(s.prm.kernel)));
     f.attr("/", "time", s.time);
     f.attr("/", "steps", static_cast<std::int64_t>(s.steps));
     f.attr("/", "alpha", s.alpha);
@@ -204,15 +207,16 @@ void write_checkpoint(const std::string& path, const Simulation<D, K>& s, const 
 
 // Restore `s` (made from the same case file) to the checkpoint's state and return the rest.
 // Throws InputError naming the file when it is not a readable checkpoint of this case.
-template <int D, class K>
-CheckpointMeta read_checkpoint(const std::string& path, Simulation<D, K>& s) {
+template <int D>
+CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   const h5::File f = h5::File::open(path);
   CheckpointMeta m = read_meta(f);
   if (f.attr_int("/", "dim") != D)
     throw InputError(fmt::format("{}: a {}D checkpoint, the case is {}D", path, f.attr_int("/", "dim"), D));
-  if (f.attr_string("/", "kernel") != K::name)
+  const SolverState<D>& s = sim;
+  if (f.attr_string("/", "kernel") != kernel_name(s.prm.kernel))
     throw InputError(fmt::format("{}: written with kernel {}, the run uses {}", path, f.attr_string("/", "kernel"),
-                                 K::name));
+                                 kernel_name(s.prm.kernel)));
   using ckpt::get;
   using ckpt::get_into;
   const auto& P = s.P;
@@ -242,6 +246,8 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D, K>& s) {
   get_into(f, "/bodies/force", nbod, force);
   const auto held = get<std::uint8_t>(f, "/bodies/held", nbod);
   const auto stopped = get<std::uint8_t>(f, "/bodies/stopped", nbod);
+  // the work of prescribed motions (absent from checkpoints written before they existed: none)
+  const auto work_in = f.exists("/bodies/work_in") ? get<double>(f, "/bodies/work_in", nbod) : std::vector<double>(nbod, 0.0);
   get_into(f, "/rates/tag_force", s.tag_names.size(), tag_force);
   auto acc = s.acc;  // the solver's own types: get_into refuses a file of other element types
   auto xsph = s.xsph;
@@ -254,29 +260,31 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D, K>& s) {
   const std::int64_t steps = f.attr_int("/", "steps"), pairs = f.attr_int("/", "pair_count");
 
   // everything is read: only now change the solver (a bad file leaves it as it was)
-  s.adopt_particles(std::move(Q));
-  s.time = time;
-  s.steps = steps;
-  s.alpha = alpha;
-  for (std::size_t k = 0; k < nw; ++k) s.walls[k].active = active[k] != 0;
+  sim.adopt_particles(std::move(Q));
+  SolverState<D>& st = sim.restore_state();
+  st.time = time;
+  st.steps = steps;
+  st.alpha = alpha;
+  for (std::size_t k = 0; k < nw; ++k) st.walls[k].active = active[k] != 0;
   for (std::size_t k = 0; k < nbod; ++k) {
-    auto& b = s.bodies[k];
+    auto& b = st.bodies[k];
     b.pos = pos[k];
     b.vel = vel[k];
     b.held = held[k] != 0;
     b.stopped = stopped[k] != 0;
+    b.work_in = work_in[k];
   }
   // Rebuild what the solver derives from the particles (the neighbour grid, work arrays) with
   // an evaluation of the rates, then put back the saved rates: those of the last step, which
   // the next one starts from (at the checkpoint, v is a half kick past the one they were
   // evaluated with, so they cannot be recomputed).
-  s.compute_rates();
-  s.acc = std::move(acc);
-  s.xsph = std::move(xsph);
-  s.drho = std::move(drho);
-  s.tag_force = tag_force;
-  s.pair_count = pairs;
-  for (std::size_t k = 0; k < nbod; ++k) s.bodies[k].force = force[k];
+  sim.compute_rates();
+  st.acc = std::move(acc);
+  st.xsph = std::move(xsph);
+  st.drho = std::move(drho);
+  st.tag_force = tag_force;
+  st.pair_count = pairs;
+  for (std::size_t k = 0; k < nbod; ++k) st.bodies[k].force = force[k];
   return m;
 }
 

@@ -17,15 +17,16 @@
 #include "params/case_input.hpp"
 #include "io/output_error.hpp"
 #include "params/input_error.hpp"
-#include "solver/simulation.hpp"
+#include "kernel/kernel_kind.hpp"
+#include "solver/solver_state.hpp"
 
 namespace sph {
 
-template <int D, class K>
+template <int D>
 class Monitor {
  public:
   virtual ~Monitor() = default;
-  virtual void sample(const Simulation<D, K>& s) = 0;  // after a step; samples when the interval has passed
+  virtual void sample(const SolverState<D>& s) = 0;  // after a step; samples when the interval has passed
   virtual std::string describe() const = 0;            // one line for run.log
   virtual double next_sample() const = 0;              // time of the next sample (checkpoints)
   virtual void set_next_sample(double t) = 0;          // ... restored on a restart
@@ -40,13 +41,13 @@ class Monitor {
 // A value or "nan" (a dry probe or gauge).
 inline std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.6e}", v) : "nan"; }
 
-template <int D, class K>
-class ForceMonitorEntry final : public Monitor<D, K> {
+template <int D>
+class ForceMonitorEntry final : public Monitor<D> {
  public:
   ForceMonitorEntry(const std::string& name, const std::vector<std::string>& tags, const std::string& pattern,
                     double interval, const std::string& path, bool append)
-      : Monitor<D, K>(name), m_(name, tags, pattern, interval, path, append), pattern_(pattern) {}
-  void sample(const Simulation<D, K>& s) override { m_.sample(s.time, s.tag_force); }
+      : Monitor<D>(name), m_(name, tags, pattern, interval, path, append), pattern_(pattern) {}
+  void sample(const SolverState<D>& s) override { m_.sample(s.time, s.tag_force); }
   double next_sample() const override { return m_.next_sample(); }
   void set_next_sample(double t) override { m_.set_next_sample(t); }
   const CsvSeries& series() const override { return m_.series(); }
@@ -61,19 +62,19 @@ class ForceMonitorEntry final : public Monitor<D, K> {
 
 // Probe and gauge: sampled on the grid t = k * interval (the runner lands on output times, so
 // with the output interval the samples fall on the frames).
-template <int D, class K>
-class PointMonitor : public Monitor<D, K> {
+template <int D>
+class PointMonitor : public Monitor<D> {
  public:
   PointMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path,
                const std::string& header, bool append)
-      : Monitor<D, K>(name), point_(point), interval_(interval) {
+      : Monitor<D>(name), point_(point), interval_(interval) {
     try {
       out_ = CsvSeries(path, header, append);
     } catch (const OutputError& e) {
       throw InputError(fmt::format("[[monitor]] '{}': {}", name, e.what()));
     }
   }
-  void sample(const Simulation<D, K>& s) override {
+  void sample(const SolverState<D>& s) override {
     if (s.time + 1e-12 < next_) return;
     next_ = interval_ > 0 ? (std::floor(s.time / interval_ + 1e-9) + 1.0) * interval_ : s.time;
     std::string row = fmt::format("{:.6f}", s.time);
@@ -85,7 +86,7 @@ class PointMonitor : public Monitor<D, K> {
   const CsvSeries& series() const override { return out_; }
 
  protected:
-  virtual std::vector<double> values(const Simulation<D, K>& s) const = 0;
+  virtual std::vector<double> values(const SolverState<D>& s) const = 0;
   std::string where() const {
     std::string p;
     for (int d = 0; d < D; ++d) p += fmt::format("{}{:g}", d ? ", " : "", point_[d]);
@@ -96,34 +97,36 @@ class PointMonitor : public Monitor<D, K> {
   CsvSeries out_;
 };
 
-template <int D, class K>
-class ProbeMonitor final : public PointMonitor<D, K> {
+template <int D>
+class ProbeMonitor final : public PointMonitor<D> {
  public:
   ProbeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
-      : PointMonitor<D, K>(name, point, interval, path,
+      : PointMonitor<D>(name, point, interval, path,
                            D == 2 ? "time_s,vx_m_s,vy_m_s" : "time_s,vx_m_s,vy_m_s,vz_m_s", append) {}
   std::string describe() const override {
     return fmt::format("monitor '{}': velocity probe at {}", this->name_, this->where());
   }
 
  private:
-  std::vector<double> values(const Simulation<D, K>& s) const override {
-    const Vec<D> v = probe_velocity<D>(s.P, s.kernel(), s.prm.h, this->point_);
+  std::vector<double> values(const SolverState<D>& s) const override {
+    const Vec<D> v = visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
+      return probe_velocity<D>(s.P, W, s.prm.h, this->point_);
+    });
     return std::vector<double>(v.data(), v.data() + D);
   }
 };
 
-template <int D, class K>
-class GaugeMonitor final : public PointMonitor<D, K> {
+template <int D>
+class GaugeMonitor final : public PointMonitor<D> {
  public:
   GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
-      : PointMonitor<D, K>(name, point, interval, path, "time_s,eta_m", append) {}
+      : PointMonitor<D>(name, point, interval, path, "time_s,eta_m", append) {}
   std::string describe() const override {
     return fmt::format("monitor '{}': water-level gauge at {}", this->name_, this->where());
   }
 
  private:
-  std::vector<double> values(const Simulation<D, K>& s) const override {
+  std::vector<double> values(const SolverState<D>& s) const override {
     return {gauge_level<D>(s.P, s.prm.h, s.prm.dx, this->point_.data())};
   }
 };
@@ -131,16 +134,16 @@ class GaugeMonitor final : public PointMonitor<D, K> {
 // The monitors of a case, writing to dir/NAME.csv (append: going on with the files of a
 // restarted run). A probe or gauge with interval 0 samples at out_interval. Throws InputError
 // naming the monitor for a probe or gauge without a 'point'.
-template <int D, class K>
-std::vector<std::unique_ptr<Monitor<D, K>>> make_monitors(const CaseInput& in, const Simulation<D, K>& sim,
+template <int D>
+std::vector<std::unique_ptr<Monitor<D>>> make_monitors(const CaseInput& in, const SolverState<D>& sim,
                                                          const std::string& dir, double out_interval,
                                                          bool append = false) {
-  std::vector<std::unique_ptr<Monitor<D, K>>> out;
+  std::vector<std::unique_ptr<Monitor<D>>> out;
   for (const ParamSet& m : in.list("monitor")) {
     const std::string name = m.str("name"), type = m.str("type");
     const std::string path = dir + "/" + name + ".csv";
     if (type == "force") {
-      out.push_back(std::make_unique<ForceMonitorEntry<D, K>>(name, sim.tag_names, m.str("tag"), m.real("interval"),
+      out.push_back(std::make_unique<ForceMonitorEntry<D>>(name, sim.tag_names, m.str("tag"), m.real("interval"),
                                                               path, append));
       continue;
     }
@@ -150,9 +153,9 @@ std::vector<std::unique_ptr<Monitor<D, K>>> make_monitors(const CaseInput& in, c
     const double interval = m.real("interval") > 0 ? m.real("interval") : out_interval;
     const Vec<D> p = m.vec<D>("point");
     if (type == "probe")
-      out.push_back(std::make_unique<ProbeMonitor<D, K>>(name, p, interval, path, append));
+      out.push_back(std::make_unique<ProbeMonitor<D>>(name, p, interval, path, append));
     else
-      out.push_back(std::make_unique<GaugeMonitor<D, K>>(name, p, interval, path, append));
+      out.push_back(std::make_unique<GaugeMonitor<D>>(name, p, interval, path, append));
   }
   return out;
 }

@@ -26,11 +26,8 @@
 
 namespace sph {
 
-// From this many particles on the sort runs on all threads. Below it one thread is faster: the
-// sort's five barriers and the cross-core reads of the prefix sums cost more than the halved
-// loops save. Measured on 2 cores, neighbour phase of 1708 steps of the 2D solitary case (6.2 k
-// particles) on 2 threads: 0.118-0.131 s with the 2-thread sort, 0.082-0.098 s with the
-// 1-thread one; of 113 steps of the 3D dam break (100 k): 0.045-0.061 s against 0.056-0.083 s.
+// From this many particles on the sort runs on all threads; below it one thread is faster (its
+// five barriers cost more than the halved loops save: pipelines/bench/README.md).
 constexpr std::size_t kSortParallelMin = 32768;
 
 // The contiguous share [lo, hi) of n items of thread t out of T (the split of the solver's

@@ -10,7 +10,7 @@
 
 #include "params/case_input.hpp"
 #include "solver/runner.hpp"
-#include "solver/simulation.hpp"
+#include "solver/solver_state.hpp"
 
 namespace sph {
 
@@ -20,13 +20,13 @@ struct ActiveModule {
   std::string detail;  // what it is in this case ("" when inactive)
 };
 
-template <int D, class K>
-std::vector<ActiveModule> active_modules(const Simulation<D, K>& sim, const CaseInput& in, const RunOptions& opt) {
+template <int D>
+std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseInput& in, const RunOptions& opt) {
   std::vector<ActiveModule> m;
   auto add = [&](std::string name, bool on, std::string detail) { m.push_back({std::move(name), on, on ? detail : ""}); };
   const std::size_t nf = sim.P.count(Kind::Fluid), nb = sim.P.count(Kind::Boundary), nbody = sim.P.count(Kind::Body);
   add("dimension", true, fmt::format("{}D{}", D, D == 2 ? " (per unit width)" : ""));
-  add("kernel", true, fmt::format("{} (support 2h, h = {:g} m, h/dx = {:g})", K::name, sim.prm.h, sim.prm.h / sim.prm.dx));
+  add("kernel", true, fmt::format("{} (support 2h, h = {:g} m, h/dx = {:g})", kernel_name(sim.prm.kernel), sim.prm.h, sim.prm.h / sim.prm.dx));
   add("fluid", true, fmt::format("{} particles", nf));
   std::size_t planes = 0, patches = 0, gates = 0;
   for (const auto& w : sim.walls) {

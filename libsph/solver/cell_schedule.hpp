@@ -5,8 +5,7 @@
 // of neighbouring rows like the one-thread sweep, so its data stay in its own cache. It takes its
 // run chunk by chunk from the front; once done it takes chunks from the back of the other runs
 // (work stealing), so an uneven run (a splash, a dense corner) does not leave a thread idle.
-// Measured on the 3D dam break, 2 threads: the pair passes scaled 1.96x, against 1.7x with
-// interleaved chunks handed out dynamically (each thread then lost the rows its neighbour swept).
+// (Contiguous runs scale better than interleaved dynamic chunks: pipelines/bench/README.md.)
 // The chunks are fixed blocks of cells whatever the thread count (a run is a range of whole
 // chunks), so that sums accumulated per chunk and added in chunk order are the same bits on any
 // number of threads.

@@ -10,24 +10,11 @@
 
 #include "io/frame.hpp"
 #include "solver/progress.hpp"
+#include "solver/run_options.hpp"
 #include "solver/run_state.hpp"
 #include "solver/simulation.hpp"
 
 namespace sph {
-
-struct RunOptions {
-  double t_end = 1.0, out_interval = 0.05;
-  bool damping = true, damping_frames = false;
-  double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
-  double damp_atol = 0.1;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
-  bool progress = true;
-  std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
-  std::vector<std::string> fields = frame_fields();  // frame fields (x, id, kind always written)
-  int compression = 4;                                // deflate level of the frames (0: none)
-  std::int64_t checkpoint_steps = 0;  // a checkpoint every this many steps (sim.steps); 0: none
-  double checkpoint_wall_s = 0;       // ... and every this many wall-clock seconds; 0: none
-};
 
 struct RunResult {
   bool ok = true;
@@ -45,8 +32,8 @@ struct RunResult {
 
 // A frame of the solver's state with the given fields (x, id and kind always), as a view of
 // its arrays (what the run writes: no copy of them).
-template <int D, class K>
-FrameView frame_view(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
+template <int D>
+FrameView frame_view(const SolverState<D>& s, const std::vector<std::string>& fields = frame_fields()) {
   FrameView f;
   f.dim = D;
   f.time = s.time;
@@ -67,27 +54,27 @@ FrameView frame_view(const Simulation<D, K>& s, const std::vector<std::string>& 
 }
 
 // A frame of the solver's state with the given fields (x, id and kind always), as a copy.
-template <int D, class K>
-Frame to_frame(const Simulation<D, K>& s, const std::vector<std::string>& fields = frame_fields()) {
+template <int D>
+Frame to_frame(const SolverState<D>& s, const std::vector<std::string>& fields = frame_fields()) {
   return frame_of(frame_view(s, fields));
 }
 
-template <int D, class K>
+template <int D>
 struct RunHooks {
-  std::function<void(const Simulation<D, K>&)> on_step;   // after every step of the main phase (monitors)
-  std::function<void(const Simulation<D, K>&)> on_frame;  // after every frame (main phase)
+  std::function<void(const SolverState<D>&)> on_step;   // after every step of the main phase (monitors)
+  std::function<void(const SolverState<D>&)> on_frame;  // after every frame (main phase)
   // Write a checkpoint of the solver and the run state (called between steps when one is due).
-  std::function<void(const Simulation<D, K>&, const RunState&)> checkpoint;
+  std::function<void(const SolverState<D>&, const RunState&)> checkpoint;
   // Polled after every step: true stops the run there, after a checkpoint (SIGINT, SIGTERM).
   std::function<bool()> stop_requested;
   // after every step (damping phase too): a reason to stop the run, or nothing (stability_guard.hpp)
-  std::function<std::optional<std::string>(const Simulation<D, K>&)> check;
+  std::function<std::optional<std::string>(const SolverState<D>&)> check;
 };
 
 // The run from the start, or from `resume` (a state saved by the checkpoint hook, with the
 // solver restored to the same step): the loop then goes on exactly as it would have.
-template <int D, class K>
-RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D, K>& hooks = {},
+template <int D>
+RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& hooks = {},
                    const RunState* resume = nullptr) {
   RunResult res;
   Progress prog(o.progress);
@@ -98,8 +85,8 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     st.alpha_normal = sim.alpha;
     st.phase = RunState::Phase::Damping;
     if (o.damping) {
-      sim.alpha = o.damp_alpha;
-      sim.time = -o.damp_max;  // damping runs in negative time; reset to 0 when it ends
+      sim.set_viscosity(o.damp_alpha);
+      sim.set_time(-o.damp_max);  // damping runs in negative time; reset to 0 when it ends
       st.damp_t0 = sim.time;
       st.next_out = st.damp_t0;
     }
@@ -158,18 +145,17 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
     // viscous drag can balance a pressure imbalance that a creeping particle still carries.
     // Checked every kCheckInterval of simulated time (two extra rate evaluations each; the time
     // of the next check is part of the run state, so that a restart checks at the same steps).
-    // Measured in a 2D tank (h = 0.01) with Wendland C2: stopped at the first small RMS speed
-    // (0.25 s), 2.0 % of sqrt(g d) after release; with a_tol = 0.1 m/s^2 (1.05 s), 0.22 %.
+    // (Why the acceleration test matters, measured: pipelines/bench/README.md.)
     constexpr double kCheckInterval = 0.01;  // [s]
     auto settled = [&] {
-      if (sim.rms_speed() >= o.damp_vtol) return false;
+      if (rms_speed(sim) >= o.damp_vtol) return false;
       if (o.damp_atol <= 0) return true;
       if (sim.time < st.damp_next_check) return false;
       st.damp_next_check = sim.time + kCheckInterval;
-      sim.alpha = st.alpha_normal;
+      sim.set_viscosity(st.alpha_normal);
       sim.compute_rates();
-      const double a = sim.max_accel();
-      sim.alpha = o.damp_alpha;
+      const double a = max_accel(sim);
+      sim.set_viscosity(o.damp_alpha);
       sim.compute_rates();
       return a < o.damp_atol;
     };
@@ -188,21 +174,21 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       sim.step(dt);
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       ++st.damping_steps;
-      if (auto bad = sim.check_state()) return fail("during the damping phase: " + *bad);
+      if (auto bad = check_state(sim)) return fail("during the damping phase: " + *bad);
       if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
       if (between_steps()) return finish();
     }
     st.damping_time = sim.time - t0;
-    sim.alpha = st.alpha_normal;
+    sim.set_viscosity(st.alpha_normal);
     sim.compute_rates();  // rates with the normal viscosity
-    st.damp_end_rms = sim.rms_speed();
-    st.damp_end_accel = sim.max_accel();
+    st.damp_end_rms = rms_speed(sim);
+    st.damp_end_accel = max_accel(sim);
   }
   if (st.phase == RunState::Phase::Damping) {  // start of the main phase: t = 0
     sim.release_bodies();
     sim.open_gates();
-    sim.time = 0.0;
+    sim.set_time(0.0);
     st.phase = RunState::Phase::Main;
     st.main_start_steps = sim.steps;
     st.next_out = 0.0;
@@ -228,7 +214,7 @@ RunResult run_case(Simulation<D, K>& sim, const RunOptions& o, const RunHooks<D,
       }));
       st.removed_mass += mass;
     }
-    if (auto bad = sim.check_state()) return fail(*bad);
+    if (auto bad = check_state(sim)) return fail(*bad);
     if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail(*bad);
     if (hooks.on_step) hooks.on_step(sim);
     if (sim.time >= st.next_out - 1e-12) {

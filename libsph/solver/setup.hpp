@@ -25,6 +25,7 @@ SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
   p.dt_fixed = in["time"].real("dt");
   p.dom_min = in["domain"].vec<D>("min");
   p.dom_max = in["domain"].vec<D>("max");
+  p.kernel = kernel_kind(in["physics"].str("kernel"));
   return p;
 }
 

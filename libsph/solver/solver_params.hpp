@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "core/vec.hpp"
+#include "kernel/kernel_kind.hpp"
 
 namespace sph {
 
@@ -15,6 +16,7 @@ struct SolverParams {
   double D_rep = 0.0, r0 = 0.01;  // eq. (6)
   double cfl = 0.25, force_factor = 0.25, dt_fixed = 0.0;
   Vec<D> dom_min = Vec<D>::Constant(-1e30), dom_max = Vec<D>::Constant(1e30);
+  KernelKind kernel = KernelKind::CubicSpline;
 };
 
 }  // namespace sph

@@ -13,7 +13,8 @@
 //     potential, elastic, wall potential, and the rigid bodies) must not exceed its value at
 //     t = 0 by more than energy_margin * E_s, with E_s the energy scale of the case: the
 //     potential energy of fluid and bodies above the lowest fluid particle plus the initial
-//     kinetic energy. Nothing feeds a case with energy (no inflow): a rise is numerical.
+//     kinetic energy. Nothing else feeds a case with energy (no inflow): the work of prescribed bodies is
+//     subtracted (EnergyBudget::input), any other rise is numerical.
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -23,7 +24,8 @@
 #include <fmt/format.h>
 
 #include "solver/energy_budget.hpp"
-#include "solver/simulation.hpp"
+#include "core/vec_format.hpp"
+#include "solver/solver_state.hpp"
 #include "solver/stability_limit.hpp"
 
 namespace sph {
@@ -35,13 +37,13 @@ struct StabilityGuardOptions {
   int energy_every = 20;        // steps between energy evaluations (each loops over all particles)
 };
 
-template <int D, class K>
+template <int D>
 class StabilityGuard {
  public:
   explicit StabilityGuard(StabilityGuardOptions o = {}) : o_(o) {}
 
   // A reason to stop the run, or nothing. Call after every step (damping phase included).
-  std::optional<std::string> check(const Simulation<D, K>& s) {
+  std::optional<std::string> check(const SolverState<D>& s) {
     if (auto bad = check_oscillation(s)) return bad;
     if (s.time >= 0 && (!started_ || s.steps % o_.energy_every == 0)) return check_energy(s);
     return std::nullopt;
@@ -49,7 +51,7 @@ class StabilityGuard {
 
   // The most likely cause of a blow-up (stability_limit.hpp), from the largest fluid speed seen
   // before it.
-  std::string cause(const Simulation<D, K>& s) const { return blowup_cause(s.prm, vmax_); }
+  std::string cause(const SolverState<D>& s) const { return blowup_cause(s.prm, vmax_); }
 
   // Figures of the run so far (for logs and tests).
   double max_speed() const { return vmax_; }
@@ -73,16 +75,16 @@ class StabilityGuard {
   double vmax_ = 0;  // largest fluid speed at the checks that passed
   bool started_ = false;
   double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
-  CellList<D> energy_cells_;  // kept between the energy checks (no allocation once grown)
+  RepulsiveParticles<D> energy_cells_;  // kept between the energy checks (no allocation once grown)
 
   // The solver's drift keeps the record (density_oscillation.hpp); the guard reads its last step.
-  std::optional<std::string> check_oscillation(const Simulation<D, K>& s) {
+  std::optional<std::string> check_oscillation(const SolverState<D>& s) {
     const OscillationStep& o = s.oscillation();
     longest_ = std::max(longest_, o.longest);
     if (o.loud_streak >= o_.osc_steps) {
       std::string where;
       for (std::size_t i = 0; i < s.fluid_count(); ++i)
-        if (s.P.id[i] == o.loud_id) where = " at (" + Simulation<D, K>::fmt_vec(s.P.pos(i)) + ")";
+        if (s.P.id[i] == o.loud_id) where = " at (" + format_position<D>(s.P.pos(i)) + ")";
       return fmt::format("the density of fluid particle {}{} flipped the sign of its step-to-step change "
                          "and grew for {} steps in a row, to {:+.3g} kg/m^3 per step at t = {:.6f} s: a growing "
                          "oscillation, the signature of a time step above the stability limit",
@@ -93,11 +95,11 @@ class StabilityGuard {
     return std::nullopt;
   }
 
-  std::optional<std::string> check_energy(const Simulation<D, K>& s) {
+  std::optional<std::string> check_energy(const SolverState<D>& s) {
     const EnergyBudget e = energy_budget(s, energy_cells_);
     if (!started_) {
       started_ = true;
-      e0_ = e.total();
+      e0_ = e.created();
       double zmin = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < s.P.size(); ++i)
         if (s.is_fluid(i)) zmin = std::min(zmin, s.P.x[up_axis<D>()][i]);
@@ -110,7 +112,7 @@ class StabilityGuard {
       scale_ = (e.potential - m_fluid * s.prm.g * zmin) + (e.bodies - m_body * s.prm.g * zmin) + e.kinetic;
       return std::nullopt;
     }
-    const double rise = e.total() - e0_;
+    const double rise = e.created() - e0_;
     max_rise_ = std::max(max_rise_, rise);
     if (scale_ > 0 && rise > o_.energy_margin * scale_)
       return fmt::format("the mechanical energy rose by {:.4g} J{} ({:.1f} % of the energy scale {:.4g} J{}, limit "

@@ -65,12 +65,13 @@ void compare(double delta, unsigned seed) {
   prm.D_rep = 5 * 9.8 * 0.2;
   prm.r0 = dx;
   prm.delta = delta;
+  prm.kernel = std::is_same_v<K, sph::WendlandC2<D>> ? sph::KernelKind::WendlandC2 : sph::KernelKind::CubicSpline;
   prm.alpha = 0.3;  // large, so that the viscosity term matters in the comparison
   std::vector<sph::AnalyticWall<D>> walls(1);
   walls[0].point = sph::Vec<D>::Zero();
   walls[0].normal = sph::Vec<D>::UnitX();  // the left wall, tag 2
   walls[0].tag = 2;
-  sph::Simulation<D, K> sim(random_particles<D>(seed, D == 3 ? 9 : 24, dx), walls, prm, {"a", "b", "left"});
+  sph::Simulation<D> sim(random_particles<D>(seed, D == 3 ? 9 : 24, dx), walls, prm, {"a", "b", "left"});
   // evaluate twice so that the continuity pass sees non-zero XSPH velocities of the last evaluation
   std::vector<sph::Vec<D>> old(sim.P.size(), sph::Vec<D>::Zero());
   for (std::size_t i = 0; i < sim.fluid_count(); ++i)

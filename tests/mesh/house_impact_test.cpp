@@ -19,7 +19,7 @@ TEST(HouseImpact, CoarseTraditionalForcesRiseWhenTheWaveArrives) {
   ASSERT_FALSE(roof.empty());
   double early = 0, fx_max = -1e9, fx_min = 1e9, t_peak = 0, fz_max = -1e9;
   bool finite = true;
-  sph::RunHooks<3, sph::CubicSpline<3>> hooks;
+  sph::RunHooks<3> hooks;
   hooks.on_step = [&](const auto& sim) {
     sph::Vec<3> ff = sph::Vec<3>::Zero(), fr = sph::Vec<3>::Zero();
     for (int t : front) ff += sim.tag_force[t];

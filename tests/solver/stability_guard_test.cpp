@@ -23,13 +23,13 @@ std::string still_tank(double end) {
 TEST(EnergyBudget, WallPotentialIsTheIntegralOfTheRepulsiveForce) {
   const double D = 10.0, r0 = 0.02;
   const sph::RepulsiveForce f{D, r0};
-  EXPECT_DOUBLE_EQ(sph::repulsive_potential(D, r0, r0), 0.0);
-  EXPECT_DOUBLE_EQ(sph::repulsive_potential(D, r0, 2 * r0), 0.0);
+  EXPECT_DOUBLE_EQ(f.potential(r0), 0.0);
+  EXPECT_DOUBLE_EQ(f.potential(2 * r0), 0.0);
   for (double r : {0.3 * r0, 0.5 * r0, 0.8 * r0, 0.95 * r0}) {
     const double e = 1e-7;
-    const double dphi = (sph::repulsive_potential(D, r0, r + e) - sph::repulsive_potential(D, r0, r - e)) / (2 * e);
+    const double dphi = (f.potential(r + e) - f.potential(r - e)) / (2 * e);
     EXPECT_NEAR(-dphi, f.magnitude(r), 1e-5 * f.magnitude(r)) << r;
-    EXPECT_GT(sph::repulsive_potential(D, r0, r), 0.0);
+    EXPECT_GT(f.potential(r), 0.0);
   }
 }
 
@@ -45,10 +45,10 @@ TEST(EnergyBudget, KeptGridGivesTheSameBudget) {
   c.opt.out_dir.clear();
   ASSERT_GT(c.sim->P.size(), c.sim->fluid_count());  // boundary particles: the block's
   const double z0 = c.sim->bodies.at(0).pos[1];
-  sph::CellList<2> kept;
+  sph::RepulsiveParticles<2> kept;
   int checks = 0;
   double wall_max = 0;
-  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  sph::RunHooks<2> hooks;
   hooks.on_step = [&](const auto& s) {
     if (s.steps % 25) return;
     const sph::EnergyBudget a = sph::energy_budget(s, kept), b = sph::energy_budget(s);
@@ -71,8 +71,8 @@ TEST(EnergyBudget, KeptGridGivesTheSameBudget) {
 TEST(StabilityGuard, StillWaterPasses) {
   sph::test::CaseRun<2> c(still_tank(1.0));
   c.opt.out_dir.clear();
-  sph::StabilityGuard<2, sph::CubicSpline<2>> guard;
-  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  sph::StabilityGuard<2> guard;
+  sph::RunHooks<2> hooks;
   hooks.check = [&](const auto& s) { return guard.check(s); };
   const auto r = sph::run_case(*c.sim, c.opt, hooks);
   EXPECT_TRUE(r.ok) << r.error;
@@ -88,8 +88,8 @@ TEST(StabilityGuard, EnergyCreationStopsTheRun) {
   sph::test::CaseRun<2> c(still_tank(1.0));
   c.opt.out_dir.clear();
   auto& sim = *c.sim;
-  sph::StabilityGuard<2, sph::CubicSpline<2>> guard;
-  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  sph::StabilityGuard<2> guard;
+  sph::RunHooks<2> hooks;
   hooks.check = [&](const auto& s) {
     if (s.time > 0.1) {
       sim.scale_fluid_velocity(1.02);

@@ -44,13 +44,13 @@ inline StabilityReport run_stability(const std::string& file, const std::vector<
   c.opt.out_dir.clear();
   StabilityReport r;
   r.fluid0 = s.P.count(Kind::Fluid);
-  r.mass0 = s.fluid_mass();
+  r.mass0 = sph::fluid_mass(s);
   std::vector<Vec<2>> body_size;
   for (const ParamSet& b : c.in.list("body")) body_size.push_back(b.vec<2>("max") - b.vec<2>("min"));
-  StabilityGuard<2, CubicSpline<2>> guard;
+  StabilityGuard<2> guard;
   bool started = false;
   double ef0 = 0, eb0 = 0;
-  auto energy = [&](const Simulation<2, CubicSpline<2>>& sim) {
+  auto energy = [&](const SolverState<2>& sim) {
     const EnergyBudget e = energy_budget(sim);
     if (!started) {
       started = true;
@@ -73,8 +73,8 @@ inline StabilityReport run_stability(const std::string& file, const std::vector<
   auto violation = [&](long& counter, const std::string& what) {
     if (counter++ == 0 && r.first_violation.empty()) r.first_violation = what;
   };
-  RunHooks<2, CubicSpline<2>> hooks;
-  hooks.check = [&](const Simulation<2, CubicSpline<2>>& sim) {
+  RunHooks<2> hooks;
+  hooks.check = [&](const SolverState<2>& sim) {
     const auto& P = sim.P;
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (!sim.is_fluid(i)) continue;
@@ -111,7 +111,7 @@ inline StabilityReport run_stability(const std::string& file, const std::vector<
   r.steps = res.steps + res.damping_steps;
   r.fluid1 = s.P.count(Kind::Fluid);
   r.removed = res.removed;
-  r.mass1 = s.fluid_mass() + res.removed_mass;
+  r.mass1 = sph::fluid_mass(s) + res.removed_mass;
   r.longest_streak = guard.longest_streak();
   std::printf("%s: ok %d, t = %.3f s, %lld steps, wall %.1f s; fluid %zu -> %zu, mass %.6g -> %.6g; violations "
               "%ld non-finite, %ld behind walls, %ld inside bodies; energy at t = 0 %.2f J/m, scale %.1f J/m, "

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "case_builder.hpp"
-#include "kernel/cubic_spline.hpp"
 #include "params/case_schema.hpp"
 #include "solver/runner.hpp"
 #include "solver/setup.hpp"
@@ -19,12 +18,12 @@ inline std::string tank_walls_2d(double length) {
          "[[wall]]\npoint = [" + std::to_string(length) + ", 0]\nnormal = [-1, 0]\ntag = \"right\"\n";
 }
 
-// K must be the case's physics.kernel (cubic spline, the paper's, by default).
-template <int D, class K = CubicSpline<D>>
+// The solver of a case (its physics.kernel, the cubic spline by default).
+template <int D>
 struct CaseRun {
   CaseInput in;
   CaseData<D> data;
-  std::unique_ptr<Simulation<D, K>> sim;
+  std::unique_ptr<Simulation<D>> sim;
   RunOptions opt;
 
   explicit CaseRun(const std::string& toml) : CaseRun(parse_case_text(toml, "test.toml", case_schema())) {}
@@ -38,10 +37,8 @@ struct CaseRun {
         }()) {}
 
   explicit CaseRun(CaseInput input) : in(std::move(input)) {
-    if (in["physics"].str("kernel") != K::name)
-      throw std::invalid_argument("CaseRun: the case asks for kernel " + in["physics"].str("kernel") + ", not " + K::name);
     data = build_case<D>(in);
-    sim = std::make_unique<Simulation<D, K>>(data.particles, data.walls, solver_params<D>(in, data),
+    sim = std::make_unique<Simulation<D>>(data.particles, data.walls, solver_params<D>(in, data),
                                                          data.tags, data.bodies);
     opt = run_options(in);
     opt.progress = false;

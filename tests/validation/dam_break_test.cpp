@@ -66,7 +66,7 @@ max = [0.1, 0.2]
     return xf;
   };
   sph::FrontCurve sim{{0.0, front() / a}};
-  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  sph::RunHooks<2> hooks;
   hooks.on_step = [&](const auto& st) { sim.emplace_back(st.time * std::sqrt(2 * g / a), front() / a); };
   const auto r = sph::run_case(s, c.opt, hooks);
   EXPECT_TRUE(r.ok) << r.error;

@@ -20,7 +20,7 @@ TEST(FloodWave, ColumnForceRisesWhenTheBoreArrives) {
   ASSERT_EQ(ids.size(), 1u);
   double before = 0, after = 0, t_arrive = -1;
   int nb = 0, na = 0;
-  sph::RunHooks<3, sph::CubicSpline<3>> hooks;
+  sph::RunHooks<3> hooks;
   hooks.on_step = [&](const auto& sim) {
     const double fx = sim.tag_force[ids[0]][0];
     if (sim.time < 0.1) {

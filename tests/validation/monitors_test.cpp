@@ -85,9 +85,9 @@ class StillTank : public ::testing::Test {
     sph::test::CaseRun<2> c(kTank);
     auto& s = *c.sim;
     c.opt.out_dir.clear();
-    mass_ = s.fluid_mass();
+    mass_ = sph::fluid_mass(s);
     auto mons = sph::make_monitors<2>(c.in, s, dir_, c.opt.out_interval);
-    sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+    sph::RunHooks<2> hooks;
     hooks.on_step = [&](const auto& sim) {
       for (auto& m : mons) m->sample(sim);
     };
@@ -245,7 +245,7 @@ max = [0.5, 0.5]
     }
   ASSERT_GT(inside, 0u);
   const std::size_t nf0 = s.P.count(sph::Kind::Fluid), n0 = s.P.size();
-  const double m0 = s.fluid_mass();
+  const double m0 = sph::fluid_mass(s);
   const auto r = sph::run_case(s, c.opt);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.steps, 1);
@@ -253,7 +253,7 @@ max = [0.5, 0.5]
   EXPECT_EQ(s.P.count(sph::Kind::Fluid), nf0 - inside);
   EXPECT_EQ(s.P.size(), n0 - inside);
   EXPECT_NEAR(r.removed_mass, m_in, 1e-12 * m0);
-  EXPECT_NEAR(s.fluid_mass() + r.removed_mass, m0, 1e-12 * m0);
+  EXPECT_NEAR(sph::fluid_mass(s) + r.removed_mass, m0, 1e-12 * m0);
   for (std::size_t i = 0; i < s.P.size(); ++i)
     if (s.is_fluid(i)) {
       EXPECT_LT(s.P.x[0][i], 0.305);

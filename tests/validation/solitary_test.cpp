@@ -23,10 +23,10 @@ SolitaryResult run_solitary(double mass) {
                           {"resolution.h=0.02", "time.end=1.3", "body.mass=" + std::to_string(mass)});
   auto& s = *c.sim;
   SolitaryResult r;
-  r.mass0 = s.fluid_mass();
+  r.mass0 = sph::fluid_mass(s);
   std::vector<sph::CrestSample> crests;
   double next = 0.0;
-  sph::RunHooks<2, sph::CubicSpline<2>> hooks;
+  sph::RunHooks<2> hooks;
   hooks.on_step = [&](const auto& sim) {
     if (sim.time + 1e-12 < next) return;
     next += 0.02;
@@ -37,7 +37,7 @@ SolitaryResult run_solitary(double mass) {
   r.wave = sph::summarize_wave(crests, 1.0, 2.4, 0.05 * d);
   r.block_bottom = s.bodies.at(0).pos[1];
   r.stopped = s.bodies.at(0).stopped;
-  r.mass1 = s.fluid_mass();
+  r.mass1 = sph::fluid_mass(s);
   std::printf("M = %.1f kg, h = %.2f: A/d = %.3f over %d frames, celerity %.3f m/s (eq. 10: %.3f), block bottom "
               "%.4f m (stopped %d)\n", mass, h, r.wave.A / d, r.wave.frames_in_window, r.wave.celerity,
               sph::solitary::celerity(r.wave.A, d, 9.8), r.block_bottom, r.stopped);

@@ -65,23 +65,23 @@ template <int D, class K>
 Stillness still_water(double h, double end, const std::string& lattice = "square", double h_over_dx = 1.0,
                       double delta = 0.0, const Preparation& prep = {}) {
   const double d = 0.21, g = 9.8, rho0 = 1000;
-  sph::test::CaseRun<D, K> c(tank(D, h, end, K::name, lattice, h_over_dx, delta, prep));
+  sph::test::CaseRun<D> c(tank(D, h, end, K::name, lattice, h_over_dx, delta, prep));
   auto& s = *c.sim;
   const std::size_t n0 = s.P.size();
-  const double m0 = s.fluid_mass();
+  const double m0 = sph::fluid_mass(s);
   double vmax = 0, rms_sum = 0, p99max = 0;
   long steps = 0;
   std::vector<double> speed;
   c.opt.out_dir.clear();
-  sph::RunHooks<D, K> hooks;
+  sph::RunHooks<D> hooks;
   hooks.on_step = [&](const auto& sim) {
     speed.resize(sim.fluid_count());
     for (std::size_t i = 0; i < speed.size(); ++i) speed[i] = sim.P.vel(i).norm();
     const auto k99 = speed.begin() + static_cast<long>(0.99 * (speed.size() - 1));
     std::nth_element(speed.begin(), k99, speed.end());
     p99max = std::max(p99max, *k99);
-    vmax = std::max(vmax, sim.max_speed());
-    rms_sum += sim.rms_speed();
+    vmax = std::max(vmax, sph::max_speed(sim));
+    rms_sum += sph::rms_speed(sim);
     ++steps;
   };
   const auto r = sph::run_case(s, c.opt, hooks);
@@ -89,7 +89,7 @@ Stillness still_water(double h, double end, const std::string& lattice = "square
   if (!r.ok) return {};
   EXPECT_NEAR(s.time, end, 1e-9);
   EXPECT_EQ(s.P.size(), n0);
-  EXPECT_DOUBLE_EQ(s.fluid_mass(), m0);
+  EXPECT_DOUBLE_EQ(sph::fluid_mass(s), m0);
   // no particle on the wrong side of a wall, none above the water by more than a spacing
   for (std::size_t i = 0; i < s.P.size(); ++i) {
     const auto r = s.P.pos(i);
@@ -187,7 +187,7 @@ TEST(StillWater, DampingEndsAtStaticEquilibrium) {
   auto run = [](const std::string& a_tol) {
     std::string toml = tank(2, 0.02, 0.0, "wendland_c2", "square", 1.0, 0.0);
     toml.replace(toml.find("[damping]\n"), 10, "[damping]\na_tol = " + a_tol + "\n");
-    sph::test::CaseRun<2, sph::WendlandC2<2>> c(toml);
+    sph::test::CaseRun<2> c(toml);
     c.opt.out_dir.clear();
     return sph::run_case(*c.sim, c.opt);
   };

@@ -1,0 +1,92 @@
+#pragma once
+// The CSV series a run writes as it goes: RUN/energy.csv (a row per frame), RUN/bodies.csv (a row
+// per body and step), RUN/monitors/NAME.csv (monitor/monitors.hpp); their hooks for the runner,
+// and their marks and clocks for a checkpoint (and restored from one).
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/checkpoint.hpp"
+#include "io/csv_series.hpp"
+#include "monitor/monitors.hpp"
+#include "params/input_error.hpp"
+#include "solver/diagnostics.hpp"
+#include "solver/runner.hpp"
+
+namespace sph {
+
+template <int D>
+class RunSeries {
+ public:
+  // append: going on with the files of a restarted run (whose checkpoint `ck` names the monitors
+  // and their next sample times; ck_path for messages).
+  RunSeries(const CaseInput& in, const SolverState<D>& sim, const std::string& run_dir, double out_interval,
+            const CheckpointMeta* ck, const std::string& ck_path)
+      : run_dir_(run_dir) {
+    namespace fs = std::filesystem;
+    const fs::path out(run_dir);
+    const bool append = ck != nullptr;
+    energy_ = CsvSeries((out / "energy.csv").string(),
+                        "time_s,kinetic,potential,fluid_mass,max_speed_m_s,fluid_particles", append);
+    if (!sim.bodies.empty()) {
+      std::string header = "time_s,body";
+      const char* ax[] = {"x", "y", "z"};
+      for (const char* q : {"pos", "vel", "force"})
+        for (int d = 0; d < D; ++d) header += fmt::format(",{}_{}", q, ax[d]);
+      bodies_ = CsvSeries((out / "bodies.csv").string(), header + ",stopped", append);
+    }
+    if (!in.list("monitor").empty()) fs::create_directories(out / "monitors");
+    monitors_ = make_monitors<D>(in, sim, (out / "monitors").string(), out_interval, append);
+    if (ck) resume(*ck, ck_path);
+  }
+
+  // The runner's hooks: energy.csv at each frame, bodies and monitors after each step.
+  void attach(RunHooks<D>& hooks) {
+    hooks.on_frame = [this](const SolverState<D>& s) {
+      energy_.row(fmt::format("{:.6f},{:.8e},{:.8e},{:.8e},{:.6e},{}", s.time, kinetic_energy(s),
+                              potential_energy(s), fluid_mass(s), max_speed(s), s.P.count(Kind::Fluid)));
+    };
+    hooks.on_step = [this](const SolverState<D>& s) {
+      for (const auto& b : s.bodies) {
+        std::string row = fmt::format("{:.6f},{}", s.time, b.name);
+        for (const auto* v : {&b.pos, &b.vel, &b.force})
+          for (int d = 0; d < D; ++d) row += fmt::format(",{:.8e}", (*v)[d]);
+        bodies_.row(row + (b.stopped ? ",1" : ",0"));
+      }
+      for (auto& m : monitors_) m->sample(s);
+    };
+  }
+  // Every series' mark, and each monitor's name and next sample time, into a checkpoint's meta.
+  void mark(CheckpointMeta& m) const {
+    m.series.push_back(energy_.mark(run_dir_));
+    if (bodies_.is_open()) m.series.push_back(bodies_.mark(run_dir_));
+    for (const auto& mon : monitors_) {
+      m.monitor_names.push_back(mon->name());
+      m.monitor_next.push_back(mon->next_sample());
+      m.series.push_back(mon->series().mark(run_dir_));
+    }
+  }
+  const std::vector<std::unique_ptr<Monitor<D>>>& monitors() const { return monitors_; }
+
+ private:
+  void resume(const CheckpointMeta& ck, const std::string& ck_path) {
+    if (ck.monitor_names.size() != monitors_.size())
+      throw InputError(fmt::format("{}: {} monitors, the case has {}", ck_path, ck.monitor_names.size(),
+                                   monitors_.size()));
+    for (std::size_t k = 0; k < monitors_.size(); ++k) {
+      if (ck.monitor_names[k] != monitors_[k]->name())
+        throw InputError(fmt::format("{}: monitor {} is '{}', the case's is '{}'", ck_path, k, ck.monitor_names[k],
+                                     monitors_[k]->name()));
+      monitors_[k]->set_next_sample(ck.monitor_next[k]);
+    }
+  }
+
+  std::string run_dir_;
+  CsvSeries energy_, bodies_;
+  std::vector<std::unique_ptr<Monitor<D>>> monitors_;
+};
+
+}  // namespace sph

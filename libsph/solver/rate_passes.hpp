@@ -1,0 +1,42 @@
+#pragma once
+// The two pair passes of the solver, for the kernel of the run: chosen once (rate_passes()),
+// compiled once per dimension (rate_passes_2d.cpp, rate_passes_3d.cpp), so that nothing else is a
+// template of the kernel.
+#include <array>
+#include <vector>
+
+#include "boundary/repulsive_particles.hpp"
+#include "boundary/repulsive_walls.hpp"
+#include "kernel/kernel_kind.hpp"
+#include "neighbour/pair_loop.hpp"
+#include "solver/solver_state.hpp"
+
+namespace sph {
+
+// What the passes read and write.
+template <int D>
+struct RateInputs {
+  SolverState<D>& s;                                // reads P, prm, alpha; writes the rates, tag_force, pair_count
+  PairLoop<D>& loop;                                // the fluid grid, sorted
+  const RepulsiveParticles<D>& particles;           // boundary models
+  const RepulsiveWalls<D>& walls;
+  std::array<std::vector<float>, D>& xsph_out;      // the new XSPH corrections
+  bool uniform_mass;                                // every fluid particle of mass m_fluid
+  double m_fluid;
+};
+
+template <int D>
+struct RatePasses {
+  // XSPH (eq. 2) into xsph_out, continuity (eq. 3, with density diffusion) into s.drho.
+  void (*xsph_continuity)(RateInputs<D>&) = nullptr;
+  // Momentum (eqs. 1, 5) and the boundary models (eqs. 6, 8) into s.acc and s.tag_force.
+  void (*momentum)(RateInputs<D>&) = nullptr;
+};
+
+template <int D>
+RatePasses<D> rate_passes(KernelKind k);
+
+extern template RatePasses<2> rate_passes<2>(KernelKind);
+extern template RatePasses<3> rate_passes<3>(KernelKind);
+
+}  // namespace sph

@@ -1,0 +1,172 @@
+// The solver's set-up and its rate evaluation (simulation.hpp).
+#include "solver/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <omp.h>
+
+namespace sph {
+
+template <int D>
+Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> walls, SolverParams<D> p,
+                          std::vector<std::string> tags, std::vector<RigidBody<D>> bodies)
+    : eos_(p.c, p.rho0),
+      passes_(rate_passes<D>(p.kernel)),
+      boundary_(RepulsiveForce{p.D_rep, p.r0}),
+      walls_model_(this->walls, RepulsiveForce{p.D_rep, p.r0}) {
+  this->P = std::move(particles);
+  this->walls = std::move(walls);
+  this->prm = p;
+  this->tag_names = std::move(tags);
+  this->bodies = std::move(bodies);
+  this->alpha = p.alpha;
+  fluid_first();
+  resize();
+  auto& P = this->P;
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = this->is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
+  build_boundary_grid();
+  compute_rates();
+}
+
+template <int D>
+double Simulation<D>::stable_dt() const {
+  const auto& prm = this->prm;
+  if (prm.dt_fixed > 0) return prm.dt_fixed;
+  double vmax2 = 0, amax2 = 0;
+  const std::size_t n = this->nf;
+  const auto& P = this->P;
+  const double* const V0 = P.v[0].data(); const double* const V1 = P.v[1].data();
+  const double* const V2 = P.v[D - 1].data();
+  const float* const A0 = this->acc[0].data(); const float* const A1 = this->acc[1].data();
+  const float* const A2 = this->acc[D - 1].data();
+#pragma omp parallel for simd reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    // the sums in the order of the dimensions (the same roundings as a loop over d)
+    double v2 = 0, a2 = 0;
+    v2 += V0[i] * V0[i];
+    a2 += double(A0[i]) * A0[i];
+    v2 += V1[i] * V1[i];
+    a2 += double(A1[i]) * A1[i];
+    if constexpr (D == 3) {
+      v2 += V2[i] * V2[i];
+      a2 += double(A2[i]) * A2[i];
+    }
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, a2);
+  }
+  const double dt_cfl = prm.cfl * prm.h / (prm.c + std::sqrt(vmax2));
+  const double dt_f = amax2 > 0 ? prm.force_factor * std::sqrt(prm.h / std::sqrt(amax2)) : dt_cfl;
+  return std::min(dt_cfl, dt_f);
+}
+
+template <int D>
+RateInputs<D> Simulation<D>::rate_inputs() {
+  return {*this, loop_, boundary_, walls_model_, xsph_new_, uniform_mass_, m_fluid_};
+}
+
+template <int D>
+void Simulation<D>::xsph_continuity_pass() {
+  RateInputs<D> in = rate_inputs();
+  passes_.xsph_continuity(in);
+}
+
+template <int D>
+void Simulation<D>::momentum_pass() {
+  RateInputs<D> in = rate_inputs();
+  passes_.momentum(in);
+  for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
+}
+
+template <int D>
+void Simulation<D>::compute_rates() {
+  sort_particles();
+  const double t0 = omp_get_wtime();
+  xsph_continuity_pass();
+  std::swap(this->xsph, xsph_new_);
+  momentum_pass();
+  this->timing.forces += omp_get_wtime() - t0;
+}
+
+template <int D>
+void Simulation<D>::release_bodies() {
+  for (auto& b : this->bodies) b.held = false;
+}
+
+template <int D>
+void Simulation<D>::open_gates() {
+  for (auto& w : this->walls)
+    if (w.gate) w.active = false;
+}
+
+template <int D>
+void Simulation<D>::scale_fluid_velocity(double f) {
+  for (std::size_t i = 0; i < this->nf; ++i)
+    for (int d = 0; d < D; ++d) this->P.v[d][i] *= f;
+}
+
+// Stable partition: fluid particles first, then the fixed boundary particles, then those of
+// the bodies.
+template <int D>
+void Simulation<D>::fluid_first() {
+  auto& P = this->P;
+  std::vector<std::uint32_t> perm;
+  perm.reserve(P.size());
+  for (Kind k : {Kind::Fluid, Kind::Boundary, Kind::Body}) {
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == static_cast<std::uint8_t>(k)) perm.push_back(static_cast<std::uint32_t>(i));
+    if (k == Kind::Fluid) this->nf = perm.size();
+    if (k == Kind::Boundary) this->nstatic = perm.size();
+  }
+  if (perm.size() != P.size()) throw std::invalid_argument("particles of an unknown kind");
+  P.permute(perm);
+}
+
+template <int D>
+void Simulation<D>::resize() {
+  const std::size_t nf = this->nf;
+  for (int d = 0; d < D; ++d) {
+    this->acc[d].assign(nf, 0.0f);
+    this->xsph[d].assign(nf, 0.0f);
+    xsph_new_[d].assign(nf, 0.0f);
+  }
+  this->drho.assign(nf, 0.0f);
+  osc_.reset(nf);
+  this->osc_step = {};
+  this->tag_force.assign(this->tag_names.size(), Vec<D>::Zero());
+  // one fluid mass for all (a lattice fill): the pair loops then need not gather m_j
+  const auto& P = this->P;
+  m_fluid_ = nf > 0 ? P.m[0] : 0.0;
+  uniform_mass_ = std::all_of(P.m.begin(), P.m.begin() + nf, [&](double m) { return m == m_fluid_; });
+}
+
+// The grids of the boundary particles: the fixed ones, built once, and those of the bodies,
+// rebuilt whenever a body moves (only its own few particles then).
+template <int D>
+void Simulation<D>::build_boundary_grid() {
+  const double t0 = omp_get_wtime();
+  boundary_.grid_fixed(this->P, this->nf, this->nstatic);
+  this->timing.neighbours += omp_get_wtime() - t0;
+  build_body_grid();
+}
+
+template <int D>
+void Simulation<D>::build_body_grid() {
+  const double t0 = omp_get_wtime();
+  boundary_.grid_bodies(this->P, this->nstatic, this->P.size());
+  this->timing.neighbours += omp_get_wtime() - t0;
+}
+
+template <int D>
+void Simulation<D>::adopt_particles(Particles<D> Q) {
+  this->P = std::move(Q);
+  fluid_first();
+  resize();
+  build_boundary_grid();
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph
