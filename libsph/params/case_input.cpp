@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "params/input_error.hpp"
+#include "params/param_scope.hpp"
 
 namespace sph {
 
@@ -313,11 +314,15 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
 
 std::string describe_schema(const Schema& schema) {
   std::string out = schema.title + "\n";
+  out += fmt::format("After each default, who may set the key: {} = {}; {} = {}; {} = {}.\n",
+                     scope_name(ParamScope::Geometry), scope_help(ParamScope::Geometry),
+                     scope_name(ParamScope::RunTime), scope_help(ParamScope::RunTime),
+                     scope_name(ParamScope::Restart), scope_help(ParamScope::Restart));
   for (const auto& s : schema.sections) {
     out += fmt::format("\n{}{}{}  {}\n", s.is_array ? "[[" : "[", s.name, s.is_array ? "]]" : "]", s.help);
     for (const auto& p : s.params)
-      out += fmt::format("  {:<22} {:<8} {:<26} default {:<12} {}\n", p.key, p.unit, p.range_text(),
-                         p.required ? "(required)" : p.default_text(), p.help);
+      out += fmt::format("  {:<22} {:<8} {:<26} default {:<12} {:<8} {}\n", p.key, p.unit, p.range_text(),
+                         p.required ? "(required)" : p.default_text(), scope_name(p.scope.value()), p.help);
   }
   return out;
 }
@@ -329,7 +334,8 @@ std::string template_toml(const Schema& schema) {
     out += fmt::format("\n# {}\n{}{}{}\n", s.help, s.is_array ? "[[" : "[", s.name, s.is_array ? "]]" : "]");
     for (const auto& p : s.params) {
       std::string unit = p.unit == "-" ? "" : " [" + p.unit + "]";
-      out += fmt::format("# {}{}; {}{}\n", p.help, unit, p.range_text(), p.required ? "; required" : "");
+      out += fmt::format("# {}{}; {}{}; {}\n", p.help, unit, p.range_text(), p.required ? "; required" : "",
+                         scope_help(p.scope.value()));
       if (p.required || p.default_text().empty())
         out += fmt::format("# {} = ...\n", p.key);
       else

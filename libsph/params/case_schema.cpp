@@ -6,71 +6,73 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 Schema build() {
+  using enum ParamScope;  // every entry names its scope first: Geometry, RunTime or Restart (parameter.hpp)
   Schema s;
   s.title = "sphcoast case file (TOML). Units are SI; vectors have one entry per dimension (x, y[, z]), z up in 3D, y up in 2D.";
 
   s.sections.push_back({"case", false, "What the case is and its dimension.", {
-      text("name", "case", "short name used in logs and output file names"),
-      text("description", "", "free text"),
-      integer("dim", 2, 2, 3, "number of space dimensions; 2D runs are per unit width (masses in kg/m)"),
+      text(Geometry, "name", "case", "short name used in logs and output file names"),
+      text(Geometry, "description", "", "free text"),
+      integer(Geometry, "dim", 2, 2, 3, "number of space dimensions; 2D runs are per unit width (masses in kg/m)"),
   }});
 
   s.sections.push_back({"resolution", false, "Particle resolution (Section 2.4 of Liang et al. 2010).", {
-      real_req("h", "m", 1e-5, 10.0, "smoothing length h; kernel support is 2h"),
-      real("h_over_dx", "-", 1.0, 0.5, 3.0, "h divided by the fluid lattice spacing dx (the paper: dx = h)"),
-      real("boundary_spacing", "-", 0.5, 0.1, 1.0,
+      real_req(Geometry, "h", "m", 1e-5, 10.0, "smoothing length h; kernel support is 2h"),
+      real(Geometry, "h_over_dx", "-", 1.0, 0.5, 3.0, "h divided by the fluid lattice spacing dx (the paper: dx = h)"),
+      real(Geometry, "boundary_spacing", "-", 0.5, 0.1, 1.0,
            "spacing of boundary particles as a fraction of dx (the paper: 0.5)"),
-      choice("lattice", "square", {"square", "hexagonal"},
+      choice(Geometry, "lattice", "square", {"square", "hexagonal"},
              "fluid lattice, one particle per dx^D: square in 2D / simple cubic in 3D (the paper), or hexagonal in "
              "2D / face-centred cubic in 3D, whose rows are closer than dx and which starts at the fluid box's min + r0 "
              "in every axis; the cubic spline's hexagonal lattice is stable under pressure at h = dx in 2D, the fcc "
              "one at h/dx 1.025-1.125 (sphrun notes when the lattice is unstable)"),
-      real("jitter", "-", 0.0, 0.0, 0.25,
+      real(Geometry, "jitter", "-", 0.0, 0.0, 0.25,
            "random displacement of every fluid lattice point, uniform in [-jitter, jitter] dx along each axis (a point "
            "it would bring within r0 of a boundary or out of its fluid box stays on the lattice); 0 = none, as in the "
            "paper. 0.1 lets the damping phase leave the cubic spline's lattice, an unstable equilibrium under "
            "pressure, for a stable one (see pipelines/stillwater)"),
-      integer("seed", 1, 0, 1e9, "seed of the jitter: the same seed gives the same particles on any machine"),
+      integer(Geometry, "seed", 1, 0, 1e9, "seed of the jitter: the same seed gives the same particles on any machine"),
   }});
 
   s.sections.push_back({"physics", false, "Fluid model, equations (1)-(6).", {
-      real("g", "m/s^2", 9.8, 0.0, 100.0, "gravitational acceleration, acting along -z (3D) or -y (2D)"),
-      real_pos("rho0", "kg/m^3", 1000.0, 1e5, "reference density of eq. (4)"),
-      real_pos("c", "m/s", 20.0, 1e4, "numerical sound speed C of eq. (4)"),
-      real("alpha", "-", 0.001, 0.0, 10.0, "artificial viscosity coefficient of eq. (5)"),
-      real("epsilon", "-", 0.5, 0.0, 1.0, "XSPH coefficient of eq. (2)"),
-      choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel, support 2h"),
-      real("D", "m^2/s^2", 0.0, 0.0, 1e6,
+      real(RunTime, "g", "m/s^2", 9.8, 0.0, 100.0, "gravitational acceleration, acting along -z (3D) or -y (2D)"),
+      real_pos(Geometry, "rho0", "kg/m^3", 1000.0, 1e5, "reference density of eq. (4)"),
+      real_pos(RunTime, "c", "m/s", 20.0, 1e4, "numerical sound speed C of eq. (4)"),
+      real(RunTime, "alpha", "-", 0.001, 0.0, 10.0, "artificial viscosity coefficient of eq. (5)"),
+      real(RunTime, "epsilon", "-", 0.5, 0.0, 1.0, "XSPH coefficient of eq. (2)"),
+      choice(RunTime, "kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel, support 2h"),
+      real(Geometry, "D", "m^2/s^2", 0.0, 0.0, 1e6,
            "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (Monaghan 1994)"),
-      real("r0", "m", 0.0, 0.0, 10.0, "repulsive-force range r0 of eq. (6); 0 = dx (the initial spacing)"),
-      real("delta", "-", 0.0, 0.0, 1.0,
+      real(Geometry, "r0", "m", 0.0, 0.0, 10.0, "repulsive-force range r0 of eq. (6); 0 = dx (the initial spacing)"),
+      real(RunTime, "delta", "-", 0.0, 0.0, 1.0,
            "density diffusion (delta-SPH, Molteni & Colagrossi 2009, with the hydrostatic correction of "
            "Fourtakas et al. 2019) added to eq. (3); 0 = off, as in the paper; 0.1 is the usual value"),
-      choice("initial_density", "uniform", {"uniform", "hydrostatic"},
+      choice(Geometry, "initial_density", "uniform", {"uniform", "hydrostatic"},
              "initial density: uniform rho0 (the paper) or hydrostatic from each fluid block's top"),
   }});
 
   s.sections.push_back({"time", false, "Time stepping: leapfrog (kick-drift-kick).", {
-      real_req("end", "s", 0.0, 1e6, "simulated time after the damping phase"),
-      real_pos("cfl", "-", 0.25, 2.0, "dt <= cfl * h / (c + max|v|)"),
-      real_pos("force_factor", "-", 0.25, 2.0, "dt <= force_factor * sqrt(h / max|a|)"),
-      real("dt", "s", 0.0, 0.0, 1.0, "fixed time step; 0 = adaptive from the two conditions above"),
+      real_req(Restart, "end", "s", 0.0, 1e6, "simulated time after the damping phase"),
+      real_pos(RunTime, "cfl", "-", 0.25, 2.0, "dt <= cfl * h / (c + max|v|)"),
+      real_pos(RunTime, "force_factor", "-", 0.25, 2.0, "dt <= force_factor * sqrt(h / max|a|)"),
+      real(RunTime, "dt", "s", 0.0, 0.0, 1.0, "fixed time step; 0 = adaptive from the two conditions above"),
   }});
 
   s.sections.push_back({"damping", false,
       "Preliminary phase with a large viscosity to reach hydrostatic equilibrium (Section 2.4); "
       "t = 0 is the end of this phase.", {
-      boolean("enabled", true, "run the damping phase before t = 0"),
-      real("alpha", "-", 0.5, 0.0, 10.0, "artificial viscosity coefficient during the damping phase"),
-      real("min_time", "s", 0.2, 0.0, 1e4, "shortest damping phase"),
-      real_pos("max_time", "s", 2.0, 1e4, "longest damping phase"),
-      real_pos("v_tol", "m/s", 2e-3, 1e3, "the phase ends once the RMS fluid speed is below this and the largest "
-                                           "fluid acceleration below a_tol (static equilibrium)"),
-      real("a_tol", "m/s^2", 0.1, 0.0, 1e3,
+      boolean(RunTime, "enabled", true, "run the damping phase before t = 0"),
+      real(RunTime, "alpha", "-", 0.5, 0.0, 10.0, "artificial viscosity coefficient during the damping phase"),
+      real(RunTime, "min_time", "s", 0.2, 0.0, 1e4, "shortest damping phase"),
+      real_pos(RunTime, "max_time", "s", 2.0, 1e4, "longest damping phase"),
+      real_pos(RunTime, "v_tol", "m/s", 2e-3, 1e3,
+               "the phase ends once the RMS fluid speed is below this and the largest fluid acceleration below "
+               "a_tol (static equilibrium)"),
+      real(RunTime, "a_tol", "m/s^2", 0.1, 0.0, 1e3,
            "largest fluid acceleration (|dv/dt| of eq. 1 with gravity, walls and the normal viscosity) at static "
            "equilibrium, about 1 % of g; the RMS speed alone is also small at the turning point of a slow "
            "oscillation; 0 = RMS speed only"),
-      real("relaxation", "1/s", 20.0, 0.0, 1e4,
+      real(RunTime, "relaxation", "1/s", 20.0, 0.0, 1e4,
            "velocity relaxation rate in the damping phase, v *= exp(-rate dt) each step, which damps long "
            "sloshing modes that the viscosity alone takes seconds to remove; 0 = viscosity only"),
   }});
@@ -78,47 +80,49 @@ Schema build() {
   s.sections.push_back({"output", false,
       "What sphrun writes. Before it starts, sphrun states the size of its output (frames, checkpoints, CSV "
       "series) and refuses to start when the disk cannot hold it.", {
-      real_pos("interval", "s", 0.05, 1e6, "simulated time between frames"),
-      boolean("damping_frames", false, "also write frames during the damping phase"),
-      choice_list("fields", {"x", "v", "rho", "p", "mass", "id", "kind", "tag"},
+      real_pos(RunTime, "interval", "s", 0.05, 1e6, "simulated time between frames"),
+      boolean(RunTime, "damping_frames", false, "also write frames during the damping phase"),
+      choice_list(RunTime, "fields", {"x", "v", "rho", "p", "mass", "id", "kind", "tag"},
                   {"x", "v", "rho", "p", "mass", "id", "kind", "tag"},
                   "particle arrays written to each frame: position, velocity, density, pressure, mass, id, kind "
                   "(fluid, boundary, body), boundary-group tag; x, id and kind are always written. sphpost surface "
                   "and wave need rho and mass, vtk and csv write what there is"),
-      integer("compression", 4, 0, 9,
+      integer(RunTime, "compression", 4, 0, 9,
               "deflate (gzip) level of the frame and checkpoint datasets, with the shuffle filter; 0 = none"),
   }});
 
   s.sections.push_back({"checkpoint", false,
       "Checkpoints RUN/checkpoints/checkpoint_STEP.h5 (the whole state, written atomically) from which "
-      "`sphrun --restart` resumes; SIGINT and SIGTERM also write one. These keys (and time.end) may change "
-      "on a restart.", {
-      integer("every_steps", 0, 0, 1e12, "steps between checkpoints; 0 = none by step count"),
-      real("every_minutes", "min", 30.0, 0.0, 1e6, "wall-clock minutes between checkpoints; 0 = none by time"),
-      integer("keep", 2, 1, 1000, "checkpoints kept on disk (the newest); older ones are deleted"),
+      "`sphrun --restart` resumes; SIGINT and SIGTERM also write one.", {
+      integer(Restart, "every_steps", 0, 0, 1e12, "steps between checkpoints; 0 = none by step count"),
+      real(Restart, "every_minutes", "min", 30.0, 0.0, 1e6, "wall-clock minutes between checkpoints; 0 = none by time"),
+      integer(Restart, "keep", 2, 1, 1000, "checkpoints kept on disk (the newest); older ones are deleted"),
   }});
 
   s.sections.push_back({"domain", false,
       "Computational box: a fluid particle leaving it stops the run with an error.", {
-      vec("min", "m", "lower corner"),
-      vec("max", "m", "upper corner"),
-      vec("crop_min", "m", "lower corner of the crop box: sphgeom drops the fluid and boundary particles outside "
-                           "[crop_min, crop_max] (analytic walls stay; rigid bodies must lie inside); empty = no crop",
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
+      vec(Geometry, "crop_min", "m",
+          "lower corner of the crop box: sphgeom drops the fluid and boundary particles outside [crop_min, "
+          "crop_max] (analytic walls stay; rigid bodies must lie inside); empty = no crop",
           false, ""),
-      vec("crop_max", "m", "upper corner of the crop box (with crop_min)", false, ""),
+      vec(Geometry, "crop_max", "m", "upper corner of the crop box (with crop_min)", false, ""),
   }});
 
   s.sections.push_back({"wall", true,
       "A wall: an infinite plane, or a finite planar patch (a segment in 2D, a parallelogram in 3D).", {
-      choice("type", "plane", {"plane", "patch"}, "infinite plane, or a patch spanned by 'edges' from 'point'"),
-      choice("representation", "analytic", {"analytic", "particles"},
+      choice(Geometry, "type", "plane", {"plane", "patch"},
+             "infinite plane, or a patch spanned by 'edges' from 'point'"),
+      choice(Geometry, "representation", "analytic", {"analytic", "particles"},
              "analytic wall equation, or boundary particles at the boundary spacing"),
-      vec("point", "m", "a point on the plane; for a patch, its corner"),
-      vec("normal", "-", "normal pointing into the fluid (need not be unit length)"),
-      vec_list("edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
-      text("tag", "wall", "name of the boundary group (for force monitors)"),
-      boolean("gate", false, "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
-      boolean("solid_behind", false,
+      vec(Geometry, "point", "m", "a point on the plane; for a patch, its corner"),
+      vec(Geometry, "normal", "-", "normal pointing into the fluid (need not be unit length)"),
+      vec_list(Geometry, "edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
+      text(Geometry, "tag", "wall", "name of the boundary group (for force monitors)"),
+      boolean(Geometry, "gate", false,
+              "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
+      boolean(Geometry, "solid_behind", false,
               "patch only: the region behind the patch (against its normal, within its outline) is solid "
               "ground, and no fluid is placed there (a ramp, a plain)"),
   }});
@@ -126,24 +130,25 @@ Schema build() {
   s.sections.push_back({"outflow", true,
       "An outflow region: fluid particles that enter the box are removed and counted (mass ledger in "
       "run.log).", {
-      vec("min", "m", "lower corner"),
-      vec("max", "m", "upper corner"),
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
   }});
 
   s.sections.push_back({"monitor", true,
       "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
       "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]) or a water-level gauge "
       "(time_s,eta_m). A probe or gauge with no fluid near writes nan.", {
-      text("name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
-      choice("type", "force", {"force", "probe", "gauge"},
+      text(Geometry, "name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
+      choice(Geometry, "type", "force", {"force", "probe", "gauge"},
              "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
              "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
              "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface)"),
-      text("tag", "", "force only: boundary group name; a trailing * matches every group starting with the rest "
-                      "(e.g. \"front_*\")"),
-      vec("point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
+      text(Geometry, "tag", "",
+           "force only: boundary group name; a trailing * matches every group starting with the rest "
+           "(e.g. \"front_*\")"),
+      vec(Geometry, "point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
                         "coordinates only", false, ""),
-      real("interval", "s", 0.0, 0.0, 1e6,
+      real(Geometry, "interval", "s", 0.0, 0.0, 1e6,
            "time between samples; 0 = every step for a force monitor, the output interval for a probe or "
            "gauge (each sample of those loops over all fluid particles)"),
   }});
@@ -151,49 +156,50 @@ Schema build() {
   s.sections.push_back({"body", true,
       "A rigid body (Section 2.3): a box of boundary particles that moves under gravity and the fluid "
       "force of eq. (8) by eq. (7); held fixed during the damping phase.", {
-      text("tag", "body", "name of the body and of its boundary group"),
-      vec("min", "m", "lower corner of the box"),
-      vec("max", "m", "upper corner of the box"),
-      real_pos("mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
-      real_pos("width", "m", 1.0, 1e3,
+      text(Geometry, "tag", "body", "name of the body and of its boundary group"),
+      vec(Geometry, "min", "m", "lower corner of the box"),
+      vec(Geometry, "max", "m", "upper corner of the box"),
+      real_pos(Geometry, "mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
+      real_pos(Geometry, "width", "m", 1.0, 1e3,
                "2D only: the tank width W the mass is spread over; the 2D body has mass/width per metre"),
-      choice("motion", "vertical", {"vertical", "translation", "fixed"},
+      choice(Geometry, "motion", "vertical", {"vertical", "translation", "fixed"},
              "allowed motion: vertical only (the paper's guide rails), any translation, or none"),
-      real("floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
-      real("stop_gap", "m", 0.0, 0.0, 1e3,
+      real(Geometry, "floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
+      real(Geometry, "stop_gap", "m", 0.0, 0.0, 1e3,
            "the body stops when its bottom comes this close to the floor; 0 = 2h (the paper)"),
   }});
 
   s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {
-      vec("min", "m", "lower corner"),
-      vec("max", "m", "upper corner"),
-      text("tag", "box", "name of the boundary group (for force monitors)"),
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
+      text(Geometry, "tag", "box", "name of the boundary group (for force monitors)"),
   }});
 
   s.sections.push_back({"mesh", true,
       "3D only: a solid from a CAD mesh (STL, OBJ, PLY, OFF; e.g. meshes/house_traditional.obj) made of "
       "boundary particles at the boundary spacing; fluid inside it or within r0 of its surface is removed. "
       "Placement: scale, then rotate about z through the file origin, then translate.", {
-      text("file", "", "mesh file; a relative path is taken from the case file's directory", true),
-      real_pos("scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
-      vec("translate", "m", "translation applied last", false, "[0, 0, 0]"),
-      real("rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
-      text("tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
+      text(Geometry, "file", "", "mesh file; a relative path is taken from the case file's directory", true),
+      real_pos(Geometry, "scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
+      vec(Geometry, "translate", "m", "translation applied last", false, "[0, 0, 0]"),
+      real(Geometry, "rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
+      text(Geometry, "tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
                       "(a house gives front_wall, roof, floor, ...)"),
-      text("prefix", "", "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
-                         "house_front_wall, ..., so that the monitor tag \"house_*\" is the whole house)"),
-      choice("fill", "surface", {"surface", "solid"},
+      text(Geometry, "prefix", "",
+           "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
+           "house_front_wall, ..., so that the monitor tag \"house_*\" is the whole house)"),
+      choice(Geometry, "fill", "surface", {"surface", "solid"},
              "boundary particles on the surface only, or also on a lattice filling the inside"),
-      boolean("allow_open", false,
+      boolean(Geometry, "allow_open", false,
               "accept an open (not watertight) surface: surface particles only, no inside test"),
   }, 3});
 
   s.sections.push_back({"fluid", true,
       "A box filled with fluid on a lattice of spacing dx anchored at 'min'; particles within r0 of "
       "any boundary, or inside a solid, are removed.", {
-      vec("min", "m", "lower corner"),
-      vec("max", "m", "upper corner"),
-      vec("velocity", "m/s", "initial velocity", false, ""),
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
+      vec(Geometry, "velocity", "m/s", "initial velocity", false, ""),
   }});
   return s;
 }

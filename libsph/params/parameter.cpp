@@ -66,56 +66,66 @@ const SectionDecl* Schema::find(const std::string& n) const {
   return nullptr;
 }
 
-ParamDecl real(std::string key, std::string unit, double def, double min, double max, std::string help) {
+ParamDecl real(ParamScope scope, std::string key, std::string unit, double def, double min, double max,
+               std::string help) {
   ParamDecl p;
+  p.scope = scope;
   p.key = std::move(key); p.unit = std::move(unit); p.def = def; p.min = min; p.max = max; p.help = std::move(help);
   return p;
 }
-ParamDecl real_pos(std::string key, std::string unit, double def, double max, std::string help) {
-  ParamDecl p = real(std::move(key), std::move(unit), def, 0.0, max, std::move(help));
+ParamDecl real_pos(ParamScope scope, std::string key, std::string unit, double def, double max,
+                   std::string help) {
+  ParamDecl p = real(scope, std::move(key), std::move(unit), def, 0.0, max, std::move(help));
   p.min_exclusive = true;
   return p;
 }
-ParamDecl real_req(std::string key, std::string unit, double min, double max, std::string help) {
-  ParamDecl p = real(std::move(key), std::move(unit), 0.0, min, max, std::move(help));
+ParamDecl real_req(ParamScope scope, std::string key, std::string unit, double min, double max, std::string help) {
+  ParamDecl p = real(scope, std::move(key), std::move(unit), 0.0, min, max, std::move(help));
   p.required = true;
   return p;
 }
-ParamDecl integer(std::string key, double def, double min, double max, std::string help) {
-  ParamDecl p = real(std::move(key), "-", def, min, max, std::move(help));
+ParamDecl integer(ParamScope scope, std::string key, double def, double min, double max, std::string help) {
+  ParamDecl p = real(scope, std::move(key), "-", def, min, max, std::move(help));
   p.type = ParamType::Integer;
   return p;
 }
-ParamDecl boolean(std::string key, bool def, std::string help) {
-  ParamDecl p = real(std::move(key), "-", def ? 1 : 0, 0, 1, std::move(help));
+ParamDecl boolean(ParamScope scope, std::string key, bool def, std::string help) {
+  ParamDecl p = real(scope, std::move(key), "-", def ? 1 : 0, 0, 1, std::move(help));
   p.type = ParamType::Boolean;
   return p;
 }
-ParamDecl text(std::string key, std::string def, std::string help, bool required) {
+ParamDecl text(ParamScope scope, std::string key, std::string def, std::string help, bool required) {
   ParamDecl p;
+  p.scope = scope;
   p.key = std::move(key); p.type = ParamType::String; p.def_text = std::move(def); p.help = std::move(help);
   p.required = required;
   return p;
 }
-ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help) {
+ParamDecl choice(ParamScope scope, std::string key, std::string def, std::vector<std::string> choices,
+                 std::string help) {
   ParamDecl p;
+  p.scope = scope;
   p.key = std::move(key); p.type = ParamType::Choice; p.def_text = std::move(def);
   p.choices = std::move(choices); p.help = std::move(help);
   return p;
 }
-ParamDecl vec(std::string key, std::string unit, std::string help, bool required, std::string def) {
+ParamDecl vec(ParamScope scope, std::string key, std::string unit, std::string help, bool required,
+              std::string def) {
   ParamDecl p;
+  p.scope = scope;
   p.key = std::move(key); p.type = ParamType::Vector; p.unit = std::move(unit); p.help = std::move(help);
   p.required = required; p.def_text = std::move(def);
   return p;
 }
-ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required) {
-  ParamDecl p = vec(std::move(key), std::move(unit), std::move(help), required);
+ParamDecl vec_list(ParamScope scope, std::string key, std::string unit, std::string help, bool required) {
+  ParamDecl p = vec(scope, std::move(key), std::move(unit), std::move(help), required);
   p.type = ParamType::VectorList;
   return p;
 }
-ParamDecl choice_list(std::string key, std::vector<std::string> def, std::vector<std::string> choices, std::string help) {
+ParamDecl choice_list(ParamScope scope, std::string key, std::vector<std::string> def,
+                      std::vector<std::string> choices, std::string help) {
   ParamDecl p;
+  p.scope = scope;
   p.key = std::move(key); p.type = ParamType::ChoiceList; p.choices = std::move(choices); p.help = std::move(help);
   std::string list;
   for (std::size_t i = 0; i < def.size(); ++i) list += fmt::format("{}\"{}\"", i ? ", " : "", def[i]);

@@ -1,8 +1,10 @@
 #pragma once
-// One declaration per case-file parameter: name, type, unit, default, allowed range and help.
-// The case-file parser, its validation, `--describe` and the annotated template in
-// pipelines/ are all generated from these declarations (see case_schema.cpp).
+// One declaration per case-file parameter: name, type, unit, default, allowed range, help and
+// what a run may do with it (its scope). The case-file parser, its validation, `--describe`,
+// the annotated template in pipelines/, sphrun's --set filter and what a restart may change
+// are all generated from these declarations (see case_schema.cpp).
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,12 @@ namespace sph {
 enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList, ChoiceList };
 
 const char* type_name(ParamType t);
+
+// What a run may do with a key (param_scope.hpp derives sphrun's rules from it):
+//   Geometry: fixed when sphgeom builds the case (it shapes the particles or is kept with them);
+//   RunTime:  `sphrun --set` may change it at the start of a run;
+//   Restart:  it may also change on `sphrun --restart` (a restart refuses changes of the others).
+enum class ParamScope { Geometry, RunTime, Restart };
 
 struct ParamDecl {
   std::string key;
@@ -24,6 +32,7 @@ struct ParamDecl {
   bool min_exclusive = false;       // range (min, max] instead of [min, max]
   std::vector<std::string> choices; // Choice, ChoiceList
   std::string help;
+  std::optional<ParamScope> scope;  // declared on every entry; none is a declaration error (a test checks)
 
   std::string range_text() const;   // human-readable allowed values
   std::string default_text() const; // TOML text of the default ("" when required / none)
@@ -44,17 +53,22 @@ struct Schema {
   const SectionDecl* find(const std::string& name) const;
 };
 
-// Builder helpers that keep the declaration tables short and readable.
-ParamDecl real(std::string key, std::string unit, double def, double min, double max, std::string help);
-ParamDecl real_pos(std::string key, std::string unit, double def, double max, std::string help);  // (0, max]
-ParamDecl real_req(std::string key, std::string unit, double min, double max, std::string help);
-ParamDecl integer(std::string key, double def, double min, double max, std::string help);
-ParamDecl boolean(std::string key, bool def, std::string help);
-ParamDecl text(std::string key, std::string def, std::string help, bool required = false);
-ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help);
-ParamDecl vec(std::string key, std::string unit, std::string help, bool required = true, std::string def = "");
-ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required = true);
+// Builder helpers that keep the declaration tables short and readable; each takes the scope first.
+ParamDecl real(ParamScope scope, std::string key, std::string unit, double def, double min, double max,
+               std::string help);
+ParamDecl real_pos(ParamScope scope, std::string key, std::string unit, double def, double max,
+                   std::string help);  // (0, max]
+ParamDecl real_req(ParamScope scope, std::string key, std::string unit, double min, double max, std::string help);
+ParamDecl integer(ParamScope scope, std::string key, double def, double min, double max, std::string help);
+ParamDecl boolean(ParamScope scope, std::string key, bool def, std::string help);
+ParamDecl text(ParamScope scope, std::string key, std::string def, std::string help, bool required = false);
+ParamDecl choice(ParamScope scope, std::string key, std::string def, std::vector<std::string> choices,
+                 std::string help);
+ParamDecl vec(ParamScope scope, std::string key, std::string unit, std::string help, bool required = true,
+              std::string def = "");
+ParamDecl vec_list(ParamScope scope, std::string key, std::string unit, std::string help, bool required = true);
 // An array of strings, each one of `choices`, without repeats; the default lists `def`.
-ParamDecl choice_list(std::string key, std::vector<std::string> def, std::vector<std::string> choices, std::string help);
+ParamDecl choice_list(ParamScope scope, std::string key, std::vector<std::string> def,
+                      std::vector<std::string> choices, std::string help);
 
 }  // namespace sph
