@@ -23,6 +23,7 @@
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "params/param_scope.hpp"
 #include "solver/active_modules.hpp"
 #include "solver/output_budget.hpp"
 #include "solver/runner.hpp"
@@ -41,14 +42,6 @@ struct Cli {
   int threads = 0;
   bool quiet = false, restart = false;
 };
-
-// Sections whose parameters may be changed at run time (the rest shape the particles).
-bool run_time_section(const std::string& s) {
-  return s.rfind("time.", 0) == 0 || s.rfind("output.", 0) == 0 || s.rfind("damping.", 0) == 0 ||
-         s.rfind("checkpoint.", 0) == 0 || s.rfind("physics.alpha", 0) == 0 || s.rfind("physics.epsilon", 0) == 0 ||
-         s.rfind("physics.c=", 0) == 0 || s.rfind("physics.kernel", 0) == 0 || s.rfind("physics.g=", 0) == 0 ||
-         s.rfind("physics.delta", 0) == 0;
-}
 
 // The newest checkpoint of the run that reads back, restored into `sim`; older ones are tried
 // when the newest is unreadable (a note for each goes to `notes`).
@@ -310,10 +303,7 @@ int run_dim(const Cli& cli) {
   for (std::string line; std::getline(ov, line);)
     if (!line.empty()) sph::apply_override(in, schema, line);
   for (const auto& s : cli.sets) {
-    if (!run_time_section(s))
-      throw sph::InputError(fmt::format("--set '{}': only time.*, output.*, damping.*, checkpoint.* and physics.alpha, "
-                                        "epsilon, c, g, kernel, delta can change at run time; re-run sphgeom for the "
-                                        "rest", s));
+    sph::check_run_time_set(schema, s);  // only keys of scope RunTime or Restart (case_schema.cpp)
     sph::apply_override(in, schema, s);
   }
   if (in["physics"].str("kernel") == "wendland_c2") return run<D, sph::WendlandC2<D>>(cli, in, std::move(cd));
