@@ -3,6 +3,8 @@
 #include <map>
 #include <sstream>
 
+#include "params/param_scope.hpp"
+
 namespace sph {
 
 namespace {
@@ -108,7 +110,7 @@ std::string run_parameters(const CaseInput& in, const Schema& schema) {
   return out;
 }
 
-std::string parameter_changes(const std::string& saved, const std::string& now) {
+std::string parameter_changes(const std::string& saved, const std::string& now, const Schema& schema) {
   auto parse = [](const std::string& t) {
     std::map<std::string, std::string> m;
     std::istringstream in(t);
@@ -118,11 +120,10 @@ std::string parameter_changes(const std::string& saved, const std::string& now) 
     }
     return m;
   };
-  auto may_change = [](const std::string& key) { return key == "time.end" || key.rfind("checkpoint.", 0) == 0; };
   const auto a = parse(saved), b = parse(now);
   std::string out;
   for (const auto& [k, v] : b) {
-    if (may_change(k)) continue;
+    if (restart_may_change(schema, k)) continue;
     const auto it = a.find(k);
     const std::string then = it == a.end() ? "(none)" : it->second;
     if (then != v) out += fmt::format("{}{}: {} then, {} now", out.empty() ? "" : "; ", k, then, v);

@@ -25,6 +25,7 @@
 #include "io/csv_series.hpp"
 #include "io/hdf5_file.hpp"
 #include "params/case_input.hpp"
+#include "params/case_schema.hpp"
 #include "params/input_error.hpp"
 #include "solver/run_state.hpp"
 #include "solver/simulation.hpp"
@@ -49,9 +50,11 @@ CheckpointMeta read_meta(const h5::File& f);
 std::string case_fingerprint(const std::string& source, const std::string& overrides);
 // Every parameter of the [section]s of a run, one "section.key = value" line each.
 std::string run_parameters(const CaseInput& in, const Schema& schema);
-// The lines of `now` that differ from `saved`, except those a restart may change (time.end and
-// [checkpoint]), as "key: VALUE then, VALUE now; ..."; empty when none.
-std::string parameter_changes(const std::string& saved, const std::string& now);
+// The lines of `now` that differ from `saved`, except those of keys a restart may change (scope
+// Restart in the schema: time.end and [checkpoint]), as "key: VALUE then, VALUE now; ..."; empty
+// when none.
+std::string parameter_changes(const std::string& saved, const std::string& now,
+                              const Schema& schema = case_schema());
 
 namespace ckpt {
 

@@ -1,7 +1,11 @@
 // What a run may do with each key, declared once in the schema (its scope): every entry has
-// one; sphrun's --set filter, --describe and the template are derived from it.
+// one; sphrun's --set filter, what a restart may change, --describe and the template are
+// derived from it.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include "io/checkpoint.hpp"
 #include "params/case_input.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
@@ -21,6 +25,9 @@ std::string set_error(const std::string& assignment) {
   }
   return "";
 }
+
+const std::string kBase = "[case]\ndim = 2\n[resolution]\nh = 0.01\n[time]\nend = 1.0\n[domain]\nmin = [0, 0]\n"
+                          "max = [1, 1]\n";
 
 }  // namespace
 
@@ -67,6 +74,24 @@ TEST(ParamScope, RunTimeSetRefusesGeometryKeys) {
                               "time.cfl=0.2", "damping.enabled=false", "output.interval=0.1", "checkpoint.keep=3",
                               "time.ned=1", "nonsense"})
     EXPECT_EQ(set_error(a), "") << a;
+}
+
+// A restart may change exactly the Restart keys: each parameter of a run changed in turn.
+TEST(ParamScope, RestartChangesOnlyRestartKeys) {
+  const auto in = sph::parse_case_text(kBase, "ok.toml", schema());
+  const std::string saved = sph::run_parameters(in, schema());
+  std::istringstream lines(saved);
+  int restart_keys = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const std::string key = line.substr(0, line.find(" = "));
+    const std::string now = std::string(saved).replace(saved.find(line), line.size(), key + " = changed");
+    const bool may = sph::restart_may_change(schema(), key);
+    restart_keys += may;
+    EXPECT_EQ(sph::parameter_changes(saved, now, schema()).empty(), may) << key;
+    EXPECT_EQ(may, sph::find_param(schema(), key)->scope == ParamScope::Restart) << key;
+  }
+  EXPECT_EQ(restart_keys, 4);  // time.end and the three of [checkpoint]
+  EXPECT_FALSE(sph::restart_may_change(schema(), "time.ned"));
 }
 
 // --describe has a column with each key's scope, the template says it for each key.

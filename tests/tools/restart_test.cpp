@@ -18,6 +18,8 @@
 #include "io/checkpoint_list.hpp"
 #include "io/frame.hpp"
 #include "io/frame_list.hpp"
+#include "params/case_schema.hpp"
+#include "params/param_scope.hpp"
 #include "tool_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -277,6 +279,37 @@ TEST_F(Restart, RefusesWithoutCheckpointOrWithOtherParameters) {
   r = run_tool("sphrun", a, dir_);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(sph::list_frames(run).size(), sph::list_frames(ref()).size() + 1);
+}
+
+// What a restart may change is the Restart scope of the schema: new values of [checkpoint]
+// keys are accepted and the run still ends bit for bit; a changed RunTime key of any section is
+// refused, naming the key, and the output is left as it was.
+TEST_F(Restart, AcceptsChangedRestartKeysRefusesChangedRunTimeKeys) {
+  const sph::Schema& schema = sph::case_schema();
+  for (const char* key : {"checkpoint.keep", "checkpoint.every_minutes"})
+    ASSERT_EQ(sph::find_param(schema, key)->scope, sph::ParamScope::Restart) << key;
+  const std::string ok = (dir_ / "restart_keys").string();
+  copy_run_from_checkpoint(ok, 900);
+  auto a = args(ok, true);
+  a.insert(a.end(), {"--set", "checkpoint.keep=3", "--set", "checkpoint.every_minutes=10"});
+  auto r = run_tool("sphrun", a, dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_as_reference(ok);
+
+  const std::string run = (dir_ / "run_time_keys").string();
+  copy_run_from_checkpoint(run, 900);
+  for (const std::string set : {"time.cfl=0.2", "damping.relaxation=10", "output.compression=5", "physics.c=25"}) {
+    SCOPED_TRACE(set);
+    ASSERT_EQ(sph::find_param(schema, set)->scope, sph::ParamScope::RunTime);
+    a = args(run, true);
+    a.insert(a.end(), {"--set", set});
+    r = run_tool("sphrun", a, dir_);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("the run parameters differ from the checkpoint's: " + set.substr(0, set.find('=')) + ": "),
+              std::string::npos)
+        << r.err;
+  }
+  for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(ref()) / s), slurp(fs::path(run) / s)) << s;
 }
 
 }  // namespace
