@@ -14,6 +14,7 @@
 #include "lattice_fill.hpp"
 #include "lattice_jitter.hpp"
 #include "neighbour/cell_list.hpp"
+#include "params/derived_params.hpp"
 #include "params/input_error.hpp"
 #include "patch_sampler.hpp"
 #include "point_dedup.hpp"
@@ -38,9 +39,9 @@ struct Builder {
 
   explicit Builder(const CaseInput& i) : in(i) {
     h = in["resolution"].real("h");
-    dx = h / in["resolution"].real("h_over_dx");
+    dx = lattice_spacing(in["resolution"]);
     ds = dx * in["resolution"].real("boundary_spacing");
-    r0 = in["physics"].real("r0") > 0 ? in["physics"].real("r0") : dx;
+    r0 = repulsion_constants(in["physics"], dx, 0.0).r0;  // D once the fluid height is known
     g = in["physics"].real("g");
     rho0 = in["physics"].real("rho0");
     c = in["physics"].real("c");
@@ -349,7 +350,7 @@ struct Builder {
     CaseData<D> cd;
     cd.dx = dx;
     cd.r0 = r0;
-    cd.D_rep = in["physics"].real("D") > 0 ? in["physics"].real("D") : 5.0 * g * std::max(max_height, dx);
+    cd.D_rep = repulsion_constants(in["physics"], dx, max_height).D;
     cd.walls = walls;
     cd.tags = tags;
     auto& P = cd.particles;

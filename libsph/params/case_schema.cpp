@@ -42,7 +42,8 @@ Schema build() {
       real(RunTime, "epsilon", "-", 0.5, 0.0, 1.0, "XSPH coefficient of eq. (2)"),
       choice(RunTime, "kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel, support 2h"),
       real(Geometry, "D", "m^2/s^2", 0.0, 0.0, 1e6,
-           "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (Monaghan 1994)"),
+           "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (the tallest "
+           "[[fluid]] box, at least dx; Monaghan 1994)"),
       real(Geometry, "r0", "m", 0.0, 0.0, 10.0, "repulsive-force range r0 of eq. (6); 0 = dx (the initial spacing)"),
       real(RunTime, "delta", "-", 0.0, 0.0, 1.0,
            "density diffusion (delta-SPH, Molteni & Colagrossi 2009, with the hydrostatic correction of "
