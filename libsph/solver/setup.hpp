@@ -2,30 +2,39 @@
 // From a case (its parameters and particles) to a ready solver and run options.
 #include "io/case_file.hpp"
 #include "params/case_input.hpp"
-#include "solver/runner.hpp"
+#include "params/derived_params.hpp"
+#include "solver/run_options.hpp"
 #include "solver/solver_params.hpp"
 
 namespace sph {
 
+// The solver's numbers: the case's keys, with the lattice spacing dx and the constants of eq. (6)
+// as resolved (params/derived_params.hpp).
 template <int D>
-SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
+SolverParams<D> solver_params(const CaseInput& in, double dx, const RepulsionConstants& rep) {
   SolverParams<D> p;
   p.h = in["resolution"].real("h");
-  p.dx = c.dx;
+  p.dx = dx;
   p.g = in["physics"].real("g");
   p.rho0 = in["physics"].real("rho0");
   p.c = in["physics"].real("c");
   p.alpha = in["physics"].real("alpha");
   p.epsilon = in["physics"].real("epsilon");
   p.delta = in["physics"].real("delta");
-  p.D_rep = c.D_rep;
-  p.r0 = c.r0;
+  p.D_rep = rep.D;
+  p.r0 = rep.r0;
   p.cfl = in["time"].real("cfl");
   p.force_factor = in["time"].real("force_factor");
   p.dt_fixed = in["time"].real("dt");
   p.dom_min = in["domain"].vec<D>("min");
   p.dom_max = in["domain"].vec<D>("max");
   return p;
+}
+
+// ... of a case built by sphgeom: dx, r0 and D as it resolved them and kept in the case file.
+template <int D>
+SolverParams<D> solver_params(const CaseInput& in, const CaseData<D>& c) {
+  return solver_params<D>(in, c.dx, RepulsionConstants{c.r0, c.D_rep});
 }
 
 inline RunOptions run_options(const CaseInput& in) {

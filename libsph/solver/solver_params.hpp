@@ -1,5 +1,7 @@
 #pragma once
-// Numbers the solver needs, resolved from the case parameters (defaults applied).
+// Numbers the solver needs, resolved from the case parameters. Filled from a case by
+// solver_params() (setup.hpp), or default_solver_params() (default_params.hpp) without one: the
+// defaults live only in the schema (case_schema.cpp), so the members here are only zero-initialised.
 #include <cstdint>
 
 #include "core/vec.hpp"
@@ -8,13 +10,13 @@ namespace sph {
 
 template <int D>
 struct SolverParams {
-  double h = 0.01, dx = 0.01;
-  double g = 9.8, rho0 = 1000.0, c = 20.0;
-  double alpha = 0.001, epsilon = 0.5;
-  double delta = 0.0;  // density diffusion coefficient (0 = off)
-  double D_rep = 0.0, r0 = 0.01;  // eq. (6)
-  double cfl = 0.25, force_factor = 0.25, dt_fixed = 0.0;
-  Vec<D> dom_min = Vec<D>::Constant(-1e30), dom_max = Vec<D>::Constant(1e30);
+  double h{}, dx{};                  // resolution.h, the lattice spacing
+  double g{}, rho0{}, c{};           // physics.g, rho0, c
+  double alpha{}, epsilon{};         // physics.alpha, epsilon
+  double delta{};                    // density diffusion coefficient (0 = off)
+  double D_rep{}, r0{};              // eq. (6), resolved (params/derived_params.hpp)
+  double cfl{}, force_factor{}, dt_fixed{};  // time.cfl, force_factor, dt
+  Vec<D> dom_min = Vec<D>::Zero(), dom_max = Vec<D>::Zero();  // domain.min, max
 };
 
 }  // namespace sph

@@ -8,6 +8,7 @@
 
 #include "kernel/cubic_spline.hpp"
 #include "kernel/wendland_c2.hpp"
+#include "solver/default_params.hpp"
 #include "solver/reference_rates.hpp"
 #include "solver/simulation.hpp"
 
@@ -59,11 +60,7 @@ sph::Particles<D> random_particles(unsigned seed, int side, double dx) {
 template <int D, class K>
 void compare(double delta, unsigned seed) {
   const double dx = 0.01;
-  sph::SolverParams<D> prm;
-  prm.h = dx;
-  prm.dx = dx;
-  prm.D_rep = 5 * 9.8 * 0.2;
-  prm.r0 = dx;
+  sph::SolverParams<D> prm = sph::default_solver_params<D>(dx, 0.2);  // h = dx, r0 = dx, D = 5 g 0.2 m
   prm.delta = delta;
   prm.alpha = 0.3;  // large, so that the viscosity term matters in the comparison
   std::vector<sph::AnalyticWall<D>> walls(1);

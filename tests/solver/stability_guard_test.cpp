@@ -7,6 +7,7 @@
 
 #include "../validation/case_runner.hpp"
 #include "boundary/repulsive_force.hpp"
+#include "solver/default_params.hpp"
 #include "solver/stability_guard.hpp"
 
 namespace {
@@ -106,9 +107,8 @@ TEST(StabilityGuard, EnergyCreationStopsTheRun) {
 
 // The cause of a blow-up, by the parameters (solver/stability_limit.hpp).
 TEST(StabilityLimit, CauseNamesTheTimeStepOrTheSoundSpeed) {
-  sph::SolverParams<2> p;
-  p.h = 0.02;
-  p.c = 20;
+  sph::SolverParams<2> p = sph::default_solver_params<2>(0.02);
+  ASSERT_EQ(p.c, 20);  // the schema's default
   EXPECT_FALSE(sph::time_step_warning(p));
   p.dt_fixed = 1.5 * sph::kCourantLimit * p.h / p.c;
   ASSERT_TRUE(sph::time_step_warning(p));
