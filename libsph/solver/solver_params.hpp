@@ -13,7 +13,7 @@ struct SolverParams {
   double h{}, dx{};                  // resolution.h, the lattice spacing
   double g{}, rho0{}, c{};           // physics.g, rho0, c
   double alpha{}, epsilon{};         // physics.alpha, epsilon
-  double delta{};                    // density diffusion coefficient (0 = off)
+  double delta{};                    // physics.delta: density diffusion (0 = off)
   double D_rep{}, r0{};              // eq. (6), resolved (params/derived_params.hpp)
   double cfl{}, force_factor{}, dt_fixed{};  // time.cfl, force_factor, dt
   Vec<D> dom_min = Vec<D>::Zero(), dom_max = Vec<D>::Zero();  // domain.min, max
