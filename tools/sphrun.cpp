@@ -16,6 +16,7 @@
 #include "io/output_error.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "params/param_scope.hpp"
 #include "run/checkpoint_hook.hpp"
 #include "run/disk_budget.hpp"
 #include "run/output_folder.hpp"
@@ -40,14 +41,6 @@ struct Cli {
   int threads = 0;
   bool quiet = false, restart = false;
 };
-
-// Sections whose parameters may be changed at run time (the rest shape the particles).
-bool run_time_section(const std::string& s) {
-  return s.rfind("time.", 0) == 0 || s.rfind("output.", 0) == 0 || s.rfind("damping.", 0) == 0 ||
-         s.rfind("checkpoint.", 0) == 0 || s.rfind("physics.alpha", 0) == 0 || s.rfind("physics.epsilon", 0) == 0 ||
-         s.rfind("physics.c=", 0) == 0 || s.rfind("physics.kernel", 0) == 0 || s.rfind("physics.g=", 0) == 0 ||
-         s.rfind("physics.delta", 0) == 0;
-}
 
 // The run of a case, step by step (libsph/run/): the solver, a restart's checkpoint, the disk
 // budget, the output folder, the log, the series and checkpoints, the run, its report.
@@ -112,10 +105,7 @@ int run_dim(const Cli& cli) {
   for (std::string line; std::getline(ov, line);)
     if (!line.empty()) sph::apply_override(in, schema, line);
   for (const auto& s : cli.sets) {
-    if (!run_time_section(s))
-      throw sph::InputError(fmt::format("--set '{}': only time.*, output.*, damping.*, checkpoint.* and physics.alpha, "
-                                        "epsilon, c, g, kernel, delta can change at run time; re-run sphgeom for the "
-                                        "rest", s));
+    sph::check_run_time_set(schema, s);  // only keys of scope RunTime or Restart (case_schema.cpp)
     sph::apply_override(in, schema, s);
   }
   return run<D>(cli, in, std::move(cd));
@@ -142,7 +132,7 @@ int main(int argc, char** argv) {
   app.add_flag("--restart", cli.restart,
                "resume from the newest readable checkpoint in OUT/checkpoints: the CSV series are cut back to it and "
                "appended to, frames written after it are replaced; give the same case file and --set options "
-               "(time.end and checkpoint.* may change)");
+               "(" + sph::keys_allowed(sph::case_schema(), sph::ParamScope::Restart) + " may change)");
   app.add_option("-t,--threads", cli.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 1024));
   app.add_flag("-q,--quiet", cli.quiet, "no progress line or log on stderr");

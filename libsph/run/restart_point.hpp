@@ -10,7 +10,9 @@
 
 #include "io/checkpoint.hpp"
 #include "io/checkpoint_list.hpp"
+#include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "params/param_scope.hpp"
 
 namespace sph {
 
@@ -45,8 +47,8 @@ RestartPoint restart_from(const std::string& run_dir, const std::string& case_fi
                                  "restart with the case file the run was started with", r.path, case_file));
   if (const std::string ch = parameter_changes(r.meta.parameters, params); !ch.empty())
     throw InputError(fmt::format("{}: the run parameters differ from the checkpoint's: {}; a restart may "
-                                 "change only time.end and [checkpoint] (give the --set options of the first "
-                                 "start)", r.path, ch));
+                                 "change only {} (give the --set options of the first start)", r.path, ch,
+                                 keys_allowed(case_schema(), ParamScope::Restart)));
   return r;
 }
 

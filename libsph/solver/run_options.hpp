@@ -1,27 +1,28 @@
 #pragma once
-// What a run does besides the physics: its times, the damping phase, output and checkpoints
-// (solver/setup.hpp fills it from the case's parameters).
+// What the runner (runner.hpp) does with a case: the time loop, the damping phase, frames and
+// checkpoints. Filled from a case by run_options() (setup.hpp); the defaults live only in the
+// schema (case_schema.cpp), so the members here are only zero-initialised.
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "io/frame.hpp"
-
 namespace sph {
 
 struct RunOptions {
-  double t_end = 1.0, out_interval = 0.05;
-  bool damping = true, damping_frames = false;
-  double damp_alpha = 0.5, damp_min = 0.2, damp_max = 2.0, damp_vtol = 2e-3, damp_relax = 20.0;
-  double damp_atol = 0.1;  // largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
-  bool progress = true;
-  std::string out_dir;  // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // boxes (min, max)
-  std::vector<std::string> fields = frame_fields();  // frame fields (x, id, kind always written)
-  int compression = 4;                                // deflate level of the frames (0: none)
-  std::int64_t checkpoint_steps = 0;  // a checkpoint every this many steps (sim.steps); 0: none
-  double checkpoint_wall_s = 0;       // ... and every this many wall-clock seconds; 0: none
+  double t_end{}, out_interval{};    // time.end, output.interval [s]
+  bool damping{}, damping_frames{};  // damping.enabled, output.damping_frames
+  // damping.alpha, min_time, max_time, v_tol, relaxation
+  double damp_alpha{}, damp_min{}, damp_max{}, damp_vtol{}, damp_relax{};
+  double damp_atol{};  // damping.a_tol: largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // [[outflow]] boxes (min, max)
+  std::vector<std::string> fields;  // output.fields (x, id, kind always written)
+  int compression{};                // output.compression: deflate level of the frames (0: none)
+  std::int64_t checkpoint_steps{};  // checkpoint.every_steps: a checkpoint every this many steps; 0: none
+  double checkpoint_wall_s{};       // checkpoint.every_minutes, in wall-clock seconds; 0: none
+  // Not case keys: set by the caller (sphrun, tests).
+  bool progress = true;  // the progress line on stderr
+  std::string out_dir;   // frames go to out_dir/frames/frame_NNNNNN.h5; empty: no frames
 };
 
 }  // namespace sph

@@ -19,7 +19,7 @@ std::string paddle_tank() {
   return "[case]\nname = \"paddle\"\ndim = 2\n[resolution]\nh = 0.02\n[time]\nend = 0.4\n"
          "[damping]\nenabled = false\n[domain]\nmin = [-0.1, -0.1]\nmax = [1.3, 0.8]\n" +
          sph::test::tank_walls_2d(1.2) + "[[fluid]]\nmin = [0.12, 0]\nmax = [1.2, 0.2]\n"
-         "[[body]]\ntag = \"paddle\"\nmin = [0.04, 0.02]\nmax = [0.08, 0.4]\nmass = 20.0\nwidth = 0.4\n"
+         "[[body]]\ntag = \"paddle\"\nmin = [0.04, 0.05]\nmax = [0.08, 0.4]\nmass = 20.0\nwidth = 0.4\n"
          "motion = \"translation\"\n";
 }
 
