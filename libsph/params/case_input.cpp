@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "params/input_error.hpp"
+#include "params/name_rule.hpp"
 
 namespace sph {
 
@@ -125,12 +126,25 @@ ParamValue read_value(const ParamDecl& d, const toml::node& n, const std::string
   return v;
 }
 
+// A value for a message: control and non-ASCII bytes as \xNN (a newline would break the line).
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) out += c >= 0x20 && c < 0x7f ? std::string(1, static_cast<char>(c)) : fmt::format("\\x{:02x}", c);
+  return out;
+}
+
 void check_value(const ParamDecl& d, const ParamValue& v, const std::string& file, const std::string& sec) {
   const std::string ctx = fmt::format("[{}] {}", sec, d.key);
   if (d.type == ParamType::Real || d.type == ParamType::Integer) {
     bool ok = std::isfinite(v.num) && v.num <= d.max && (d.min_exclusive ? v.num > d.min : v.num >= d.min);
     if (!ok) fail(file, v.line, fmt::format("{} = {:g} is out of range; allowed: {}{}", ctx, v.num,
                                             d.range_text(), d.unit == "-" ? "" : " " + d.unit));
+  }
+  if (d.type == ParamType::String && d.name != NameUse::None && !(v.str.empty() && !d.required && d.def_text.empty())) {
+    const std::string why = name_problem(v.str, d.name == NameUse::Pattern);
+    if (!why.empty())
+      fail(file, v.line, fmt::format("{} = \"{}\" is not a valid name ({}); allowed: {}", ctx, printable(v.str), why,
+                                     d.range_text()));
   }
   if (d.type == ParamType::Choice) {
     for (const auto& c : d.choices)
@@ -202,6 +216,28 @@ void check_dims(ParamSet& ps, const SectionDecl& s, int dim) {
   }
 }
 
+// Names declared NameUse::Unique: no two entries of one [[section]] alike (two monitors would
+// write one CSV, two bodies one column of bodies.csv).
+void check_unique_names(const CaseInput& in, const Schema& schema) {
+  for (const auto& [name, list] : in.arrays) {
+    const SectionDecl& s = *schema.find(name);
+    for (const auto& d : s.params) {
+      if (d.name != NameUse::Unique) continue;
+      for (std::size_t b = 1; b < list.size(); ++b)
+        for (std::size_t a = 0; a < b; ++a) {
+          const ParamValue &va = list[a].get(d.key), &vb = list[b].get(d.key);
+          if (va.str != vb.str) continue;
+          const auto at = [](const ParamSet& ps, const ParamValue& v) {
+            return v.line ? fmt::format("{}:{}", ps.file, v.line) : fmt::format("{}:{} (the default or --set)", ps.file, ps.line);
+          };
+          throw InputError(fmt::format("{}: [{}] {} = \"{}\" is already used by the [[{}]] entry at {}; each [[{}]] "
+                                       "needs a {} of its own ({})", at(list[b], vb), name, d.key, printable(vb.str),
+                                       name, at(list[a], va), name, d.key, d.range_text()));
+        }
+    }
+  }
+}
+
 }  // namespace
 
 CaseInput parse_case_text(const std::string& text, const std::string& file, const Schema& schema,
@@ -247,6 +283,7 @@ CaseInput parse_case_text(const std::string& text, const std::string& file, cons
   for (auto& [name, ps] : in.single) check_dims(ps, *schema.find(name), in.dim);
   for (auto& [name, list] : in.arrays)
     for (auto& ps : list) check_dims(ps, *schema.find(name), in.dim);
+  check_unique_names(in, schema);
   return in;
 }
 
@@ -309,6 +346,7 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
     throw InputError(fmt::format("--set '{}': the case has only {} [[{}]] entries", a, list.size(), sec));
   list[index].values[key] = v;
   check_dims(list[index], *s, in.dim);
+  check_unique_names(in, schema);
 }
 
 std::string describe_schema(const Schema& schema) {

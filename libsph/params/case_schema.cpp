@@ -10,7 +10,7 @@ Schema build() {
   s.title = "sphcoast case file (TOML). Units are SI; vectors have one entry per dimension (x, y[, z]), z up in 3D, y up in 2D.";
 
   s.sections.push_back({"case", false, "What the case is and its dimension.", {
-      text("name", "case", "short name used in logs and output file names"),
+      name("name", NameUse::Shared, "case", "short name used in logs and output file names"),
       text("description", "", "free text"),
       integer("dim", 2, 2, 3, "number of space dimensions; 2D runs are per unit width (masses in kg/m)"),
   }});
@@ -116,7 +116,7 @@ Schema build() {
       vec("point", "m", "a point on the plane; for a patch, its corner"),
       vec("normal", "-", "normal pointing into the fluid (need not be unit length)"),
       vec_list("edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
-      text("tag", "wall", "name of the boundary group (for force monitors)"),
+      name("tag", NameUse::Shared, "wall", "name of the boundary group (for force monitors)"),
       boolean("gate", false, "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
       boolean("solid_behind", false,
               "patch only: the region behind the patch (against its normal, within its outline) is solid "
@@ -134,12 +134,12 @@ Schema build() {
       "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
       "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]) or a water-level gauge "
       "(time_s,eta_m). A probe or gauge with no fluid near writes nan.", {
-      text("name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
+      name("name", NameUse::Unique, "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
       choice("type", "force", {"force", "probe", "gauge"},
              "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
              "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
              "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface)"),
-      text("tag", "", "force only: boundary group name; a trailing * matches every group starting with the rest "
+      name("tag", NameUse::Pattern, "", "force only: boundary group name; a trailing * matches every group starting with the rest "
                       "(e.g. \"front_*\")"),
       vec("point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
                         "coordinates only", false, ""),
@@ -151,7 +151,7 @@ Schema build() {
   s.sections.push_back({"body", true,
       "A rigid body (Section 2.3): a box of boundary particles that moves under gravity and the fluid "
       "force of eq. (8) by eq. (7); held fixed during the damping phase.", {
-      text("tag", "body", "name of the body and of its boundary group"),
+      name("tag", NameUse::Unique, "body", "name of the body and of its boundary group (a column of RUN/bodies.csv)"),
       vec("min", "m", "lower corner of the box"),
       vec("max", "m", "upper corner of the box"),
       real_pos("mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
@@ -167,7 +167,7 @@ Schema build() {
   s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {
       vec("min", "m", "lower corner"),
       vec("max", "m", "upper corner"),
-      text("tag", "box", "name of the boundary group (for force monitors)"),
+      name("tag", NameUse::Shared, "box", "name of the boundary group (for force monitors)"),
   }});
 
   s.sections.push_back({"mesh", true,
@@ -178,9 +178,9 @@ Schema build() {
       real_pos("scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
       vec("translate", "m", "translation applied last", false, "[0, 0, 0]"),
       real("rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
-      text("tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
+      name("tag", NameUse::Shared, "", "boundary group name for the whole file; empty = one group per named part of the mesh "
                       "(a house gives front_wall, roof, floor, ...)"),
-      text("prefix", "", "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
+      name("prefix", NameUse::Shared, "", "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
                          "house_front_wall, ..., so that the monitor tag \"house_*\" is the whole house)"),
       choice("fill", "surface", {"surface", "solid"},
              "boundary particles on the surface only, or also on a lattice filling the inside"),

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "params/name_rule.hpp"
+
 namespace sph {
 
 const char* type_name(ParamType t) {
@@ -27,7 +29,10 @@ static std::string num(double v) {
 std::string ParamDecl::range_text() const {
   switch (type) {
     case ParamType::Boolean: return "true or false";
-    case ParamType::String: return "any text";
+    case ParamType::String:
+      if (name == NameUse::None) return "any text";
+      return name_rule_text(name == NameUse::Pattern) + (name == NameUse::Unique ? ", unique" : "") +
+             (!required && def_text.empty() ? "; empty = none" : "");
     case ParamType::Choice:
     case ParamType::ChoiceList: {
       std::string s = type == ParamType::Choice ? "one of" : "any of";
@@ -95,6 +100,11 @@ ParamDecl text(std::string key, std::string def, std::string help, bool required
   ParamDecl p;
   p.key = std::move(key); p.type = ParamType::String; p.def_text = std::move(def); p.help = std::move(help);
   p.required = required;
+  return p;
+}
+ParamDecl name(std::string key, NameUse use, std::string def, std::string help, bool required) {
+  ParamDecl p = text(std::move(key), std::move(def), std::move(help), required);
+  p.name = use;
   return p;
 }
 ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help) {

@@ -10,6 +10,11 @@ namespace sph {
 
 enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList, ChoiceList };
 
+// A String parameter whose value becomes a file name or a CSV field follows the name rule
+// (params/name_rule.hpp): Shared (one group name on many entries), Unique (no two entries of the
+// section alike: a monitor's file, a body's column), Pattern (Shared, with an optional trailing '*').
+enum class NameUse { None, Shared, Unique, Pattern };
+
 const char* type_name(ParamType t);
 
 struct ParamDecl {
@@ -23,6 +28,7 @@ struct ParamDecl {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;       // range (min, max] instead of [min, max]
   std::vector<std::string> choices; // Choice, ChoiceList
+  NameUse name = NameUse::None;     // String: a name (an empty value only where it is the default)
   std::string help;
 
   std::string range_text() const;   // human-readable allowed values
@@ -51,6 +57,8 @@ ParamDecl real_req(std::string key, std::string unit, double min, double max, st
 ParamDecl integer(std::string key, double def, double min, double max, std::string help);
 ParamDecl boolean(std::string key, bool def, std::string help);
 ParamDecl text(std::string key, std::string def, std::string help, bool required = false);
+// A String parameter that is a name (see NameUse); an empty default means "none" and is allowed.
+ParamDecl name(std::string key, NameUse use, std::string def, std::string help, bool required = false);
 ParamDecl choice(std::string key, std::string def, std::vector<std::string> choices, std::string help);
 ParamDecl vec(std::string key, std::string unit, std::string help, bool required = true, std::string def = "");
 ParamDecl vec_list(std::string key, std::string unit, std::string help, bool required = true);
