@@ -3,6 +3,9 @@
 #include <map>
 #include <sstream>
 
+#include "io/run_dir.hpp"
+#include "params/name_rule.hpp"
+
 namespace sph {
 
 namespace {
@@ -80,8 +83,21 @@ CheckpointMeta read_meta(const h5::File& f) {
   const auto lines = f.read_int64("/series/lines");
   if (m.monitor_next.size() != m.monitor_names.size() || bytes.size() != files.size() || lines.size() != files.size())
     throw InputError(fmt::format("{}: inconsistent monitor or series arrays", f.path()));
-  for (std::size_t k = 0; k < files.size(); ++k)
+  // names and marks are checked before a restart uses them: a tampered checkpoint must not cut
+  // a file outside RUN (a series "../x.csv") or past its end
+  for (const auto& name : m.monitor_names)
+    if (const std::string why = name_problem(name); !why.empty())
+      throw InputError(fmt::format("{}: monitor name '{}' is not a valid name ({}): not an sphrun checkpoint, or a "
+                                   "changed one", f.path(), name, why));
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    if (const std::string why = series_file_problem(files[k]); !why.empty())
+      throw InputError(fmt::format("{}: series file '{}' is refused ({}): not an sphrun checkpoint, or a changed one",
+                                   f.path(), files[k], why));
+    if (bytes[k] < 0 || lines[k] < 0 || lines[k] > bytes[k])
+      throw InputError(fmt::format("{}: series file '{}' has the mark {} bytes, {} lines: not an sphrun checkpoint, "
+                                   "or a changed one", f.path(), files[k], bytes[k], lines[k]));
     m.series.push_back({files[k], static_cast<std::uint64_t>(bytes[k]), static_cast<std::uint64_t>(lines[k])});
+  }
   return m;
 }
 

@@ -14,6 +14,7 @@
 
 #include "io/output_error.hpp"
 #include "params/input_error.hpp"
+#include "params/name_rule.hpp"
 
 namespace sph {
 
@@ -41,8 +42,11 @@ std::uint64_t count_lines(const fs::path& p, std::uint64_t limit, std::uint64_t&
 }  // namespace
 
 CsvSeries::CsvSeries(const std::string& path, const std::string& header, bool append) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (append ? 0 : O_TRUNC) | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw OutputError(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (append ? 0 : O_TRUNC) | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // O_NOFOLLOW: a symlink planted in the output folder does not take the rows elsewhere
+  if (fd_ < 0)
+    throw OutputError(fmt::format("{}: cannot open for writing: {}", path,
+                                  errno == ELOOP ? "it is a symbolic link (remove it)" : std::strerror(errno)));
   if (!append) {
     row(header);
     return;
@@ -105,8 +109,27 @@ SeriesMark CsvSeries::mark(const std::string& run_dir) const {
 
 void restore_series(const std::string& run_dir, const std::vector<SeriesMark>& marks) {
   for (const auto& m : marks) {  // check them all before cutting any
-    const fs::path p = fs::path(run_dir) / m.file;
+    // a path relative to RUN and inside it, each part a valid name, no part a symlink: a
+    // tampered mark cannot cut a file elsewhere
+    const fs::path rel(m.file);
+    if (rel.empty() || rel.is_absolute())
+      throw InputError(fmt::format("{}: the checkpoint names the series '{}', not a path relative to the run", run_dir,
+                                   m.file));
+    fs::path q(run_dir);
     std::error_code ec;
+    for (const auto& part : rel) {
+      if (const std::string why = name_problem(part.string()); !why.empty())
+        throw InputError(fmt::format("{}: the checkpoint names the series '{}', which is refused ('{}': {})", run_dir,
+                                     m.file, part.string(), why));
+      q /= part;
+      if (fs::is_symlink(fs::symlink_status(q, ec)))
+        throw InputError(fmt::format("{}: a symbolic link; a restart does not cut a file through a link in the "
+                                     "output folder: remove it", q.string()));
+    }
+    const fs::path p = fs::path(run_dir) / m.file;
+    if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_regular_file(fs::symlink_status(p, ec)))
+      throw InputError(fmt::format("{}: not a regular file; the output directory was changed since the checkpoint",
+                                   p.string()));
     const auto size = fs::file_size(p, ec);
     if (ec)
       throw InputError(fmt::format("{}: missing, but the checkpoint holds {} lines of it ({} bytes); the output "

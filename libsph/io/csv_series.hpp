@@ -43,8 +43,10 @@ class CsvSeries {
 };
 
 // Cut every series file of `run_dir` back to its mark. Throws InputError naming the file when
-// one is missing, shorter than its mark, or does not hold exactly mark.lines lines up to it
-// (the output was changed since the checkpoint).
+// its path is not relative and inside `run_dir` (each part a valid name, params/name_rule.hpp,
+// and none a symlink: a tampered checkpoint cuts nothing elsewhere), or when one is missing,
+// shorter than its mark, or does not hold exactly mark.lines lines up to it (the output was
+// changed since the checkpoint).
 void restore_series(const std::string& run_dir, const std::vector<SeriesMark>& marks);
 
 }  // namespace sph
