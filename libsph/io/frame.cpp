@@ -128,6 +128,8 @@ Frame read_frame(const std::string& path) {
   h5::File h = h5::File::open(path);
   if (!h.has_attr("/", "complete"))
     throw InputError(fmt::format("{}: incomplete frame (no 'complete' mark): the run was interrupted while writing it", path));
+  if (const auto c = h.attr_int("/", "complete"); c != 1)  // written as 1 last; anything else is not a whole frame
+    throw InputError(fmt::format("{}: incomplete frame (flagged complete = {})", path, c));
   Frame f;
   f.path = path;
   f.dim = static_cast<int>(h.attr_int("/", "dim"));
