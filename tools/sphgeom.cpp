@@ -15,6 +15,8 @@
 #include "vtu_writer.hpp"
 #endif
 #include "io/case_file.hpp"
+#include "io/output_error.hpp"
+#include "io/output_target.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
 #ifdef SPH_HAVE_MESH
@@ -36,7 +38,9 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
   std::cout << est.text() << est.line();
   if (!out.empty()) {
     const auto parent = std::filesystem::path(out).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec) throw sph::OutputError(fmt::format("{}: cannot create its folder {}: {}", out, parent.string(), ec.message()));
     sph::write_case_file<D>(out, cd, in, sph::case_schema());
     std::cout << "wrote " << out << "\n";
   }
@@ -124,11 +128,20 @@ int main(int argc, char** argv) {
     ss << f.rdbuf();
     const std::string text = ss.str();
     const std::string target = dry ? std::string() : out;
+    // -o and --preview are never the case file, a device or a file of another kind (io/output_target.hpp)
+    sph::check_output_file(target, sph::OutputKind::Hdf5, {case_file});
+    sph::check_output_file(preview, sph::OutputKind::Vtu, {case_file, target});
     return in.dim == 2 ? build<2>(in, text, sets, target, preview, threads)
                        : build<3>(in, text, sets, target, preview, threads);
   } catch (const sph::InputError& e) {
     std::cerr << "sphgeom: error: " << e.what() << "\n";
     return 1;
+  } catch (const sph::OutputError& e) {
+    std::cerr << "sphgeom: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made or written
+    std::cerr << fmt::format("sphgeom: error: {}: {}\n", e.path1().string(), e.code().message());
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphgeom: internal error: " << e.what() << "\n";
     return 3;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -16,6 +17,10 @@
 #include "io/csv_check.hpp"
 #include "io/frame.hpp"
 #include "io/frame_list.hpp"
+#include "io/output_error.hpp"
+#include "io/output_target.hpp"
+#include "io/run_check.hpp"
+#include "io/run_dir.hpp"
 #include "params/input_error.hpp"
 #ifdef SPH_HAVE_VTK
 #include "frame_series.hpp"
@@ -26,7 +31,7 @@ namespace {
 // One frame as CSV: id, kind, then the columns of the fields the frame holds.
 int frame_csv(const std::string& in, const std::string& out) {
   const sph::Frame f = sph::read_frame(in);
-  std::ofstream o(out + ".tmp");
+  std::ostringstream o;
   const int D = f.dim;
   const char* ax[] = {"x", "y", "z"};
   std::string header = "id,kind";
@@ -48,8 +53,7 @@ int frame_csv(const std::string& in, const std::string& out) {
     if (f.has("mass")) o << ',' << f.m[i];
     o << '\n';
   }
-  o.close();
-  std::filesystem::rename(out + ".tmp", out);
+  sph::write_text_file(out, o.str());
   return 0;
 }
 
@@ -74,11 +78,10 @@ int front_csv(const std::string& run_dir, const std::string& out, double a, doub
     const double xf = sph::surge_front(f, layer);
     rows.push_back(fmt::format("{:.6f},{:.6f},{:.6f},{:.6f}", f.time, f.time * std::sqrt(2 * g / a), xf / a, xf));
   });
-  std::ofstream o(out + ".tmp");
+  std::ostringstream o;
   o << "time_s,T,Z,front_m\n";
   for (const auto& r : rows) o << r << "\n";
-  o.close();
-  std::filesystem::rename(out + ".tmp", out);
+  sph::write_text_file(out, o.str());
   return 0;
 }
 
@@ -86,15 +89,14 @@ int front_csv(const std::string& run_dir, const std::string& out, double a, doub
 int surface_csv(const std::string& frame, const std::string& out, double x0, double x1, double step, double y0) {
   const sph::Frame f = sph::read_frame(frame);
   sph::FreeSurface fs(f);
-  std::ofstream o(out + ".tmp");
+  std::ostringstream o;
   o << "x_m,eta_m\n";
   for (double x = x0; x <= x1 + 1e-12; x += step) {
     const double xh[2] = {x, y0};
     const double e = fs.eta(xh);
     if (std::isfinite(e)) o << fmt::format("{:.5f},{:.6f}\n", x, e);
   }
-  o.close();
-  std::filesystem::rename(out + ".tmp", out);
+  sph::write_text_file(out, o.str());
   return 0;
 }
 
@@ -109,19 +111,17 @@ int wave_csv(const std::string& run_dir, const std::string& out, double d, doubl
     s.push_back(sph::find_crest(f, level, x0, x1, 0.25 * f.dx, y0));
   });
   const sph::WaveSummary w = sph::summarize_wave(s, w0, w1, 0.05 * d);
-  std::ofstream o(out + ".tmp");
+  std::ostringstream o;
   o << "time_s,crest_x_m,A_m,A_over_d\n";  // A above the still level measured at t = 0
   for (const auto& c : w.samples) o << fmt::format("{:.5f},{:.5f},{:.6f},{:.5f}\n", c.time, c.x, c.A, c.A / d);
-  o.close();
-  std::filesystem::rename(out + ".tmp", out);
+  sph::write_text_file(out, o.str());
   const double c10 = sph::solitary::celerity(w.A, d, g);
   if (!summary.empty()) {
-    std::ofstream sm(summary + ".tmp");
+    std::ostringstream sm;
     sm << "A_m,A_over_d,A_std_m,frames,celerity_m_s,celerity_eq10_m_s,still_level_m,A_above_nominal_d_over_d\n";
     sm << fmt::format("{:.5f},{:.4f},{:.5f},{},{:.4f},{:.4f},{:.5f},{:.4f}\n", w.A, w.A / d, w.A_std,
                       w.frames_in_window, w.celerity, c10, level, (w.A + level - d) / d);
-    sm.close();
-    std::filesystem::rename(summary + ".tmp", summary);
+    sph::write_text_file(summary, sm.str());
   }
   std::cout << fmt::format("A = {:.4f} m above the still level {:.4f} m measured at t = 0 (A/d = {:.3f}; above the "
                            "nominal d = {:g} m: {:.3f}), std {:.4f} m over {} frames with the crest in [{:g}, {:g}] m; "
@@ -138,7 +138,7 @@ int block_csv(const std::string& run_dir, const std::string& out, const std::str
   if (std::filesystem::exists(bodies)) sph::check_series_csv(bodies);
   const auto s = sph::read_block_motion(bodies, name, 0.0);
   const double mpw = mass / width;
-  std::ofstream o(out + ".tmp");
+  std::ostringstream o;
   o << "time_s,Z_m,V_m_s,Z_over_d,V_over_sqrt_gd,eq11_V_over_sqrt_gd\n";
   const double sg = std::sqrt(g * d);
   for (std::size_t k = 0; k < s.size(); k += 1) {
@@ -146,8 +146,7 @@ int block_csv(const std::string& run_dir, const std::string& out, const std::str
     o << fmt::format("{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f}\n", b.time, b.Z, b.V, b.Z / d, b.V / sg,
                      sph::solitary::sinking_velocity(b.Z / d, mpw, rho, L));
   }
-  o.close();
-  std::filesystem::rename(out + ".tmp", out);
+  sph::write_text_file(out, o.str());
   const auto moving = std::count_if(s.begin(), s.end(), [](const sph::BlockSample& b) { return !b.stopped; });
   std::cout << fmt::format("block: RMS of V/sqrt(gd) - eq. (11) = {:.4f} over 0.05 < Z/d < 1 while it moves ({} of {} "
                            "samples); peak V = {:.3f} m/s\n", sph::block_rms_deviation(s, d, g, mpw, rho, L), moving,
@@ -178,32 +177,15 @@ int list_monitors(const std::string& run_dir) {
   return 0;
 }
 
-// The whole output of a run: every frame readable, consistent and after the one before, and
-// every CSV series complete with its time never going back. Prints one line per part.
+// The whole output of a run (io/run_check.hpp): one line per part, then every problem found.
 int check_run(const std::string& run_dir) {
-  namespace fs = std::filesystem;
-  std::size_t frames = 0;
-  double t0 = 0, t1 = 0;
-  std::string fields;
-  for_each_frame(run_dir, [&](const sph::Frame& f) {
-    if (frames++ == 0) t0 = f.time;
-    t1 = f.time;
-    fields.clear();
-    for (const auto& q : f.fields) fields += (fields.empty() ? "" : ",") + q;
-  });
-  std::cout << fmt::format("frames: {} from t = {:.6f} to {:.6f} s (fields {})\n", frames, t0, t1, fields);
-  std::vector<fs::path> csvs, mons;
-  for (const char* n : {"energy.csv", "bodies.csv"})
-    if (fs::exists(fs::path(run_dir) / n)) csvs.push_back(fs::path(run_dir) / n);
-  if (fs::is_directory(fs::path(run_dir) / "monitors"))
-    for (const auto& e : fs::directory_iterator(fs::path(run_dir) / "monitors"))
-      if (e.path().extension() == ".csv") mons.push_back(e.path());
-  std::sort(mons.begin(), mons.end());
-  csvs.insert(csvs.end(), mons.begin(), mons.end());
-  for (const auto& p : csvs) {
-    const sph::CsvSummary c = sph::check_series_csv(p.string());
-    std::cout << fmt::format("{}: {} rows, t = {:.6f} to {:.6f} s\n", fs::relative(p, run_dir).string(), c.rows,
-                             c.t_first, c.t_last);
+  const sph::RunCheck rc = sph::check_run_dir(run_dir);
+  for (const auto& l : rc.summary) std::cout << l << "\n";
+  if (!rc.ok()) {
+    for (const auto& p : rc.problems) std::cerr << "sphpost: error: " << p << "\n";
+    std::cerr << fmt::format("sphpost check: {} is not complete: {} problem{}\n", run_dir, rc.problems.size(),
+                             rc.problems.size() == 1 ? "" : "s");
+    return 1;
   }
   std::cout << "sphpost check: " << run_dir << " is complete and consistent\n";
   return 0;
@@ -301,6 +283,22 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
+    // -o is never an input, a device or a file of another kind (io/output_target.hpp)
+    auto run_inputs = [](const std::string& run) {
+      std::vector<std::string> v = sph::run_outputs(run);
+      v.push_back((std::filesystem::path(run) / "run.log").string());
+      return v;
+    };
+    if (*csv) sph::check_output_file(out, sph::OutputKind::Csv, {in});
+    if (*surface) sph::check_output_file(out, sph::OutputKind::Csv, {surf_frame});
+    if (*front) sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(front_run));
+    if (*block) sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(block_run));
+    if (*wave) {
+      sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(wave_run));
+      sph::check_output_file(wave_summary, sph::OutputKind::Csv, run_inputs(wave_run));
+      if (!wave_summary.empty() && wave_summary == out)
+        throw sph::OutputError(fmt::format("{}: given as both -o and --summary", out));
+    }
     if (*csv) return frame_csv(in, out);
     if (*monitors) return list_monitors(mon_run);
     if (*check) return check_run(check_dir);
@@ -311,6 +309,7 @@ int main(int argc, char** argv) {
 #ifdef SPH_HAVE_VTK
     if (*vtk) {
       if (vtk_dir.empty()) vtk_dir = (std::filesystem::path(run_dir) / "vtk").string();
+      sph::check_output_folder(vtk_dir, run_inputs(run_dir));
       sph::post::export_vtk(run_dir, vtk_dir, fluid_only);
       std::cerr << fmt::format("sphpost: wrote {}\n", (std::filesystem::path(vtk_dir) / "series.pvd").string());
       return 0;
@@ -319,6 +318,12 @@ int main(int argc, char** argv) {
   } catch (const sph::InputError& e) {
     std::cerr << "sphpost: error: " << e.what() << "\n";
     return 1;
+  } catch (const sph::OutputError& e) {
+    std::cerr << "sphpost: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made or written
+    std::cerr << fmt::format("sphpost: error: {}: {}\n", e.path1().string(), e.code().message());
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphpost: internal error: " << e.what() << "\n";
     return 3;

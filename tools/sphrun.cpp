@@ -17,6 +17,8 @@
 #include "io/checkpoint_list.hpp"
 #include "io/csv_series.hpp"
 #include "io/output_error.hpp"
+#include "io/output_target.hpp"
+#include "io/run_lock.hpp"
 #include "io/run_dir.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "monitor/monitors.hpp"
@@ -87,6 +89,14 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   sph::Simulation<D, K> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies);
   double mass0 = sim.fluid_mass();
 
+  // The output folder: checked, and locked while this run writes it (io/output_target.hpp,
+  // io/run_lock.hpp); one that does not exist yet is made after the disk-space check below.
+  std::optional<sph::RunLock> lock;
+  if (fs::exists(out)) {
+    sph::prepare_run_dir(run_dir, cli.case_file);
+    lock.emplace(run_dir);
+  }
+
   // A restart: the checkpoint is restored before anything is written.
   std::vector<std::string> notes;
   std::optional<sph::CheckpointMeta> ck;
@@ -117,7 +127,10 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                                        "free space, or write less (output.interval, output.fields, checkpoint.keep)",
                                        run_dir, budget.describe(), sph::human_bytes(free), where));
 
-  fs::create_directories(out);
+  if (!lock) {
+    sph::prepare_run_dir(run_dir, cli.case_file);
+    lock.emplace(run_dir);
+  }
   if (ck) {
     sph::restore_series(run_dir, ck->series);
     sph::remove_frames_from(run_dir, ck->run.frame_no);
@@ -126,7 +139,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     sph::remove_run_outputs(run_dir);  // stale output of an earlier run would mix with this one's
   }
 
-  std::ofstream log(out / "run.log", ck ? std::ios::app : std::ios::trunc);
+  std::ofstream log = sph::open_output_stream((out / "run.log").string(), ck.has_value());
   auto say = [&](const std::string& s) {
     log << s << "\n";
     log.flush();
@@ -205,6 +218,13 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     }
   }
   for (const auto& m : monitors) say(m->describe());
+  {  // the series of this run, for sphpost check
+    std::vector<std::string> series{energy.mark(run_dir).file};
+    if (bodies.is_open()) series.push_back(bodies.mark(run_dir).file);
+    for (const auto& m : monitors) series.push_back(m->series().mark(run_dir).file);
+    log << sph::series_line(series) << "\n";
+    log.flush();
+  }
   for (const auto& o : opt.outflow) {
     std::string lo, hi;
     for (int d = 0; d < D; ++d) {
@@ -288,7 +308,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                   "pair_interactions_per_s {:.4g} bytes_per_particle {:.0f} peak_rss_MB {:.1f}",
                   sim.P.size(), npp, r.steps, r.wall, ps, pairs_s, double(sim.memory_bytes()) / sim.P.size(), peak_mb));
   {  // the same figures, machine-readable (make bench collects them)
-    std::ofstream perf(fs::path(cli.out_dir) / "perf.csv");
+    std::ofstream perf = sph::open_output_stream((fs::path(cli.out_dir) / "perf.csv").string(), false);
     perf << "threads,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
             "pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle\n";
     perf << fmt::format("{},{},{},{:.2f},{},{:.3f},{:.4g},{:.4g},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f},{:.1f}\n",
@@ -331,7 +351,9 @@ int main(int argc, char** argv) {
       "States the size of its output first and refuses to start when the disk cannot hold it.\n"
       "SIGINT or SIGTERM: a checkpoint at the end of the current step, then exit 5 (a second signal ends it at once).\n"
       "With one thread (-t 1, OMP_NUM_THREADS=1) a run is deterministic and --restart continues it bit for bit.\n"
-      "Exit status: 0 done, 1 bad input, 2 output cannot be written (disk too small or full), 3 internal error,\n"
+      "A run locks OUT (OUT/sphrun.lock): a second sphrun into it is refused naming the first one's pid.\n"
+      "Exit status: 0 done, 1 bad input or OUT in use, 2 output cannot be written (disk too small or full, OUT a\n"
+      "file or a folder of another kind, a symlink in OUT), 3 internal error,\n"
       "4 numerical blow-up (the last good frame is kept), 5 stopped by SIGINT/SIGTERM (go on with --restart).",
       "sphrun"};
   Cli cli;
@@ -362,6 +384,9 @@ int main(int argc, char** argv) {
     if (cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return kExitOutput;
     std::cerr << fmt::format("sphrun: the checkpoints in {} are kept: free space, then go on with --restart\n",
                              sph::checkpoint_dir(cli.out_dir));
+    return kExitOutput;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made or written
+    std::cerr << fmt::format("sphrun: error: {}: {}\n", e.path1().string(), e.code().message());
     return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "sphrun: internal error: " << e.what() << "\n";
