@@ -261,9 +261,11 @@ int main(int argc, char** argv) {
                                                   "the export format): rows, first and last time, columns");
   monitors->add_option("run_dir", mon_run, "sphrun output directory")->required();
   std::string check_dir;
-  auto* check = app.add_subcommand("check", "check the output of a run: every frame readable, with arrays of one "
-                                            "length, later than the one before; energy.csv, bodies.csv and the "
-                                            "monitor CSVs complete (no cut-off last line) with time never going back");
+  auto* check = app.add_subcommand("check", "check the output of a run and report every gap: every frame readable, "
+                                            "flagged complete, finite, with arrays of one length, later than the one "
+                                            "before, none missing from the numbered sequence; the series run.log names "
+                                            "(energy.csv, bodies.csv, monitors/NAME.csv) there, complete (no cut-off "
+                                            "last line), with time never going back; exit 1 on any problem");
   check->add_option("run_dir", check_dir, "sphrun output directory")->required();
 #ifdef SPH_HAVE_VTK
   std::string run_dir, vtk_dir;
