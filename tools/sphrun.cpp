@@ -93,7 +93,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   // io/run_lock.hpp); one that does not exist yet is made after the disk-space check below.
   std::optional<sph::RunLock> lock;
   if (fs::exists(out)) {
-    sph::prepare_run_dir(run_dir, cli.case_file);
+    sph::prepare_run_dir(run_dir);
     lock.emplace(run_dir);
   }
 
@@ -128,7 +128,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
                                        run_dir, budget.describe(), sph::human_bytes(free), where));
 
   if (!lock) {
-    sph::prepare_run_dir(run_dir, cli.case_file);
+    sph::prepare_run_dir(run_dir);
     lock.emplace(run_dir);
   }
   if (ck) {

@@ -146,7 +146,7 @@ std::ofstream open_output_stream(const std::string& path, bool append) {
   return s;
 }
 
-void prepare_run_dir(const std::string& run_dir, const std::string& case_file) {
+void prepare_run_dir(const std::string& run_dir) {
   const fs::path dir(run_dir);
   std::error_code ec;
   const auto st = fs::status(dir, ec);
@@ -154,16 +154,15 @@ void prepare_run_dir(const std::string& run_dir, const std::string& case_file) {
     if (!fs::is_directory(st))
       throw OutputError(fmt::format("{}: exists and is {}, not a folder; sphrun writes a folder of output files: "
                                     "choose another -o", run_dir, kind_text(st.type())));
-    // a folder of another kind: not empty, without run.log or sphrun.lock, not the case file's
+    // a folder of another kind: not empty, without run.log or sphrun.lock (not even the case
+    // file's: a fresh run deletes frames/, monitors/, energy.csv ... there)
     bool empty = true, ours = false;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       empty = false;
       const std::string name = it->path().filename().string();
       ours = ours || name == "run.log" || name == RunLock::file_name();  // every sphrun output has them
     }
-    const fs::path case_dir = fs::path(case_file).parent_path().empty() ? fs::path(".") : fs::path(case_file).parent_path();
-    const bool holds_case = fs::equivalent(case_dir, dir, ec);
-    if (!empty && !ours && !holds_case)
+    if (!empty && !ours)
       throw OutputError(fmt::format("{}: a folder that holds other files and no sphrun output (no run.log); sphrun "
                                     "would delete and replace its frames/, monitors/, energy.csv ...: give a new or "
                                     "empty folder, or one of an earlier run", run_dir));

@@ -25,9 +25,9 @@ void write_text_file(const std::string& path, const std::string& text);
 // not followed); OutputError with the reason when it cannot be opened.
 std::ofstream open_output_stream(const std::string& path, bool append);
 
-// sphrun's output folder: one that does not exist yet (it is created), an empty one, one that
-// holds an earlier sphrun output, or the one that holds the case file; never a file, a device,
-// a foreign folder, or one whose output files are symlinks. Throws OutputError.
-void prepare_run_dir(const std::string& run_dir, const std::string& case_file);
+// sphrun's output folder: one that does not exist yet (it is created), an empty one, or one
+// that holds an earlier sphrun output (run.log or sphrun.lock); never a file, a device, a
+// foreign folder, or one whose output files are symlinks. Throws OutputError.
+void prepare_run_dir(const std::string& run_dir);
 
 }  // namespace sph

@@ -155,6 +155,11 @@ TEST_F(Confinement, SphrunOutputIsNeverItsCaseFileASpecialFileOrAForeignFolder) 
   expect_in(r, {"thesis", "no sphrun output"});
   EXPECT_TRUE(fs::exists(tmp / "thesis" / "monitors" / "data.csv"));
   EXPECT_FALSE(fs::exists(tmp / "thesis" / "run.log"));
+  // nor the folder of its case file, which holds other files
+  r = run(tmp);
+  EXPECT_EQ(r.code, 2) << r.err;
+  expect_in(r, {"no sphrun output"});
+  EXPECT_FALSE(fs::exists(tmp / "run.log"));
   // a folder of an earlier run is ours: run again into it
   EXPECT_EQ(run(tmp / "run").code, 0);
   EXPECT_EQ(run(tmp / "run").code, 0);
