@@ -14,6 +14,9 @@
 #include "io/case_file.hpp"
 #include "io/checkpoint_list.hpp"
 #include "io/output_error.hpp"
+#include "io/output_target.hpp"
+#include "io/run_dir.hpp"
+#include "io/run_lock.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
 #include "params/param_scope.hpp"
@@ -55,6 +58,14 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   sph::Simulation<D> sim(std::move(cd.particles), cd.walls, sph::solver_params<D>(in, cd), cd.tags, cd.bodies);
   id.mass0 = sph::fluid_mass(sim);
 
+  // The output folder: checked, and locked while this run writes it (io/output_target.hpp,
+  // io/run_lock.hpp); one that does not exist yet is made only after the disk-space check below.
+  std::optional<sph::RunLock> lock;
+  if (std::filesystem::exists(run_dir)) {
+    sph::prepare_run_dir(run_dir);
+    lock.emplace(run_dir);
+  }
+
   // A restart: the checkpoint is restored before anything is written.
   std::optional<sph::RestartPoint> ck;
   if (cli.restart) {
@@ -63,6 +74,10 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   }
   const sph::RunState* resume = ck ? &ck->meta.run : nullptr;
   const sph::DiskBudget disk = sph::check_disk_budget(in, opt, sim, resume, run_dir);
+  if (!lock) {
+    sph::prepare_run_dir(run_dir);
+    lock.emplace(run_dir);
+  }
   sph::prepare_output_folder(run_dir, ck ? &ck->meta : nullptr, sim.steps);
 
   sph::RunLog log((std::filesystem::path(run_dir) / "run.log").string(), ck.has_value(), cli.quiet);
@@ -78,6 +93,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
   sph::RunSeries<D> series(in, sim, run_dir, opt.out_interval, ck ? &ck->meta : nullptr, ck ? ck->path : "");
   series.attach(hooks);
   for (const auto& m : series.monitors()) log.say(m->describe());
+  log.note(sph::series_line(series.files()));  // the series of this run, for sphpost check
   sph::log_open_boundaries(log, sim, opt);
   std::string last_checkpoint = ck ? ck->path : "";
   sph::attach_checkpoints(hooks, run_dir, id, static_cast<int>(in["checkpoint"].integer("keep")), opt.compression,
@@ -122,7 +138,9 @@ int main(int argc, char** argv) {
       "States the size of its output first and refuses to start when the disk cannot hold it.\n"
       "SIGINT or SIGTERM: a checkpoint at the end of the current step, then exit 5 (a second signal ends it at once).\n"
       "With one thread (-t 1, OMP_NUM_THREADS=1) a run is deterministic and --restart continues it bit for bit.\n"
-      "Exit status: 0 done, 1 bad input, 2 output cannot be written (disk too small or full), 3 internal error,\n"
+      "A run locks OUT (OUT/sphrun.lock): a second sphrun into it is refused naming the first one's pid.\n"
+      "Exit status: 0 done, 1 bad input or OUT in use, 2 output cannot be written (disk too small or full, OUT a\n"
+      "file or a folder of another kind, a symlink in OUT), 3 internal error,\n"
       "4 numerical blow-up (the last good frame is kept), 5 stopped by SIGINT/SIGTERM (go on with --restart).",
       "sphrun"};
   Cli cli;
@@ -153,6 +171,9 @@ int main(int argc, char** argv) {
     if (cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return kExitOutput;
     std::cerr << fmt::format("sphrun: the checkpoints in {} are kept: free space, then go on with --restart\n",
                              sph::checkpoint_dir(cli.out_dir));
+    return kExitOutput;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made or written
+    std::cerr << fmt::format("sphrun: error: {}: {}\n", e.path1().string(), e.code().message());
     return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "sphrun: internal error: " << e.what() << "\n";

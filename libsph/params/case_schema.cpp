@@ -13,7 +13,7 @@ Schema build() {
   s.title = "sphcoast case file (TOML). Units are SI; vectors have one entry per dimension (x, y[, z]), z up in 3D, y up in 2D.";
 
   s.sections.push_back({"case", false, "What the case is and its dimension.", {
-      text(Geometry, "name", "case", "short name used in logs and output file names"),
+      name(Geometry, "name", NameUse::Shared, "case", "short name used in logs and output file names"),
       text(Geometry, "description", "", "free text"),
       integer(Geometry, "dim", 2, 2, 3, "number of space dimensions; 2D runs are per unit width (masses in kg/m)"),
   }});
@@ -122,7 +122,7 @@ Schema build() {
       vec(Geometry, "point", "m", "a point on the plane; for a patch, its corner"),
       vec(Geometry, "normal", "-", "normal pointing into the fluid (need not be unit length)"),
       vec_list(Geometry, "edges", "m", "patch only: dim-1 edge vectors from 'point' spanning the patch", false),
-      text(Geometry, "tag", "wall", "name of the boundary group (for force monitors)"),
+      name(Geometry, "tag", NameUse::Shared, "wall", "name of the boundary group (for force monitors)"),
       boolean(Geometry, "gate", false,
               "a gate: the wall is removed at t = 0, after the damping phase (analytic walls only)"),
       boolean(Geometry, "solid_behind", false,
@@ -141,12 +141,12 @@ Schema build() {
       "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
       "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]) or a water-level gauge "
       "(time_s,eta_m). A probe or gauge with no fluid near writes nan.", {
-      text(Geometry, "name", "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
+      name(Geometry, "name", NameUse::Unique, "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
       choice(Geometry, "type", "force", {"force", "probe", "gauge"},
              "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
              "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
              "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface)"),
-      text(Geometry, "tag", "",
+      name(Geometry, "tag", NameUse::Pattern, "",
            "force only: boundary group name; a trailing * matches every group starting with the rest "
            "(e.g. \"front_*\")"),
       vec(Geometry, "point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
@@ -159,7 +159,7 @@ Schema build() {
   s.sections.push_back({"body", true,
       "A rigid body (Section 2.3): a box of boundary particles that moves under gravity and the fluid "
       "force of eq. (8) by eq. (7); held fixed during the damping phase.", {
-      text(Geometry, "tag", "body", "name of the body and of its boundary group"),
+      name(Geometry, "tag", NameUse::Unique, "body", "name of the body and of its boundary group"),
       vec(Geometry, "min", "m", "lower corner of the box"),
       vec(Geometry, "max", "m", "upper corner of the box"),
       real_pos(Geometry, "mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
@@ -175,7 +175,7 @@ Schema build() {
   s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {
       vec(Geometry, "min", "m", "lower corner"),
       vec(Geometry, "max", "m", "upper corner"),
-      text(Geometry, "tag", "box", "name of the boundary group (for force monitors)"),
+      name(Geometry, "tag", NameUse::Shared, "box", "name of the boundary group (for force monitors)"),
   }});
 
   s.sections.push_back({"mesh", true,
@@ -186,9 +186,9 @@ Schema build() {
       real_pos(Geometry, "scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
       vec(Geometry, "translate", "m", "translation applied last", false, "[0, 0, 0]"),
       real(Geometry, "rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
-      text(Geometry, "tag", "", "boundary group name for the whole file; empty = one group per named part of the mesh "
+      name(Geometry, "tag", NameUse::Shared, "", "boundary group name for the whole file; empty = one group per named part of the mesh "
                       "(a house gives front_wall, roof, floor, ...)"),
-      text(Geometry, "prefix", "",
+      name(Geometry, "prefix", NameUse::Shared, "",
            "prepended to every boundary group name of this mesh (e.g. \"house_\" gives house_roof, "
            "house_front_wall, ..., so that the monitor tag \"house_*\" is the whole house)"),
       choice(Geometry, "fill", "surface", {"surface", "solid"},

@@ -12,6 +12,11 @@ namespace sph {
 
 enum class ParamType { Real, Integer, Boolean, String, Choice, Vector, VectorList, ChoiceList };
 
+// A String parameter whose value becomes a file name or a CSV field follows the name rule
+// (params/name_rule.hpp): Shared (one group name on many entries), Unique (no two entries of the
+// section alike: a monitor's file, a body's column), Pattern (Shared, with an optional trailing '*').
+enum class NameUse { None, Shared, Unique, Pattern };
+
 const char* type_name(ParamType t);
 
 // What a run may do with a key (param_scope.hpp derives sphrun's rules from it):
@@ -31,6 +36,7 @@ struct ParamDecl {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;       // range (min, max] instead of [min, max]
   std::vector<std::string> choices; // Choice, ChoiceList
+  NameUse name = NameUse::None;     // String: a name (an empty value only where it is the default)
   std::string help;
   std::optional<ParamScope> scope;  // declared on every entry; none is a declaration error (a test checks)
 
@@ -62,6 +68,9 @@ ParamDecl real_req(ParamScope scope, std::string key, std::string unit, double m
 ParamDecl integer(ParamScope scope, std::string key, double def, double min, double max, std::string help);
 ParamDecl boolean(ParamScope scope, std::string key, bool def, std::string help);
 ParamDecl text(ParamScope scope, std::string key, std::string def, std::string help, bool required = false);
+// A String parameter that is a name (see NameUse); an empty default means "none" and is allowed.
+ParamDecl name(ParamScope scope, std::string key, NameUse use, std::string def, std::string help,
+               bool required = false);
 ParamDecl choice(ParamScope scope, std::string key, std::string def, std::vector<std::string> choices,
                  std::string help);
 ParamDecl vec(ParamScope scope, std::string key, std::string unit, std::string help, bool required = true,

@@ -1,9 +1,11 @@
 #pragma once
-// RUN/run.log: every line of a run's report, flushed as it goes; echoed on stderr unless quiet
+// RUN/run.log (never through a symlink: io/output_target.hpp): every line of a run's report, flushed as it goes; echoed on stderr unless quiet
 // (say_always() even then, prefixed "sphrun: ").
 #include <fstream>
 #include <iostream>
 #include <string>
+
+#include "io/output_target.hpp"
 
 namespace sph {
 
@@ -11,7 +13,7 @@ class RunLog {
  public:
   // append: go on with the log of a restarted run.
   RunLog(const std::string& path, bool append, bool quiet)
-      : out_(path, append ? std::ios::app : std::ios::trunc), quiet_(quiet) {}
+      : out_(open_output_stream(path, append)), quiet_(quiet) {}
   void say(const std::string& s) {
     out_ << s << "\n";
     out_.flush();

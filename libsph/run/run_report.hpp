@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "io/output_target.hpp"
 #include "run/run_log.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/runner.hpp"
@@ -71,7 +72,7 @@ RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulatio
                       "{:.4g} pair_interactions_per_s {:.4g} bytes_per_particle {:.0f} peak_rss_MB {:.1f}",
                       sim.P.size(), npp, r.steps, r.wall, ps, pairs_s, bpp, peak_mb));
   {  // the same figures, machine-readable (make bench collects them)
-    std::ofstream perf(std::filesystem::path(origin.out_dir) / "perf.csv");
+    std::ofstream perf = open_output_stream((std::filesystem::path(origin.out_dir) / "perf.csv").string(), false);
     perf << "threads,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
             "pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle\n";
     perf << fmt::format("{},{},{},{:.2f},{},{:.3f},{:.4g},{:.4g},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f},{:.1f}\n",

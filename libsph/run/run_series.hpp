@@ -70,6 +70,13 @@ class RunSeries {
     }
   }
   const std::vector<std::unique_ptr<Monitor<D>>>& monitors() const { return monitors_; }
+  // The series' files, relative to RUN (run.log's "series:" line).
+  std::vector<std::string> files() const {
+    std::vector<std::string> f{energy_.mark(run_dir_).file};
+    if (bodies_.is_open()) f.push_back(bodies_.mark(run_dir_).file);
+    for (const auto& m : monitors_) f.push_back(m->series().mark(run_dir_).file);
+    return f;
+  }
 
  private:
   void resume(const CheckpointMeta& ck, const std::string& ck_path) {

@@ -4,6 +4,7 @@
 // const reference. The solver (simulation.hpp) is the only writer; the physics that advances it
 // lives in fluid/, boundary/, body/ and the passes of solver/.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "boundary/repulsive_stiffness.hpp"
 #include "solver/solver_params.hpp"
 
 namespace sph {
@@ -23,9 +24,16 @@ double stable_step_limit(const SolverParams<D>& p, double vmax = 0.0) {
   return kCourantLimit * p.h / (p.c + vmax);
 }
 
-// A warning before the run when a fixed time step exceeds the limit at rest.
+// A warning before the run when a fixed time step exceeds the limit at rest, or the limit of the
+// boundary model's stiffness (boundary/repulsive_stiffness.hpp).
 template <int D>
 std::optional<std::string> time_step_warning(const SolverParams<D>& p) {
+  const double wall = repulsive_stable_dt(RepulsiveForce{p.D_rep, p.r0});
+  if (p.dt_fixed > wall)
+    return fmt::format("time.dt = {:g} s is {:.2f} times the stability limit sqrt(2) r0 / sqrt(D) = {:.3g} s of the "
+                       "repulsive boundary force of eq. (6) (r0 = {:g} m, D = {:g} m^2/s^2): expect particles to go "
+                       "through the walls; use time.dt below {:.3g} s, or 0 (adaptive)",
+                       p.dt_fixed, p.dt_fixed / wall, wall, p.r0, p.D_rep, wall);
   if (p.dt_fixed <= 0 || p.dt_fixed <= stable_step_limit(p)) return std::nullopt;
   return fmt::format("time.dt = {:g} s is {:.2f} times the stability limit {:.3g} h / c = {:g} s (h = {:g} m, c = {:g} "
                      "m/s): expect the run to blow up; use time.dt below {:g} s, or 0 (adaptive)",

@@ -5,6 +5,7 @@
 
 #include "boundary/repulsive_particles.hpp"
 #include "boundary/repulsive_walls.hpp"
+#include "solver/stability_limit.hpp"
 
 namespace {
 
@@ -73,4 +74,19 @@ TEST(BoundaryModels, StableStepOfTheRepulsiveStiffness) {
   ASSERT_EQ(all.size(), 2u);
   EXPECT_TRUE(all[0].layout.particles);
   EXPECT_FALSE(all[1].layout.particles);
+}
+
+TEST(BoundaryModels, FixedStepAboveTheWallLimitIsWarned) {
+  sph::SolverParams<2> p;
+  p.h = 1.0;  // an acoustic limit far above the step: only the wall's can speak
+  p.c = 1.0;
+  p.D_rep = kRep.D_rep;
+  p.r0 = kRep.r0;
+  const double wall = sph::repulsive_stable_dt(kRep);
+  p.dt_fixed = 0.9 * wall;
+  EXPECT_FALSE(sph::time_step_warning(p).has_value());
+  p.dt_fixed = 1.5 * wall;
+  const auto w = sph::time_step_warning(p);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NE(w->find("repulsive boundary force of eq. (6)"), std::string::npos) << *w;
 }
