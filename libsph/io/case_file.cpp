@@ -9,7 +9,30 @@ namespace sph {
 
 namespace {
 constexpr std::int64_t kFormat = 1;
+
+// Every boundary-group index (particles, walls, bodies) names an entry of /tags: the solver
+// looks the names up without a check (an empty /tags made sphrun SIGSEGV).
+template <int D>
+void check_tags(const std::string& path, const CaseData<D>& c) {
+  const auto n = static_cast<std::int64_t>(c.tags.size());
+  const auto& P = c.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool fluid = P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid);
+    if (P.tag[i] >= n || P.tag[i] < (fluid ? -1 : 0))
+      throw InputError(fmt::format("{}: /particles/tag[{}] = {} ({} particle); allowed: -1 (fluid) to {} (the "
+                                   "{} names in /tags), 0 and up for boundary and body particles (corrupt case file: "
+                                   "write it again with sphgeom)", path, i, P.tag[i], fluid ? "a fluid" : "a boundary",
+                                   n - 1, n));
+  }
+  auto named = [&](std::int32_t t, const std::string& what) {
+    if (t < 0 || t >= n)
+      throw InputError(fmt::format("{}: {} = {} has no name in /tags ({} names; corrupt case file: write it again "
+                                   "with sphgeom)", path, what, t, n));
+  };
+  for (std::size_t k = 0; k < c.walls.size(); ++k) named(c.walls[k].tag, fmt::format("/walls/tag[{}]", k));
+  for (std::size_t k = 0; k < c.bodies.size(); ++k) named(c.bodies[k].tag, fmt::format("/bodies/tag[{}]", k));
 }
+}  // namespace
 
 template <int D>
 void write_case_file(const std::string& path, const CaseData<D>& c, const CaseInput& in, const Schema& schema) {
@@ -201,6 +224,7 @@ CaseData<D> read_case_file(const std::string& path) {
     }
   }
   c.tags = f.read_strings("/tags");
+  check_tags(path, c);
   return c;
 }
 

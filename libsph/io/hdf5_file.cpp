@@ -18,9 +18,19 @@ namespace sph::h5 {
 namespace {
 
 struct Quiet {  // silence HDF5's own error stack printing; we report errors ourselves
-  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Quiet() {
+    // A file whose close failed (a full disk) stays open inside HDF5, and the library's shutdown
+    // at exit then crashed closing it again (SIGSEGV in H5F__close_cb). Every File is closed by
+    // its owner, so the library is not shut down at exit; the process's end releases it.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
-const Quiet quiet;
+// constructed before any other static object, so that H5dont_atexit precedes the library's start
+__attribute__((init_priority(101))) const Quiet quiet;
+
+// ": No space left on device" after a failed call, or "" where the call set no errno
+std::string errno_text(int e) { return e ? std::string(": ") + std::strerror(e) : std::string(); }
 
 void check(herr_t e, const std::string& what) {
   if (e < 0) throw OutputError("HDF5: " + what + " (disk full?)");
@@ -104,8 +114,16 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
 }  // namespace
 
 File File::create(const std::string& path, int deflate) {
-  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw OutputError(fmt::format("{}: cannot create HDF5 file", path));
+  // the 1.8 object-header format stores an attribute of any size (a case file's TOML source, the
+  // run parameters of a checkpoint); the 1.6 default refuses attributes over 64 KB
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  errno = 0;
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  const int e = errno;
+  H5Pclose(fapl);
+  if (id < 0) throw OutputError(fmt::format("{}: cannot create HDF5 file{} (disk full, or no write permission?)",
+                                            path, errno_text(e)));
   return File(id, path, deflate);
 }
 
