@@ -15,7 +15,9 @@
 #include "vtu_writer.hpp"
 #endif
 #include "io/case_file.hpp"
+#include "io/output_error.hpp"
 #include "params/case_schema.hpp"
+#include "params/case_source.hpp"
 #include "params/input_error.hpp"
 #ifdef SPH_HAVE_MESH
 #include "mesh_solid_provider.hpp"
@@ -117,18 +119,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    sph::CaseInput in = sph::parse_case_file(case_file, schema);
+    const std::string text = sph::read_case_source(case_file);  // a regular file of bounded size
+    sph::CaseInput in = sph::parse_case_text(text, case_file, schema);
     for (const auto& s : sets) sph::apply_override(in, schema, s);
-    std::ifstream f(case_file);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string text = ss.str();
     const std::string target = dry ? std::string() : out;
     return in.dim == 2 ? build<2>(in, text, sets, target, preview, threads)
                        : build<3>(in, text, sets, target, preview, threads);
   } catch (const sph::InputError& e) {
     std::cerr << "sphgeom: error: " << e.what() << "\n";
     return 1;
+  } catch (const sph::OutputError& e) {
+    std::cerr << "sphgeom: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {  // e.g. -o under a path that is a file
+    std::cerr << "sphgeom: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphgeom: internal error: " << e.what() << "\n";
     return 3;

@@ -8,7 +8,10 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "params/case_source.hpp"
+#include "params/did_you_mean.hpp"
 #include "params/input_error.hpp"
+#include "params/unit_hint.hpp"
 
 namespace sph {
 
@@ -32,6 +35,14 @@ std::string allowed_keys(const SectionDecl& s) {
   std::string out;
   for (const auto& p : s.params) out += (out.empty() ? "" : ", ") + p.key;
   return out;
+}
+
+// "; did you mean 'end'?" for a key close to one of the section's, else ""
+std::string key_suggestion(const SectionDecl& s, const std::string& key) {
+  std::vector<std::string> keys;
+  for (const auto& p : s.params) keys.push_back(p.key);
+  const std::string k = closest_name(key, keys);
+  return k.empty() ? "" : fmt::format("; did you mean '{}'?", k);
 }
 
 [[noreturn]] void fail(const std::string& file, int line, const std::string& what) {
@@ -67,16 +78,12 @@ ParamValue read_value(const ParamDecl& d, const toml::node& n, const std::string
     // a number written with its unit, h = "0.01 m": say how to write it
     if (n.is_string() && (d.type == ParamType::Real || d.type == ParamType::Integer)) {
       const std::string sv = n.value<std::string>().value_or("");
-      std::size_t used = 0;
-      double num = 0;
-      try {
-        num = std::stod(sv, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used > 0 && std::isfinite(num))
-        hint = fmt::format("; write the number without quotes or unit: {} = {:g}{}", d.key, num,
+      if (const auto num = value_in_unit(sv, d.unit))  // "2 cm" -> 0.02 (unit_hint.hpp)
+        hint = fmt::format("; write the number without quotes or unit: {} = {:g}{}", d.key, *num,
                            d.unit == "-" ? "" : " (the unit is " + d.unit + ")");
+      else if (d.unit != "-")
+        hint = fmt::format("; write the number in {} without quotes or unit, e.g. {} = {}", d.unit, d.key,
+                           d.default_text().empty() ? "1.0" : d.default_text());
     }
     fail(file, v.line, fmt::format("{}: expected {} ({}), got {} {}{}", ctx, type_name(d.type), d.range_text(),
                                    ty.str(), os.str(), hint));
@@ -173,7 +180,8 @@ ParamSet read_section(const SectionDecl& s, const toml::table* t, int header_lin
       const ParamDecl* d = s.find(key);
       if (!d)
         fail(file, line_of(node),
-             fmt::format("unknown key '{}' in [{}]; allowed keys: {}", key, s.name, allowed_keys(s)));
+             fmt::format("unknown key '{}' in [{}]{}; allowed keys: {}", key, s.name, key_suggestion(s, key),
+                         allowed_keys(s)));
       ParamValue v = read_value(*d, node, file, s.name);
       check_value(*d, v, file, s.name);
       ps.values[key] = std::move(v);
@@ -219,8 +227,17 @@ CaseInput parse_case_text(const std::string& text, const std::string& file, cons
     const SectionDecl* s = schema.find(name);
     if (!s) {
       std::string names;
-      for (const auto& sd : schema.sections) names += (names.empty() ? "" : ", ") + sd.name;
-      fail(file, line_of(node), fmt::format("unknown section '{}'; allowed sections: {}", name, names));
+      std::vector<std::string> all;
+      for (const auto& sd : schema.sections) {
+        names += (names.empty() ? "" : ", ") + sd.name;
+        all.push_back(sd.name);
+      }
+      std::string hint;
+      if (const std::string c = closest_name(name, all); !c.empty()) {
+        const bool arr = schema.find(c)->is_array;
+        hint = fmt::format("; did you mean {}{}{}?", arr ? "[[" : "[", c, arr ? "]]" : "]");
+      }
+      fail(file, line_of(node), fmt::format("unknown section '{}'{}; allowed sections: {}", name, hint, names));
     }
     if (s->is_array) {
       const toml::array* a = node.as_array();
@@ -251,14 +268,13 @@ CaseInput parse_case_text(const std::string& text, const std::string& file, cons
 }
 
 CaseInput parse_case_file(const std::string& path, const Schema& schema, const std::string& dim_key) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(fmt::format("{}: cannot open the case file", path));
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_case_text(ss.str(), path, schema, dim_key);
+  return parse_case_text(read_case_source(path), path, schema, dim_key);
 }
 
 void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
+  if (a.find_first_of("\n\r") != std::string::npos)
+    throw InputError(fmt::format("--set '{}': the value has a newline; a --set value is one line "
+                                 "(section.key=value)", a));
   const auto eq = a.find('=');
   const auto dot = a.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
@@ -279,10 +295,19 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
     sec = sec.substr(0, br);
   }
   const SectionDecl* s = schema.find(sec);
-  if (!s) throw InputError(fmt::format("--set '{}': no section [{}]", a, sec));
+  if (!s) {
+    std::vector<std::string> all;
+    for (const auto& sd : schema.sections) all.push_back(sd.name);
+    const std::string c = closest_name(sec, all);
+    throw InputError(fmt::format("--set '{}': no section [{}]{}", a, sec,
+                                 c.empty() ? "" : fmt::format("; did you mean {}.{}?", c, key)));
+  }
   const ParamDecl* d = s->find(key);
-  if (!d) throw InputError(fmt::format("--set '{}': unknown key '{}' in [{}]; allowed keys: {}", a, key, sec,
-                                       allowed_keys(*s)));
+  if (!d) throw InputError(fmt::format("--set '{}': unknown key '{}' in [{}]{}; allowed keys: {}", a, key, sec,
+                                       key_suggestion(*s, key), allowed_keys(*s)));
+  if (sec + "." + key == "case.dim")  // it fixed the length of every vector when the file was read
+    throw InputError(fmt::format("--set '{}': case.dim cannot be changed on the command line; allowed: the "
+                                 "dim of the case file ({}), whose vectors have {} numbers each", a, in.dim, in.dim));
   toml::table t;
   try {
     t = toml::parse("v = " + val, std::string("--set"));

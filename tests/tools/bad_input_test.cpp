@@ -323,3 +323,61 @@ TEST_F(BadInput, SphrunUnknownParticleKind) {
   expect_refused(run("sphrun", {h5, "-o", (out / "run").string()}),
                  {"case.h5", "/particles/kind[5] = 7", "allowed 0 (fluid), 1 (boundary), 2 (body)"});
 }
+
+TEST_F(BadInput, SphgeomCaseFileIsDirectory) {
+  const Result r = run("sphgeom", {kBad, "-o", (out / "case.h5").string()});
+  expect_refused(r, {"bad_input", "is a directory"});
+  EXPECT_EQ(r.err.find("missing required key"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, SphgeomEndlessDeviceRefused) {
+  // /dev/urandom never ends (a hang), /dev/zero exhausted memory (bad_alloc): both refused at once
+  for (const std::string dev : {"/dev/urandom", "/dev/zero"}) {
+    SCOPED_TRACE(dev);
+    expect_refused(run("sphgeom", {dev, "-o", (out / "case.h5").string()}, 2L << 20), {dev, "not a regular file"});
+  }
+}
+
+TEST_F(BadInput, SphgeomHugeCaseFileRefused) {
+  const fs::path big = tmp / "huge.toml";
+  std::ofstream(big) << "[case]\n";
+  fs::resize_file(big, 80u << 20);  // sparse: 80 MiB, above the 64 MiB cap
+  expect_refused(run("sphgeom", {big.string(), "-o", (out / "case.h5").string()}, 2L << 20),
+                 {"huge.toml", "too large", "allowed: at most 64 MiB"});
+}
+
+// --- issue 20: nonsense refused by sphgeom --------------------------------------------------
+
+TEST_F(BadInput, UnitHintConvertsToSi) {
+  SCOPED_TRACE("unit_cm.toml");
+  const Result r = run("sphgeom", {kBad + "unit_cm.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("unit_cm.toml", "h ="), "got string '2 cm'", "h = 0.02 (the unit is m)"});
+  EXPECT_EQ(r.err.find("h = 2 "), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MisspeltKeyDidYouMean) {
+  geom("misspelt_key.toml", {at("misspelt_key.toml", "edn ="), "unknown key 'edn' in [time]", "did you mean 'end'?"});
+}
+
+TEST_F(BadInput, MisspeltSectionDidYouMean) {
+  geom("misspelt_section.toml", {at("misspelt_section.toml", "[tiem]"), "unknown section 'tiem'",
+                                 "did you mean [time]?"});
+}
+
+TEST_F(BadInput, SetDimensionRefused) {
+  const std::string toml = std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml";
+  expect_refused(run("sphgeom", {toml, "--set", "case.dim=3", "-o", (out / "case.h5").string()}),
+                 {"--set 'case.dim=3'", "case.dim cannot be changed"});
+}
+
+TEST_F(BadInput, SetValueWithNewlineRefused) {
+  const std::string toml = std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml";
+  expect_refused(run("sphgeom", {toml, "--set", "time.end=0.5\nresolution.h=1", "-o", (out / "case.h5").string()}),
+                 {"--set", "a newline", "one line"});
+}
+
+TEST_F(BadInput, SphrunSetDimensionRefused) {
+  const std::string h5 = (tmp / "case.h5").string();
+  ASSERT_EQ(run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o", h5}).code, 0);
+  expect_refused(run("sphrun", {h5, "--set", "case.dim=3", "-o", (out / "run").string()}), {"--set 'case.dim=3'"});
+}
