@@ -15,9 +15,12 @@
 #include "lattice_jitter.hpp"
 #include "neighbour/cell_list.hpp"
 #include "params/input_error.hpp"
+#include "params/ordered_pairs.hpp"
 #include "patch_sampler.hpp"
+#include "placement_checks.hpp"
 #include "point_dedup.hpp"
 #include "solid_provider.hpp"
+#include "wall_gap.hpp"
 
 namespace sph {
 
@@ -35,6 +38,16 @@ struct Builder {
   std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
   std::vector<AnalyticWall<D>> ground;            // patches with solid ground behind them
   std::vector<std::unique_ptr<SolidProvider>> meshes;  // [[mesh]] solids (3D; fluid is kept out of them)
+  std::vector<const ParamSet*> wall_decl;              // the [[wall]] entry of each analytic wall
+  // Each declared part's boundary particles: bpts[begin, end) (body_pts for a body); every part
+  // must keep some inside the domain, or the case is refused naming it.
+  struct Part {
+    std::string where, what;
+    std::size_t begin, end;
+    bool body;
+  };
+  std::vector<Part> parts;
+  std::vector<std::string> warnings;  // printed by sphgeom
 
   explicit Builder(const CaseInput& i) : in(i) {
     h = in["resolution"].real("h");
@@ -91,16 +104,20 @@ struct Builder {
       }
       if (w.str("representation") == "analytic") {
         walls.push_back(aw);
+        wall_decl.push_back(&w);
       } else {
         if (aw.gate)
           throw InputError(w.where("gate") + ": a gate must be an analytic wall (representation = \"analytic\")");
         if (aw.type == AnalyticWall<D>::Type::Plane)
           throw InputError(w.where("representation") +
                            ": an infinite plane cannot be made of particles; use type = \"patch\" with 'edges'");
+        const std::size_t begin = bpts.size();
         for (const auto& p : sample_patch<D>(aw.point, aw.edges, ds)) {
           bpts.push_back(p);
           btag.push_back(aw.tag);
         }
+        parts.push_back({w.where("point"), fmt::format("the [[wall]] patch '{}'", w.str("tag")), begin, bpts.size(),
+                         false});
       }
     }
   }
@@ -132,7 +149,9 @@ struct Builder {
         throw InputError(fmt::format("{}: the body's bottom is already within stop_gap = {:g} m of the floor",
                                      e.where("min"), b.stop_gap));
       bodies.push_back(b);
+      const std::size_t begin = body_pts.size();
       for (const auto& p : sample_box_surface<D>(lo, hi, ds)) body_pts.emplace_back(p, b.tag);
+      parts.push_back({e.where("min"), fmt::format("the [[body]] '{}'", b.name), begin, body_pts.size(), true});
       solids.emplace_back(lo, hi);
     }
   }
@@ -143,10 +162,12 @@ struct Builder {
       for (int d = 0; d < D; ++d)
         if (!(hi[d] > lo[d])) throw InputError(b.where("max") + ": must exceed 'min' in every coordinate");
       const int t = tag(b.str("tag"));
+      const std::size_t begin = bpts.size();
       for (const auto& p : sample_box_surface<D>(lo, hi, ds)) {
         bpts.push_back(p);
         btag.push_back(t);
       }
+      parts.push_back({b.where("min"), fmt::format("the [[box]] '{}'", b.str("tag")), begin, bpts.size(), false});
       solids.emplace_back(lo, hi);
     }
   }
@@ -181,12 +202,19 @@ struct Builder {
         req.allow_open = m.flag("allow_open");
         req.spacing = ds;
         auto solid = load(req);
+        if (solid->points.empty())
+          throw InputError(fmt::format("{}: the mesh '{}' yields no boundary particle at the boundary spacing {:g} m "
+                                       "(scale = {:g}: is it smaller than the spacing?); allowed: a solid several "
+                                       "spacings across (check scale, or decrease [resolution] h)",
+                                       m.where("file"), m.str("file"), ds, req.scale));
+        const std::size_t begin = bpts.size();
         std::vector<int> part_tag;
         for (const auto& name : solid->part_names) part_tag.push_back(tag(m.str("prefix") + name));
         for (std::size_t k = 0; k < solid->points.size(); ++k) {
           bpts.push_back(solid->points[k]);
           btag.push_back(part_tag.at(solid->point_part[k]));
         }
+        parts.push_back({m.where("file"), fmt::format("the mesh '{}'", m.str("file")), begin, bpts.size(), false});
         meshes.push_back(std::move(solid));
       }
     }
@@ -263,6 +291,15 @@ struct Builder {
   }
 
   CaseData<D> build(BuildSummary* sum) {
+    check_has_fluid(in);  // placement_checks.hpp
+    const ParamSet& dom = in["domain"];
+    const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
+    for (int d = 0; d < D; ++d)
+      if (!(dhi[d] > dlo[d])) throw InputError(dom.where("max") + ": must exceed 'min' in every coordinate");
+    check_ordered_pairs(in);
+    check_bodies<D>(in);
+    check_monitor_points<D>(in);
+    check_outflows<D>(in);
     check_memory();
     add_walls();
     add_boxes();
@@ -275,6 +312,7 @@ struct Builder {
       btag.push_back(t);
     }
     auto keep = unique_points<D>(bpts, 0.25 * ds);
+    check_parts_in_domain(keep, nfixed, dlo, dhi);
     std::vector<Vec<D>> bp;
     std::vector<int> bt;
     for (auto k : keep) {
@@ -286,11 +324,6 @@ struct Builder {
       for (const auto& p : bp) bx[d].push_back(p[d]);
     CellList<D> bcells;
     bcells.build(bx, bp.size(), r0);
-
-    const ParamSet& dom = in["domain"];
-    const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
-    for (int d = 0; d < D; ++d)
-      if (!(dhi[d] > dlo[d])) throw InputError(dom.where("max") + ": must exceed 'min' in every coordinate");
 
     const double keep_dist = r0 * (1.0 - 1e-6);
     const bool hydro = in["physics"].str("initial_density") == "hydrostatic";
@@ -328,6 +361,7 @@ struct Builder {
       if (kept == 0)
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within r0 = {:g} m of a "
                                      "boundary are removed", f.where("min"), r0));
+      check_wall_gaps(f, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()), kind);
       boxes.push_back({lo, hi, vel});
     }
     // overlapping fluid boxes: keep the first particle at a site
@@ -364,9 +398,62 @@ struct Builder {
     const CropResult<D> cr = crop(cd, dom);
     if (sum) {
       summarize(cd, *sum);
+      sum->warnings = warnings;
       sum->crop = cr.text() + crop_notes(cr);
     }
     return cd;
+  }
+
+  // Every declared part keeps some boundary particle inside the domain (`keep`: the indices into
+  // bpts, then body_pts from nfixed on, that survived the removal of duplicates); a mesh scaled or
+  // moved out of the domain vanished without a word.
+  void check_parts_in_domain(const std::vector<std::size_t>& keep, std::size_t nfixed, const Vec<D>& dlo,
+                             const Vec<D>& dhi) const {
+    std::vector<char> inside(bpts.size(), 0);
+    for (auto k : keep) inside[k] = (bpts[k].array() >= dlo.array()).all() && (bpts[k].array() <= dhi.array()).all();
+    for (const Part& p : parts) {
+      const std::size_t b = p.begin + (p.body ? nfixed : 0), e = p.end + (p.body ? nfixed : 0);
+      if (std::find(inside.begin() + b, inside.begin() + e, 1) != inside.begin() + e) continue;
+      Vec<D> lo = Vec<D>::Constant(1e300), hi = Vec<D>::Constant(-1e300);
+      for (std::size_t k = b; k < e; ++k) {
+        lo = lo.cwiseMin(bpts[k]);
+        hi = hi.cwiseMax(bpts[k]);
+      }
+      throw InputError(fmt::format("{}: {} has no particle inside the domain [{}] - [{}] (its {} particles lie in "
+                                   "[{}] - [{}]); allowed: a part with particles within [domain] min, max",
+                                   p.where, p.what, str(dlo), str(dhi), e - b, str(lo), str(hi)));
+    }
+  }
+
+  // wall_gap.hpp: the gap between the box's kept particles and each plane wall that chops it
+  // should be r0 on every face; a warning says where it is wider and by how much.
+  void check_wall_gaps(const ParamSet& f, const Vec<D>& lo, const Vec<D>& hi, const std::vector<Vec<D>>& pts,
+                       LatticeKind kind) {
+    const char* ax[] = {"x", "y", "z"};
+    const double tol = 0.05 * dx;
+    for (std::size_t k = 0; k < walls.size(); ++k) {
+      const auto gap = wall_gap<D>(lo, hi, pts, walls[k], r0);
+      // wider than r0 + dx: the fluid does not reach this wall (a ramp or a solid lies between)
+      if (!gap || *gap - r0 <= tol || *gap > r0 + dx + tol) continue;
+      const Vec<D>& n = walls[k].normal;
+      int axis = -1;
+      for (int d = 0; d < D; ++d)
+        if (std::abs(std::abs(n[d]) - 1) < 1e-9) axis = d;
+      std::string face = axis >= 0 ? fmt::format("{} {} face", ax[axis], n[axis] < 0 ? "max" : "min")
+                                   : fmt::format("face toward the wall of normal [{}]", str(n));
+      std::string fix;
+      if (axis >= 0 && kind == LatticeKind::Square) {  // the wall r0 beyond the last column, or the next
+        double last = n[axis] < 0 ? -1e300 : 1e300;
+        for (const auto& p : pts) last = n[axis] < 0 ? std::max(last, p[axis]) : std::min(last, p[axis]);
+        const double s = n[axis] < 0 ? 1.0 : -1.0;
+        fix = fmt::format(" (e.g. the wall at {} = {:g} or {:g})", ax[axis], last + s * r0, last + s * (r0 + dx));
+      }
+      warnings.push_back(fmt::format(
+          "{}: warning: the fluid leaves a gap of {:.3g} m on its {} to the wall of {}, {:.3g} m more than r0 = {:g} m, "
+          "the gap at a wall the lattice meets after a whole number of rows: the water falls into it and shoots up "
+          "the wall; make the box a whole number of dx = {:g} m long between the walls{}", f.where("max"), *gap, face, wall_decl[k]->where("point"), *gap - r0,
+          r0, dx, fix));
+    }
   }
 
   // [domain] crop_min, crop_max (crop.hpp): drop the particles outside the box.

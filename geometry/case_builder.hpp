@@ -23,6 +23,7 @@ struct BuildSummary {
   double fluid_mass = 0;  // kg (kg/m in 2D)
   int dim = 3;
   std::string crop;          // the crop report and its notes (crop.hpp); "" = no crop
+  std::vector<std::string> warnings;  // e.g. a wider gap at a wall (wall_gap.hpp); sphgeom prints them
   std::string text() const;  // the report sphgeom prints
 };
 

@@ -34,6 +34,7 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
   cd.source_file = in.file;
   for (const auto& s : sets) cd.overrides += s + "\n";
   std::cout << fmt::format("sphgeom: {} ({}D) from {}\n", in["case"].str("name"), D, in.file) << sum.text();
+  for (const auto& w : sum.warnings) std::cerr << "sphgeom: " << w << "\n";
   const sph::CostEstimate est = sph::estimate_cost<D>(in, cd.particles, threads);  // cost_estimate.hpp
   std::cout << est.text() << est.line();
   if (!out.empty()) {

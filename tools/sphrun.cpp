@@ -23,6 +23,7 @@
 #include "kernel/wendland_c2.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "params/ordered_pairs.hpp"
 #include "solver/active_modules.hpp"
 #include "solver/output_budget.hpp"
 #include "solver/runner.hpp"
@@ -316,6 +317,7 @@ int run_dim(const Cli& cli) {
                                         "rest", s));
     sph::apply_override(in, schema, s);
   }
+  sph::check_ordered_pairs(in);  // e.g. damping.min_time <= max_time, after the --set values
   if (in["physics"].str("kernel") == "wendland_c2") return run<D, sph::WendlandC2<D>>(cli, in, std::move(cd));
   return run<D, sph::CubicSpline<D>>(cli, in, std::move(cd));
 }

@@ -348,6 +348,56 @@ TEST_F(BadInput, SphgeomHugeCaseFileRefused) {
 
 // --- issue 20: nonsense refused by sphgeom --------------------------------------------------
 
+TEST_F(BadInput, NoFluid) { geom("no_fluid.toml", {"no [[fluid]] entry", "declare a [[fluid]] box"}); }
+
+TEST_F(BadInput, BodyOutsideDomain) {
+  geom("body_outside_domain.toml", {at("body_outside_domain.toml", "min = [1.2"), "[body] min", "'block'",
+                                    "is not inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, BodyThroughWall) {
+  geom("body_through_wall.toml", {at("body_through_wall.toml", "min = [0.5, -0.1]"), "[body] min", "'block'",
+                                  "reaches 0.1 m through the wall of", at("body_through_wall.toml", "point = [0, 0]"),
+                                  "[wall] point = [0, 0]"});
+}
+
+TEST_F(BadInput, BodiesOverlap) {
+  geom("bodies_overlap.toml", {at("bodies_overlap.toml", "min = [0.6, 0.6]"), "[body] min", "'block_b'",
+                               "overlaps the body 'block_a'", at("bodies_overlap.toml", "min = [0.5, 0.5]")});
+}
+
+TEST_F(BadInput, ProbeOutsideDomain) {
+  geom("probe_outside_domain.toml", {at("probe_outside_domain.toml", "point = [2.5"), "[monitor] point",
+                                     "'far_probe'", "is not inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, OutflowOverWholeDomain) {
+  geom("outflow_whole_domain.toml", {at("outflow_whole_domain.toml", "min = [-1, -1]"), "[outflow] min",
+                                     "covers every [[fluid]] box", "would remove all the fluid"});
+}
+
+TEST_F(BadInput, DampingMinTimeAboveMaxTime) {
+  geom("damping_min_above_max.toml", {at("damping_min_above_max.toml", "min_time"), "[damping] min_time = 3",
+                                      "above max_time = 1", "allowed: min_time <= max_time"});
+}
+
+TEST_F(BadInput, BoxOutsideDomain) {
+  geom("box_outside_domain.toml", {at("box_outside_domain.toml", "min = [1.5"), "[box] min", "'far_block'",
+                                   "no particle inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, MeshTooSmallForSpacing) {
+  geom("mesh_too_small.toml", {at("mesh_too_small.toml", "file ="), "[mesh] file", "cube.obj",
+                               "yields no boundary particle"});
+}
+
+TEST_F(BadInput, MeshOutsideDomain) {
+  geom("mesh_outside_domain.toml", {at("mesh_outside_domain.toml", "file ="), "[mesh] file", "cube.obj",
+                                    "no particle inside the domain [0, 0, 0] - [2, 2, 2]"});
+}
+
+// --- issue 20: clearer messages -------------------------------------------------------------
+
 TEST_F(BadInput, UnitHintConvertsToSi) {
   SCOPED_TRACE("unit_cm.toml");
   const Result r = run("sphgeom", {kBad + "unit_cm.toml", "-o", (out / "case.h5").string()});
@@ -380,4 +430,13 @@ TEST_F(BadInput, SphrunSetDimensionRefused) {
   const std::string h5 = (tmp / "case.h5").string();
   ASSERT_EQ(run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o", h5}).code, 0);
   expect_refused(run("sphrun", {h5, "--set", "case.dim=3", "-o", (out / "run").string()}), {"--set 'case.dim=3'"});
+}
+
+TEST_F(BadInput, FluidGapAtFarWallReported) {
+  const Result r = run("sphgeom", {kBad + "fluid_gap_far_wall.toml", "-o", (out / "case.h5").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const std::string& e : std::vector<std::string>{at("fluid_gap_far_wall.toml", "max = [0.205"), "warning", "[fluid] max",
+                              "x max face", "gap of 0.015 m", "0.005 m more than r0 = 0.01 m",
+                              at("fluid_gap_far_wall.toml", "point = [0.205")})
+    EXPECT_NE(r.err.find(e), std::string::npos) << "expected '" << e << "' in:\n" << r.err;
 }
