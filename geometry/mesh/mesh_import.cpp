@@ -99,6 +99,25 @@ void check_node(const aiScene* sc, const aiNode* node, const std::string& file, 
     check_node(sc, node->mChildren ? node->mChildren[c] : nullptr, file, depth + 1);
 }
 
+// At least one face of three or more vertices: a comment-only file, one of lines or points only,
+// or a file of another format than its extension says has none (assimp's own messages,
+// "aiScene::mNumMeshes is 0" or "No meshes remaining", say nothing of that).
+void check_has_polygons(const aiScene* sc, const std::string& file) {
+  long faces = 0, polygons = 0;
+  for (unsigned m = 0; m < sc->mNumMeshes; ++m)
+    for (unsigned f = 0; f < sc->mMeshes[m]->mNumFaces; ++f, ++faces) polygons += sc->mMeshes[m]->mFaces[f].mNumIndices >= 3;
+  if (polygons > 0) return;
+  std::string ext = std::filesystem::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string format = ext == ".stl" ? "STL" : ext == ".obj" ? "OBJ" : ext == ".ply" ? "PLY" : "OFF";
+  if (faces > 0)
+    throw InputError(fmt::format("{}: holds only lines or points ({} of them), no triangle or polygon; a solid "
+                                 "boundary needs a closed surface of triangles", file, faces));
+  throw InputError(fmt::format("{}: holds no face (no triangle or polygon): is this an {} file? (the extension "
+                               "says {}; a file of comments only, or of another format, reads as no face)",
+                               file, ext, format));
+}
+
 void check_raw_scene(const aiScene* sc, const std::string& file) {
   if (sc->mNumMeshes > 0 && !sc->mMeshes) throw InputError(fmt::format("{}: no mesh data (corrupt file)", file));
   long face_no = 0;
@@ -121,6 +140,7 @@ void check_raw_scene(const aiScene* sc, const std::string& file) {
     }
   }
   check_node(sc, sc->mRootNode, file, 0);
+  check_has_polygons(sc, file);
 }
 
 void warn(TriMesh& m, std::string msg) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -231,6 +232,15 @@ void check_stl(const std::string& file, std::uintmax_t size) {
   const std::uint64_t count = std::uint64_t(u[0]) | std::uint64_t(u[1]) << 8 | std::uint64_t(u[2]) << 16 |
                               std::uint64_t(u[3]) << 24;
   const std::uint64_t need = 84 + 50 * count;
+  bool text = true;  // a text file that is no ASCII STL (e.g. an OBJ named .stl): say so, not "truncated"
+  for (std::size_t k = 0; k < got; ++k)
+    text = text && (std::isprint(static_cast<unsigned char>(head[k])) || std::isspace(static_cast<unsigned char>(head[k])));
+  if (need != size && text)
+    throw InputError(fmt::format("{}: is this an .stl file? it is text but does not start with 'solid' as an ASCII "
+                                 "STL does (it starts '{}'); allowed: ASCII or binary STL, or name the file after its "
+                                 "format (.obj, .ply, .off)", file,
+                                 std::string(head + i, std::min<std::size_t>(got - i, 24)).substr(
+                                     0, std::string(head + i, std::min<std::size_t>(got - i, 24)).find('\n'))));
   if (need != size)
     throw InputError(fmt::format("{}: binary STL header declares {} triangles, which need {} bytes "
                                  "(84 + 50 per triangle), but the file has {} bytes ({})",

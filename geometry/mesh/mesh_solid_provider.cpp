@@ -1,9 +1,11 @@
 #include "mesh_solid_provider.hpp"
 
+#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "load_progress.hpp"
 #include "mesh_import.hpp"
 #include "params/input_error.hpp"
 #include "solid_fill.hpp"
@@ -30,7 +32,11 @@ struct MeshSolid final : SolidProvider {
 
 std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
   auto s = std::make_unique<MeshSolid>();
+  std::error_code ec;
+  LoadProgress progress(fmt::format("'{}' ({:.1f} MB)", req.file,
+                                    static_cast<double>(std::filesystem::file_size(req.file, ec)) / 1e6));
   try {
+    progress.stage("reading and checking the triangles");
     MeshPlacement pl;
     pl.file = req.file;
     pl.scale = req.scale;
@@ -41,13 +47,16 @@ std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
     const TriMesh m = load_mesh(pl);
     bounding_box(m, s->lo, s->hi);
     s->part_names = m.part_names;
+    progress.stage(fmt::format("sampling the surface of {} triangles", m.triangles.size()));
     const SurfaceSamples ss = sample_surface(m, req.spacing);
     s->points = ss.points;
     s->point_part = ss.part;
+    progress.stage("building the inside test");
     if (m.closed) s->query.emplace(m);
     if (req.solid) {
       if (!s->query)
         throw InputError(fmt::format("{}: fill = \"solid\" needs a closed mesh, and this one is open", req.file));
+      progress.stage("filling the inside");
       const int np = s->query->num_parts();
       for (const auto& p : solid_fill(m, req.spacing)) {
         // leave out interior points that would crowd the surface particles

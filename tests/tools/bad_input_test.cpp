@@ -324,6 +324,8 @@ TEST_F(BadInput, SphrunUnknownParticleKind) {
                  {"case.h5", "/particles/kind[5] = 7", "allowed 0 (fluid), 1 (boundary), 2 (body)"});
 }
 
+// --- issue 20: inputs that are not case files --------------------------------------------
+
 TEST_F(BadInput, SphgeomCaseFileIsDirectory) {
   const Result r = run("sphgeom", {kBad, "-o", (out / "case.h5").string()});
   expect_refused(r, {"bad_input", "is a directory"});
@@ -386,6 +388,7 @@ TEST_F(BadInput, BoxOutsideDomain) {
                                    "no particle inside the domain [0, 0] - [1, 1]"});
 }
 
+// A mesh scaled below the particle spacing, or placed outside the domain, vanished (0 particles).
 TEST_F(BadInput, MeshTooSmallForSpacing) {
   geom("mesh_too_small.toml", {at("mesh_too_small.toml", "file ="), "[mesh] file", "cube.obj",
                                "yields no boundary particle"});
@@ -414,6 +417,25 @@ TEST_F(BadInput, MisspeltSectionDidYouMean) {
                                  "did you mean [time]?"});
 }
 
+TEST_F(BadInput, MeshCommentOnly) {
+  const Result r = run("sphgeom", {kBad + "mesh_comment_only.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_comment_only.toml", "file ="), "comment_only.obj", "no face"});
+  EXPECT_EQ(r.err.find("mNumMeshes"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MeshLinesOnly) {
+  const Result r = run("sphgeom", {kBad + "mesh_lines_only.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_lines_only.toml", "file ="), "lines_only.obj", "only lines or points"});
+  EXPECT_EQ(r.err.find("No meshes remaining"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MeshWrongExtension) {
+  const Result r = run("sphgeom", {kBad + "mesh_wrong_extension.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_wrong_extension.toml", "file ="), "cube_obj_text.stl", "is this an .stl file?"});
+  EXPECT_EQ(r.err.find("mNumMeshes"), std::string::npos) << r.err;
+}
+
+// --set: the dimension is fixed by the case file, a value is one line
 TEST_F(BadInput, SetDimensionRefused) {
   const std::string toml = std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml";
   expect_refused(run("sphgeom", {toml, "--set", "case.dim=3", "-o", (out / "case.h5").string()}),
@@ -432,6 +454,9 @@ TEST_F(BadInput, SphrunSetDimensionRefused) {
   expect_refused(run("sphrun", {h5, "--set", "case.dim=3", "-o", (out / "run").string()}), {"--set 'case.dim=3'"});
 }
 
+// A fluid box 0.205 m long between walls at x = 0 and 0.205 m at dx = 0.01 m: the lattice from
+// x = 0 keeps its last column at 0.19, a gap of 0.015 m at the far wall against r0 = 0.01 m at
+// the near one. sphgeom builds it but says where and by how much.
 TEST_F(BadInput, FluidGapAtFarWallReported) {
   const Result r = run("sphgeom", {kBad + "fluid_gap_far_wall.toml", "-o", (out / "case.h5").string()});
   EXPECT_EQ(r.code, 0) << r.err;
