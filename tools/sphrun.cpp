@@ -365,6 +365,9 @@ int main(int argc, char** argv) {
     std::cerr << fmt::format("sphrun: the checkpoints in {} are kept: free space, then go on with --restart\n",
                              sph::checkpoint_dir(cli.out_dir));
     return kExitOutput;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made
+    std::cerr << "sphrun: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "sphrun: internal error: " << e.what() << "\n";
     return kExitInternal;
