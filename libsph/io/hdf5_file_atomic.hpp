@@ -25,8 +25,10 @@ void write_atomically(const std::string& path, Fn&& fill, int deflate, bool sync
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
+    const std::string why = std::filesystem::is_directory(path) ? "it is a directory; allowed: a file name"
+                                                                 : ec.value() ? ec.message() : "rename failed";
     std::filesystem::remove(tmp, ec);
-    throw OutputError(fmt::format("{}: cannot rename {} to it: {}", path, tmp, ec.message()));
+    throw OutputError(fmt::format("{}: cannot rename {} to it: {}", path, tmp, why));
   }
 }
 

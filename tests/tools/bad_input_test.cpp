@@ -465,3 +465,12 @@ TEST_F(BadInput, FluidGapAtFarWallReported) {
                               at("fluid_gap_far_wall.toml", "point = [0.205")})
     EXPECT_NE(r.err.find(e), std::string::npos) << "expected '" << e << "' in:\n" << r.err;
 }
+
+// -o naming a directory: the message said "cannot rename ... to it: Success"
+TEST_F(BadInput, SphgeomOutputIsDirectory) {
+  const Result r = run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o",
+                                   out.string()});
+  expect_refused(r, {out.string(), "it is a directory; allowed: a file name"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
+}
