@@ -1,8 +1,9 @@
 #pragma once
 // Placement checks of sphgeom (issue 20): what a case declares must make sense where it is put.
 // A case with no fluid; a rigid body outside the domain, through a plane wall or overlapping
-// another body or a solid box; a probe or gauge outside the domain; an outflow that covers all
-// the fluid. Each refusal names the entry (file:line: [section] key) and what is allowed.
+// another body or a solid box; a probe or gauge outside the domain or without a point, a probe
+// inside a solid; an outflow that covers all the fluid. Each refusal names the entry
+// (file:line: [section] key) and what is allowed.
 #include <string>
 
 #include <fmt/format.h>
@@ -94,7 +95,10 @@ void check_monitor_points(const CaseInput& in) {
   const Vec<D> dlo = in["domain"].vec<D>("min"), dhi = in["domain"].vec<D>("max");
   for (const ParamSet& m : in.list("monitor")) {
     const std::string type = m.str("type");
-    if (type == "force" || !m.has("point")) continue;
+    if (type == "force") continue;
+    if (!m.has("point"))  // sphrun refused it only once the run had started
+      throw InputError(fmt::format("{}: the {} '{}' needs 'point' (the sampling position, {} coordinates)",
+                                   m.where("type"), type, m.str("name"), D));
     const Vec<D> p = m.vec<D>("point");
     bool ok = true;
     for (int d = 0; d < D; ++d)
@@ -103,6 +107,14 @@ void check_monitor_points(const CaseInput& in) {
       throw InputError(fmt::format("{}: the {} '{}' at [{}] is not inside the domain [{}] - [{}]; allowed: a point "
                                    "within [domain] min, max{}", m.where("point"), type, m.str("name"), str<D>(p),
                                    str<D>(dlo), str<D>(dhi), type == "gauge" ? " (horizontally)" : ""));
+    if (type != "probe") continue;
+    for (const std::string sec : {"box", "body"})  // inside a solid a probe never sees fluid
+      for (const ParamSet& b : in.list(sec))
+        if ((p.array() > b.vec<D>("min").array()).all() && (p.array() < b.vec<D>("max").array()).all())
+          throw InputError(fmt::format("{}: the probe '{}' at [{}] lies inside the {} '{}' of {}, where there is "
+                                       "never fluid; allowed: a point in the fluid or the air", m.where("point"),
+                                       m.str("name"), str<D>(p), sec == "box" ? "solid box" : "body", b.str("tag"),
+                                       b.where("min")));
   }
 }
 

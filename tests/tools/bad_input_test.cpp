@@ -474,3 +474,8 @@ TEST_F(BadInput, SphgeomOutputIsDirectory) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
 }
+
+TEST_F(BadInput, ProbeInsideSolidBox) {
+  geom("probe_inside_box.toml", {at("probe_inside_box.toml", "point = [0.6"), "[monitor] point", "'buried_probe'",
+                                 "inside the solid box 'column'", "allowed: a point in the fluid or the air"});
+}

@@ -263,8 +263,8 @@ max = [0.5, 0.5]
 // A probe or gauge without 'point' is refused, naming the monitor.
 TEST(Monitors, ProbeNeedsPoint) {
   std::string toml = std::string(kTank) + "[[monitor]]\nname = \"lost\"\ntype = \"probe\"\n";
-  sph::test::CaseRun<2> c(toml);
-  try {
+  try {  // refused by sphgeom's placement checks (build_case), and by make_monitors after them
+    sph::test::CaseRun<2> c(toml);
     (void)sph::make_monitors<2>(c.in, *c.sim, fs::temp_directory_path().string(), 0.05);
     FAIL() << "no error";
   } catch (const sph::InputError& e) {
