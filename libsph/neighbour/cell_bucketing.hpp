@@ -75,7 +75,8 @@ void sort_by_cell(const std::array<std::vector<double>, D>& x, std::size_t first
   // the work of thread t of T (called directly on one thread: an OpenMP region costs
   // microseconds even with one thread, which matters for the few particles of a moving body)
   auto part = [&](const std::size_t T, const std::size_t t) {
-    const auto [lo, hi] = thread_share(n, T, t);
+    const auto share = thread_share(n, T, t);  // not a structured binding: clang 14 (the fuzz
+    const std::size_t lo = share[0], hi = share[1];  // build) cannot capture one in a lambda
     {  // bounding box of the share (8 lanes each, which the compiler keeps in vector registers)
       constexpr std::size_t L = 8;
       double* b = s.box.data() + 2 * D * t;
