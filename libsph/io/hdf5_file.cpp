@@ -38,10 +38,15 @@ void check(herr_t e, const std::string& what) {
 
 constexpr std::size_t kChunkRows = 65536;  // rows per chunk of a compressed dataset
 
+// Whether a failure to open an object is the input's fault (a corrupt file: InputError, exit 1)
+// or the output's (a full disk: OutputError, exit 2); a std::runtime_error was "internal error".
+enum class Side { Reading, Writing };
+
 struct Handle {  // closes any HDF5 object id
   hid_t id;
-  explicit Handle(hid_t i, const std::string& what) : id(i) {
-    if (i < 0) throw std::runtime_error("HDF5: " + what);
+  explicit Handle(hid_t i, const std::string& what, Side side) : id(i) {
+    if (i < 0 && side == Side::Reading) throw InputError("HDF5: " + what + " (truncated or corrupt file?)");
+    if (i < 0) throw OutputError("HDF5: " + what + " (disk full?)");
   }
   ~Handle() {
     if (id >= 0) H5Oclose(id);
@@ -88,9 +93,14 @@ void write_numbers(hid_t file, const std::string& path, const std::string& name,
                    std::size_t cols, hid_t mem_type, hid_t file_type, int deflate) {
   if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
   Handle ds(create_dataset(file, path, name, v.size() / cols, cols, file_type, deflate),
-            fmt::format("cannot create dataset {} in {}", name, path));
+            fmt::format("cannot create dataset {} in {}", name, path), Side::Writing);
   if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
                         fmt::format("cannot write dataset {} in {}", name, path));
+}
+
+double physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 1e18;
 }
 
 template <class T>
@@ -98,13 +108,19 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
                             std::size_t* cols) {
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
     throw InputError(fmt::format("{}: dataset {} is missing", path, name));
-  Handle ds(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path));
+  Handle ds(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path),
+            Side::Reading);
   Space space(H5Dget_space(ds));
   hsize_t dims[2] = {0, 1};
   const int rank = H5Sget_simple_extent_ndims(space);
   if (rank < 1 || rank > 2) throw InputError(fmt::format("{}: dataset {} has rank {}", path, name, rank));
   H5Sget_simple_extent_dims(space, dims, nullptr);
   if (cols) *cols = rank == 2 ? dims[1] : 1;
+  // a corrupt header may claim any size: more than the memory could hold is refused, not bad_alloc
+  const double bytes = static_cast<double>(dims[0]) * static_cast<double>(rank == 2 ? dims[1] : 1) * sizeof(T);
+  if (bytes > 0.5 * physical_memory())
+    throw InputError(fmt::format("{}: dataset {} claims {} x {} elements, more than this machine's memory "
+                                 "(corrupt file?)", path, name, dims[0], rank == 2 ? dims[1] : 1));
   std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
   if (!v.empty() && H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path, name));
@@ -200,7 +216,7 @@ void File::write_columns(const std::string& name, const std::vector<Column>& col
   const std::size_t nc = cols.size();
   if (nc == 0) throw std::logic_error("HDF5 write_columns: no columns");
   Handle ds(create_dataset(id_, path_, name, n, nc, H5T_IEEE_F64LE, deflate_),
-            fmt::format("cannot create dataset {} in {}", name, path_));
+            fmt::format("cannot create dataset {} in {}", name, path_), Side::Writing);
   Space file_space(H5Dget_space(ds));
   std::vector<double> buf(std::min<std::size_t>(n, kChunkRows) * nc);  // one chunk of rows at a time
   for (std::size_t first = 0; first < n; first += kChunkRows) {
@@ -226,7 +242,7 @@ void File::write(const std::string& name, const std::vector<std::string>& v) {
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
   Handle ds(H5Dcreate2(id_, name.c_str(), t, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
-            fmt::format("cannot create {} in {}", name, path_));
+            fmt::format("cannot create {} in {}", name, path_), Side::Writing);
   H5Pclose(lcpl);
   if (!v.empty()) check(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write strings " + name);
 }
@@ -249,7 +265,8 @@ std::vector<std::uint8_t> File::read_uint8(const std::string& n) const {
 
 std::vector<std::string> File::read_strings(const std::string& name) const {
   if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
-  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path_),
+            Side::Reading);
   Space space(H5Dget_space(ds));
   hsize_t n = 0;
   H5Sget_simple_extent_dims(space, &n, nullptr);
@@ -348,7 +365,8 @@ std::vector<std::string> File::attr_names(const std::string& obj) const {
 
 std::string File::type_code(const std::string& name) const {
   if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
-  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path_),
+            Side::Reading);
   Type t(H5Dget_type(ds));
   const std::size_t size = H5Tget_size(t);
   switch (H5Tget_class(t)) {
@@ -361,7 +379,8 @@ std::string File::type_code(const std::string& name) const {
 
 File::Layout File::layout(const std::string& name) const {
   if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
-  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "open " + name);
+  Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path_),
+            Side::Reading);
   const hid_t dcpl = H5Dget_create_plist(ds);
   Layout l;
   l.chunked = H5Pget_layout(dcpl) == H5D_CHUNKED;

@@ -479,3 +479,14 @@ TEST_F(BadInput, ProbeInsideSolidBox) {
   geom("probe_inside_box.toml", {at("probe_inside_box.toml", "point = [0.6"), "[monitor] point", "'buried_probe'",
                                  "inside the solid box 'column'", "allowed: a point in the fluid or the air"});
 }
+
+// Found by fuzz/hdf5_reader_fuzz.cpp: case files (HDF5) with a corrupt dataset header, which ended
+// in "internal error" (exit 3); every fuzz_*.h5 here must be refused by sphrun, naming it.
+TEST_F(BadInput, FuzzFoundCaseFiles) {
+  for (const auto& e : fs::directory_iterator(kBad)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("fuzz_", 0) != 0 || e.path().extension() != ".h5") continue;
+    SCOPED_TRACE(name);
+    expect_refused(run("sphrun", {e.path().string(), "-o", (out / "run").string()}), {name, "corrupt"});
+  }
+}
