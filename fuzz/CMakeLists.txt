@@ -1,7 +1,8 @@
 # Fuzz targets (libFuzzer). NOT part of the normal build: a standalone project, built with
 # clang by fuzz/build.sh (or `make -f Makefile.cases fuzz`):
 #   CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz-clang && cmake --build build-fuzz-clang
-# Targets: case_parser_fuzz (case-file parser and case builder), mesh_loader_fuzz (CAD import).
+# Targets: case_parser_fuzz (case-file parser and case builder), mesh_loader_fuzz (CAD import),
+# hdf5_reader_fuzz (the case-file and frame readers).
 cmake_minimum_required(VERSION 3.20)
 project(sphfuzz LANGUAGES C CXX)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -38,6 +39,11 @@ endif()
 add_executable(case_parser_fuzz case_parser_fuzz.cpp)
 target_link_libraries(case_parser_fuzz PRIVATE sph_fuzz)
 target_link_options(case_parser_fuzz PRIVATE -fsanitize=fuzzer)
+
+# the HDF5 readers of case files and frames (the library itself is Debian's, not instrumented)
+add_executable(hdf5_reader_fuzz hdf5_reader_fuzz.cpp)
+target_link_libraries(hdf5_reader_fuzz PRIVATE sph_fuzz)
+target_link_options(hdf5_reader_fuzz PRIVATE -fsanitize=fuzzer)
 
 find_package(assimp)
 if(assimp_FOUND)
