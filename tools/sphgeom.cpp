@@ -18,6 +18,7 @@
 #include "io/output_error.hpp"
 #include "io/output_target.hpp"
 #include "params/case_schema.hpp"
+#include "params/case_source.hpp"
 #include "params/input_error.hpp"
 #ifdef SPH_HAVE_MESH
 #include "mesh_solid_provider.hpp"
@@ -34,6 +35,7 @@ int build(const sph::CaseInput& in, const std::string& text, const std::vector<s
   cd.source_file = in.file;
   for (const auto& s : sets) cd.overrides += s + "\n";
   std::cout << fmt::format("sphgeom: {} ({}D) from {}\n", in["case"].str("name"), D, in.file) << sum.text();
+  for (const auto& w : sum.warnings) std::cerr << "sphgeom: " << w << "\n";
   const sph::CostEstimate est = sph::estimate_cost<D>(in, cd.particles, threads);  // cost_estimate.hpp
   std::cout << est.text() << est.line();
   if (!out.empty()) {
@@ -121,12 +123,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    sph::CaseInput in = sph::parse_case_file(case_file, schema);
+    const std::string text = sph::read_case_source(case_file);  // a regular file of bounded size
+    sph::CaseInput in = sph::parse_case_text(text, case_file, schema);
     for (const auto& s : sets) sph::apply_override(in, schema, s);
-    std::ifstream f(case_file);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string text = ss.str();
     const std::string target = dry ? std::string() : out;
     // -o and --preview are never the case file, a device or a file of another kind (io/output_target.hpp)
     sph::check_output_file(target, sph::OutputKind::Hdf5, {case_file});

@@ -19,6 +19,7 @@
 #include "io/run_lock.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
+#include "params/ordered_pairs.hpp"
 #include "params/param_scope.hpp"
 #include "run/checkpoint_hook.hpp"
 #include "run/disk_budget.hpp"
@@ -124,6 +125,7 @@ int run_dim(const Cli& cli) {
     sph::check_run_time_set(schema, s);  // only keys of scope RunTime or Restart (case_schema.cpp)
     sph::apply_override(in, schema, s);
   }
+  sph::check_ordered_pairs(in);  // e.g. damping.min_time <= max_time, after the --set values
   return run<D>(cli, in, std::move(cd));
 }
 

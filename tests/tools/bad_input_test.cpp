@@ -323,3 +323,170 @@ TEST_F(BadInput, SphrunUnknownParticleKind) {
   expect_refused(run("sphrun", {h5, "-o", (out / "run").string()}),
                  {"case.h5", "/particles/kind[5] = 7", "allowed 0 (fluid), 1 (boundary), 2 (body)"});
 }
+
+// --- issue 20: inputs that are not case files --------------------------------------------
+
+TEST_F(BadInput, SphgeomCaseFileIsDirectory) {
+  const Result r = run("sphgeom", {kBad, "-o", (out / "case.h5").string()});
+  expect_refused(r, {"bad_input", "is a directory"});
+  EXPECT_EQ(r.err.find("missing required key"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, SphgeomEndlessDeviceRefused) {
+  // /dev/urandom never ends (a hang), /dev/zero exhausted memory (bad_alloc): both refused at once
+  for (const std::string dev : {"/dev/urandom", "/dev/zero"}) {
+    SCOPED_TRACE(dev);
+    expect_refused(run("sphgeom", {dev, "-o", (out / "case.h5").string()}, 2L << 20), {dev, "not a regular file"});
+  }
+}
+
+TEST_F(BadInput, SphgeomHugeCaseFileRefused) {
+  const fs::path big = tmp / "huge.toml";
+  std::ofstream(big) << "[case]\n";
+  fs::resize_file(big, 80u << 20);  // sparse: 80 MiB, above the 64 MiB cap
+  expect_refused(run("sphgeom", {big.string(), "-o", (out / "case.h5").string()}, 2L << 20),
+                 {"huge.toml", "too large", "allowed: at most 64 MiB"});
+}
+
+// --- issue 20: nonsense refused by sphgeom --------------------------------------------------
+
+TEST_F(BadInput, NoFluid) { geom("no_fluid.toml", {"no [[fluid]] entry", "declare a [[fluid]] box"}); }
+
+TEST_F(BadInput, BodyOutsideDomain) {
+  geom("body_outside_domain.toml", {at("body_outside_domain.toml", "min = [1.2"), "[body] min", "'block'",
+                                    "is not inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, BodyThroughWall) {
+  geom("body_through_wall.toml", {at("body_through_wall.toml", "min = [0.5, -0.1]"), "[body] min", "'block'",
+                                  "reaches 0.1 m through the wall of", at("body_through_wall.toml", "point = [0, 0]"),
+                                  "[wall] point = [0, 0]"});
+}
+
+TEST_F(BadInput, BodiesOverlap) {
+  geom("bodies_overlap.toml", {at("bodies_overlap.toml", "min = [0.6, 0.6]"), "[body] min", "'block_b'",
+                               "overlaps the body 'block_a'", at("bodies_overlap.toml", "min = [0.5, 0.5]")});
+}
+
+TEST_F(BadInput, ProbeOutsideDomain) {
+  geom("probe_outside_domain.toml", {at("probe_outside_domain.toml", "point = [2.5"), "[monitor] point",
+                                     "'far_probe'", "is not inside the domain [0, 0] - [1, 1]"});
+}
+
+TEST_F(BadInput, OutflowOverWholeDomain) {
+  geom("outflow_whole_domain.toml", {at("outflow_whole_domain.toml", "min = [-1, -1]"), "[outflow] min",
+                                     "covers every [[fluid]] box", "would remove all the fluid"});
+}
+
+TEST_F(BadInput, DampingMinTimeAboveMaxTime) {
+  geom("damping_min_above_max.toml", {at("damping_min_above_max.toml", "min_time"), "[damping] min_time = 3",
+                                      "above max_time = 1", "allowed: min_time <= max_time"});
+}
+
+TEST_F(BadInput, BoxOutsideDomain) {
+  geom("box_outside_domain.toml", {at("box_outside_domain.toml", "min = [1.5"), "[box] min", "'far_block'",
+                                   "no particle inside the domain [0, 0] - [1, 1]"});
+}
+
+// A mesh scaled below the particle spacing, or placed outside the domain, vanished (0 particles).
+TEST_F(BadInput, MeshTooSmallForSpacing) {
+  geom("mesh_too_small.toml", {at("mesh_too_small.toml", "file ="), "[mesh] file", "cube.obj",
+                               "yields no boundary particle"});
+}
+
+TEST_F(BadInput, MeshOutsideDomain) {
+  geom("mesh_outside_domain.toml", {at("mesh_outside_domain.toml", "file ="), "[mesh] file", "cube.obj",
+                                    "no particle inside the domain [0, 0, 0] - [2, 2, 2]"});
+}
+
+// --- issue 20: clearer messages -------------------------------------------------------------
+
+TEST_F(BadInput, UnitHintConvertsToSi) {
+  SCOPED_TRACE("unit_cm.toml");
+  const Result r = run("sphgeom", {kBad + "unit_cm.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("unit_cm.toml", "h ="), "got string '2 cm'", "h = 0.02 (the unit is m)"});
+  EXPECT_EQ(r.err.find("h = 2 "), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MisspeltKeyDidYouMean) {
+  geom("misspelt_key.toml", {at("misspelt_key.toml", "edn ="), "unknown key 'edn' in [time]", "did you mean 'end'?"});
+}
+
+TEST_F(BadInput, MisspeltSectionDidYouMean) {
+  geom("misspelt_section.toml", {at("misspelt_section.toml", "[tiem]"), "unknown section 'tiem'",
+                                 "did you mean [time]?"});
+}
+
+TEST_F(BadInput, MeshCommentOnly) {
+  const Result r = run("sphgeom", {kBad + "mesh_comment_only.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_comment_only.toml", "file ="), "comment_only.obj", "no face"});
+  EXPECT_EQ(r.err.find("mNumMeshes"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MeshLinesOnly) {
+  const Result r = run("sphgeom", {kBad + "mesh_lines_only.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_lines_only.toml", "file ="), "lines_only.obj", "only lines or points"});
+  EXPECT_EQ(r.err.find("No meshes remaining"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, MeshWrongExtension) {
+  const Result r = run("sphgeom", {kBad + "mesh_wrong_extension.toml", "-o", (out / "case.h5").string()});
+  expect_refused(r, {at("mesh_wrong_extension.toml", "file ="), "cube_obj_text.stl", "is this an .stl file?"});
+  EXPECT_EQ(r.err.find("mNumMeshes"), std::string::npos) << r.err;
+}
+
+// --set: the dimension is fixed by the case file, a value is one line
+TEST_F(BadInput, SetDimensionRefused) {
+  const std::string toml = std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml";
+  expect_refused(run("sphgeom", {toml, "--set", "case.dim=3", "-o", (out / "case.h5").string()}),
+                 {"--set 'case.dim=3'", "case.dim cannot be changed"});
+}
+
+TEST_F(BadInput, SetValueWithNewlineRefused) {
+  const std::string toml = std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml";
+  expect_refused(run("sphgeom", {toml, "--set", "time.end=0.5\nresolution.h=1", "-o", (out / "case.h5").string()}),
+                 {"--set", "a newline", "one line"});
+}
+
+TEST_F(BadInput, SphrunSetDimensionRefused) {
+  const std::string h5 = (tmp / "case.h5").string();
+  ASSERT_EQ(run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o", h5}).code, 0);
+  expect_refused(run("sphrun", {h5, "--set", "case.dim=3", "-o", (out / "run").string()}), {"--set 'case.dim=3'"});
+}
+
+// A fluid box 0.205 m long between walls at x = 0 and 0.205 m at dx = 0.01 m: the lattice from
+// x = 0 keeps its last column at 0.19, a gap of 0.015 m at the far wall against r0 = 0.01 m at
+// the near one. sphgeom builds it but says where and by how much.
+TEST_F(BadInput, FluidGapAtFarWallReported) {
+  const Result r = run("sphgeom", {kBad + "fluid_gap_far_wall.toml", "-o", (out / "case.h5").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const std::string& e : std::vector<std::string>{at("fluid_gap_far_wall.toml", "max = [0.205"), "warning", "[fluid] max",
+                              "x max face", "gap of 0.015 m", "0.005 m more than r0 = 0.01 m",
+                              at("fluid_gap_far_wall.toml", "point = [0.205")})
+    EXPECT_NE(r.err.find(e), std::string::npos) << "expected '" << e << "' in:\n" << r.err;
+}
+
+// -o naming a directory: the message said "cannot rename ... to it: Success"
+TEST_F(BadInput, SphgeomOutputIsDirectory) {
+  const Result r = run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o",
+                                   out.string()});
+  expect_refused(r, {out.string(), "it is a directory; allowed: a file name"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, ProbeInsideSolidBox) {
+  geom("probe_inside_box.toml", {at("probe_inside_box.toml", "point = [0.6"), "[monitor] point", "'buried_probe'",
+                                 "inside the solid box 'column'", "allowed: a point in the fluid or the air"});
+}
+
+// Found by fuzz/hdf5_reader_fuzz.cpp: case files (HDF5) with a corrupt dataset header, which ended
+// in "internal error" (exit 3); every fuzz_*.h5 here must be refused by sphrun, naming it.
+TEST_F(BadInput, FuzzFoundCaseFiles) {
+  for (const auto& e : fs::directory_iterator(kBad)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("fuzz_", 0) != 0 || e.path().extension() != ".h5") continue;
+    SCOPED_TRACE(name);
+    expect_refused(run("sphrun", {e.path().string(), "-o", (out / "run").string()}), {name, "corrupt"});
+  }
+}
