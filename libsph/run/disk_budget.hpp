@@ -22,7 +22,8 @@ struct DiskBudget {
 template <int D>
 DiskBudget check_disk_budget(const CaseInput& in, const RunOptions& opt, const SolverState<D>& sim,
                              const RunState* resume, const std::string& run_dir) {
-  DiskBudget b{estimate_output(in, opt, sim.P.size(), D, sim.bodies.size(), checkpoint_bytes(sim), resume)};
+  DiskBudget b;
+  b.budget = estimate_output(in, opt, sim.P.size(), D, sim.bodies.size(), checkpoint_bytes(sim), resume);
   b.free = free_bytes(run_dir, &b.where);
   if (!resume) b.free += bytes_under(run_outputs(run_dir));  // an earlier run's, deleted before this one writes
   if (b.budget.total() > b.free)

@@ -1,11 +1,7 @@
 #pragma once
-// The time-step limit of the leapfrog of simulation.hpp, and what a blow-up most likely came
-// from (the line sphrun writes after "error: numerical blow-up").
-// The limit is measured (tests/stability/README.md): with a fixed dt = C h / c the solitary
-// case (h = dx = 0.02 m, cubic spline, c = 20 m/s) runs for C <= 1.10 and blows up for C >= 1.15
-// at the block's impact (fluid speeds of 3-4 m/s); with the single-precision rates of the issue-4
-// solver C = 1.05 runs and 1.10 blows up (t = 0.82 s); still water passes the damping phase up to
-// C = 1.4. The adaptive step uses time.cfl = 0.25 of h / (c + max|v|), a factor 4.2 below it.
+// The time-step limit of the leapfrog (solver/leapfrog.cpp), and what a blow-up most likely came
+// from (the line sphrun writes after "error: numerical blow-up"). The limit is measured on the
+// solitary case (tests/stability/README.md); the adaptive step (time.cfl = 0.25) is 4.2 below it.
 #include <optional>
 #include <string>
 

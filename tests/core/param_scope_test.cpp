@@ -43,9 +43,10 @@ TEST(ParamScope, AllowedKeysAsDeclared) {
             "output.*, checkpoint.*");
   EXPECT_EQ(sph::keys_allowed(schema(), ParamScope::Restart), "time.end, checkpoint.*");
   // every [[section]] entry is part of the case sphgeom builds
-  for (const auto& s : schema().sections)
-    if (s.is_array)
-      for (const auto& p : s.params) EXPECT_EQ(p.scope, ParamScope::Geometry) << "[[" << s.name << "]] " << p.key;
+  for (const auto& s : schema().sections) {
+    if (!s.is_array) continue;
+    for (const auto& p : s.params) EXPECT_EQ(p.scope, ParamScope::Geometry) << "[[" << s.name << "]] " << p.key;
+  }
 }
 
 TEST(ParamScope, FindParamNamesKeysOfSectionsAndEntries) {

@@ -470,7 +470,7 @@ TEST_F(BadInput, FluidGapAtFarWallReported) {
 TEST_F(BadInput, SphgeomOutputIsDirectory) {
   const Result r = run("sphgeom", {std::string(SPH_SOURCE_DIR) + "/pipelines/dambreak/dambreak2d.toml", "-o",
                                    out.string()});
-  expect_refused(r, {out.string(), "it is a directory; allowed: a file name"});
+  expect_refused(r, {out.string(), "is a folder, not a file; give the name of an HDF5 file"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
 }

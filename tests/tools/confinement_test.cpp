@@ -76,7 +76,9 @@ class Confinement : public ::testing::Test {
     return run_tool("sphgeom", {(tmp / (name + ".toml")).string(), "-o", (tmp / (name + ".h5")).string()}, tmp);
   }
   std::string case_h5() {
-    if (!fs::exists(tmp / "tank.h5")) EXPECT_EQ(geom("tank", gauge("gauge")).code, 0);
+    if (!fs::exists(tmp / "tank.h5")) {
+      EXPECT_EQ(geom("tank", gauge("gauge")).code, 0);
+    }
     return (tmp / "tank.h5").string();
   }
   ToolResult run(const fs::path& out, const std::vector<std::string>& more = {}) {
