@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tiny_tank.hpp"
 #include "tool_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -20,37 +21,7 @@ using sph::test::ToolResult;
 
 namespace {
 
-const char* kTank = R"([case]
-name = "tiny"
-dim = 2
-[resolution]
-h = 0.02
-[time]
-end = 0.02
-[output]
-interval = 0.005
-[damping]
-enabled = false
-[domain]
-min = [-0.1, -0.1]
-max = [0.3, 0.3]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-[[wall]]
-point = [0.2, 0]
-normal = [-1, 0]
-[[fluid]]
-min = [0, 0]
-max = [0.2, 0.1]
-[[monitor]]
-name = "gauge"
-type = "gauge"
-point = [0.1, 0]
-)";
+const char* const kTank = sph::test::kTinyTank;
 
 // Overwrites the integer attribute `name` of the root group of an HDF5 file.
 void set_int_attr(const fs::path& file, const char* name, long long value) {

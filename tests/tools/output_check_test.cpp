@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/frame.hpp"
+#include "tiny_tank.hpp"
 #include "tool_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -21,39 +22,7 @@ using sph::test::slurp;
 
 namespace {
 
-// A tiny 2D tank: 0.2 m x 0.1 m of water at h = 0.02 m, no damping phase, 5 frames.
-const char* kTank = R"(
-[case]
-name = "tiny"
-dim = 2
-[resolution]
-h = 0.02
-[time]
-end = 0.02
-[output]
-interval = 0.005
-[damping]
-enabled = false
-[domain]
-min = [-0.1, -0.1]
-max = [0.3, 0.3]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-[[wall]]
-point = [0.2, 0]
-normal = [-1, 0]
-[[fluid]]
-min = [0, 0]
-max = [0.2, 0.1]
-[[monitor]]
-name = "gauge"
-type = "gauge"
-point = [0.1, 0]
-)";
+const char* const kTank = sph::test::kTinyTank;
 
 class OutputCheck : public ::testing::Test {
  protected:
