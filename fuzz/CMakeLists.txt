@@ -2,7 +2,8 @@
 # clang by fuzz/build.sh (or `make -f Makefile.cases fuzz`):
 #   CC=clang CXX=clang++ cmake -S fuzz -B build-fuzz-clang && cmake --build build-fuzz-clang
 # Targets: case_parser_fuzz (case-file parser and case builder), mesh_loader_fuzz (CAD import),
-# hdf5_reader_fuzz (the case-file and frame readers).
+# hdf5_reader_fuzz (the case-file and frame readers), checkpoint_reader_fuzz (the checkpoint
+# reader of sphrun --restart), run_check_fuzz (the run-folder checker of sphpost check).
 cmake_minimum_required(VERSION 3.20)
 project(sphfuzz LANGUAGES C CXX)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -57,3 +58,13 @@ if(assimp_FOUND)
 else()
   message(WARNING "assimp not found: mesh_loader_fuzz is not built")
 endif()
+
+# the checkpoint reader (sphrun --restart) into a small 2D simulation
+add_executable(checkpoint_reader_fuzz checkpoint_reader_fuzz.cpp)
+target_link_libraries(checkpoint_reader_fuzz PRIVATE sph_fuzz)
+target_link_options(checkpoint_reader_fuzz PRIVATE -fsanitize=fuzzer)
+
+# sphpost check's run-folder checker (run.log, energy.csv, a frame)
+add_executable(run_check_fuzz run_check_fuzz.cpp)
+target_link_libraries(run_check_fuzz PRIVATE sph_fuzz)
+target_link_options(run_check_fuzz PRIVATE -fsanitize=fuzzer)
