@@ -62,6 +62,7 @@ endif()
 # the checkpoint reader (sphrun --restart) into a small 2D simulation
 add_executable(checkpoint_reader_fuzz checkpoint_reader_fuzz.cpp)
 target_link_libraries(checkpoint_reader_fuzz PRIVATE sph_fuzz)
+target_compile_definitions(checkpoint_reader_fuzz PRIVATE SPH_SOURCE_DIR="${SPH_ROOT}")
 target_link_options(checkpoint_reader_fuzz PRIVATE -fsanitize=fuzzer)
 
 # sphpost check's run-folder checker (run.log, energy.csv, a frame)

@@ -1,5 +1,5 @@
 // libFuzzer target: bytes -> a file -> sph::read_checkpoint<2> into a small 2D simulation (a
-// tiny case built once from the TOML below), the reader `sphrun --restart` uses on every file
+// tiny case built once from tests/bad_input/checkpoint_fuzz_case.toml), the reader `sphrun --restart` uses on every file
 // of RUN/checkpoints. Every input must end in success or sph::InputError / sph::OutputError;
 // a crash, another exception or a sanitizer report is a bug. SPH_FUZZ_VERBOSE=1 prints the outcome.
 // Seeds: SPH_FUZZ_WRITE_SEED=PATH checkpoint_reader_fuzz writes a checkpoint of that
@@ -23,35 +23,9 @@
 
 namespace {
 
-constexpr const char* kCase = R"(
-[case]
-name = "fuzz"
-dim = 2
-[resolution]
-h = 0.02
-[time]
-end = 0.1
-[domain]
-min = [0, 0]
-max = [0.5, 0.5]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-[[wall]]
-point = [0.2, 0]
-normal = [-1, 0]
-[[fluid]]
-min = [0, 0]
-max = [0.1, 0.06]
-[[body]]
-tag = "block"
-min = [0.12, 0.12]
-max = [0.18, 0.18]
-mass = 1
-)";
+// the case (a TOML file of tests/bad_input/, which the regression tests of what this fuzzer
+// found read too)
+const std::string kCaseFile = std::string(SPH_SOURCE_DIR) + "/tests/bad_input/checkpoint_fuzz_case.toml";
 
 struct Case {
   sph::CaseInput in;
@@ -65,7 +39,7 @@ struct Case {
 
 Case& the_case() {
   static Case* c = [] {
-    auto* k = new Case{sph::parse_case_text(kCase, "fuzz.toml", sph::case_schema()), {}, {}};
+    auto* k = new Case{sph::parse_case_file(kCaseFile, sph::case_schema()), {}, {}};
     k->cd = sph::build_case<2>(k->in);
     k->make();
     return k;
@@ -79,7 +53,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   Case& c = the_case();
   if (const char* seed = std::getenv("SPH_FUZZ_WRITE_SEED")) {
     sph::CheckpointMeta m;
-    m.case_id = sph::case_fingerprint(kCase, "");
+    m.case_id = sph::case_fingerprint(c.cd.source, c.cd.overrides);
     m.parameters = sph::run_parameters(c.in, sph::case_schema());
     m.mass0 = 1;
     c.sim->compute_rates();

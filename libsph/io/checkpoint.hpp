@@ -15,6 +15,8 @@
 // type of the solver's vectors); a checkpoint whose element types differ from the build's is
 // refused, since a conversion would not continue bit for bit.
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -138,6 +140,58 @@ void get_into(const h5::File& f, const std::string& name, std::size_t n, std::ve
     for (int d = 0; d < R; ++d) a[i][d] = buf[i * R + d];
 }
 
+// Throws InputError naming the file and the first value that no run could have saved: a
+// non-finite number (`what` names the array; `per` values per row), which would reach the
+// neighbour grid or a body's motion (an infinite position crashed the cell index).
+template <class T>
+void check_finite(const std::string& path, const std::string& what, const std::vector<T>& v, std::size_t per = 1) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(static_cast<double>(v[k])))
+      throw InputError(fmt::format("{}: {} of row {} is {}: not a finite number (a corrupt or changed checkpoint)",
+                                   path, what, k / per, static_cast<double>(v[k])));
+}
+template <class T, std::size_t D>
+void check_finite(const std::string& path, const std::string& what, const std::array<std::vector<T>, D>& a) {
+  for (std::size_t d = 0; d < D; ++d) check_finite(path, fmt::format("{}[{}]", what, d), a[d]);
+}
+template <class T, int R>
+void check_finite(const std::string& path, const std::string& what, const std::vector<Eigen::Matrix<T, R, 1>>& a) {
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!a[k].allFinite())
+      throw InputError(fmt::format("{}: {} of row {} is not finite (a corrupt or changed checkpoint)", path, what, k));
+}
+
+// The particles of a checkpoint as the solver may take them: a known kind, a boundary group
+// that names an entry of the case's tags (-1 only for fluid), finite values, and positions
+// within the domain widened by its size on every side (a run removes or stops the fluid that
+// leaves it; anything farther, or not finite, would make the neighbour grid overflow).
+template <int D>
+void check_particles(const std::string& path, const Particles<D>& Q, std::size_t n_tags, const Vec<D>& lo,
+                     const Vec<D>& hi) {
+  const auto nt = static_cast<std::int64_t>(n_tags);
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    if (Q.kind[i] > static_cast<std::uint8_t>(Kind::Body))
+      throw InputError(fmt::format("{}: /particles/kind[{}] = {}: allowed 0 (fluid), 1 (boundary), 2 (body) (a "
+                                   "corrupt or changed checkpoint)", path, i, static_cast<int>(Q.kind[i])));
+    const bool fluid = Q.kind[i] == static_cast<std::uint8_t>(Kind::Fluid);
+    if (Q.tag[i] >= nt || Q.tag[i] < (fluid ? -1 : 0))
+      throw InputError(fmt::format("{}: /particles/tag[{}] = {} ({} particle); allowed: {} to {} (the case's {} "
+                                   "boundary groups) (a corrupt or changed checkpoint)", path, i, Q.tag[i],
+                                   fluid ? "a fluid" : "a boundary", fluid ? -1 : 0, nt - 1, nt));
+  }
+  check_finite(path, "/particles/v", Q.v);
+  check_finite(path, "/particles/rho", Q.rho);
+  check_finite(path, "/particles/p", Q.p);
+  check_finite(path, "/particles/mass", Q.m);
+  for (int d = 0; d < D; ++d) {
+    const double w = hi[d] - lo[d], a = lo[d] - w, b = hi[d] + w;
+    for (std::size_t i = 0; i < Q.size(); ++i)
+      if (!(Q.x[d][i] >= a && Q.x[d][i] <= b))  // false for NaN
+        throw InputError(fmt::format("{}: /particles/x[{}] = {} (axis {}) is far outside the domain [{}, {}] (a "
+                                     "corrupt or changed checkpoint)", path, i, Q.x[d][i], d, lo[d], hi[d]));
+  }
+}
+
 template <class T>
 double bytes_of(const std::vector<T>& v) {
   return static_cast<double>(v.size() * sizeof(T));
@@ -238,6 +292,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   get_into(f, "/particles/mass", n, Q.m);
   get_into(f, "/particles/id", n, Q.id);
   get_into(f, "/particles/tag", n, Q.tag);
+  ckpt::check_particles<D>(path, Q, s.tag_names.size(), s.prm.dom_min, s.prm.dom_max);
   if (Q.size() - Q.count(Kind::Fluid) != nb_case)
     throw InputError(fmt::format("{}: {} boundary particles, the case file has {}: not a checkpoint of this case",
                                  path, Q.size() - Q.count(Kind::Fluid), nb_case));
@@ -260,6 +315,16 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   get_into(f, "/rates/xsph", nfq, xsph);
   get_into(f, "/rates/drho", nfq, drho);
   const double time = f.attr_double("/", "time"), alpha = f.attr_double("/", "alpha");
+  using ckpt::check_finite;
+  check_finite(path, "/bodies/pos", pos);
+  check_finite(path, "/bodies/vel", vel);
+  check_finite(path, "/bodies/force", force);
+  check_finite(path, "/bodies/work_in", work_in);
+  check_finite(path, "/rates/tag_force", tag_force);
+  check_finite(path, "/rates/acc", acc);
+  check_finite(path, "/rates/xsph", xsph);
+  check_finite(path, "/rates/drho", drho);
+  check_finite(path, "time and alpha", std::vector<double>{time, alpha});
   const std::int64_t steps = f.attr_int("/", "steps"), pairs = f.attr_int("/", "pair_count");
 
   // everything is read: only now change the solver (a bad file leaves it as it was)
