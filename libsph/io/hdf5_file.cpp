@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -263,6 +265,87 @@ std::vector<std::uint8_t> File::read_uint8(const std::string& n) const {
   return read_numbers<std::uint8_t>(id_, path_, n, H5T_NATIVE_UINT8, nullptr);
 }
 
+namespace {
+
+// The variable-length strings of dataset `name` (n of them), checked against HDF5's global heap
+// before H5Dread reads them: libhdf5 1.10 copies as many bytes as a heap object claims to hold
+// without checking that claim against its collection or the string's length (H5HG_read), so
+// a few changed bytes of a frame made it overflow (fuzz/run_check_fuzz.cpp; tests/bad_input/
+// frame_fuzz_heap_object_size.h5). Here each string's heap object must lie inside its
+// collection and hold exactly the string's bytes. Only the layout our writer makes is checked
+// (a contiguous dataset, 8-byte addresses and sizes, no user block); others go to H5Dread as
+// before.
+void check_vlen_strings(const std::string& path, const std::string& name, hid_t file, hid_t ds, hsize_t n) {
+  auto bad = [&](const std::string& why) {
+    return InputError(fmt::format("{}: dataset {}: {} (truncated or corrupt file?)", path, name, why));
+  };
+  const hid_t ft = H5Dget_type(ds);
+  if (ft < 0) throw bad("no readable type");
+  const H5T_class_t cls = H5Tget_class(ft);
+  const htri_t var = H5Tis_variable_str(ft);
+  H5Tclose(ft);
+  if (cls == H5T_VLEN) throw bad("variable-length sequences, not strings");
+  if (var <= 0) return;  // fixed-length strings are read without the heap
+  std::size_t sa = 0, ss = 0;
+  hsize_t ub = 0;
+  const hid_t fcpl = H5Fget_create_plist(file);
+  if (fcpl < 0) return;
+  H5Pget_sizes(fcpl, &sa, &ss);
+  H5Pget_userblock(fcpl, &ub);
+  H5Pclose(fcpl);
+  const haddr_t off = H5Dget_offset(ds);
+  if (sa != 8 || ss != 8 || ub != 0 || off == HADDR_UNDEF) return;
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const std::uint64_t fsize = std::filesystem::file_size(path, ec);
+  if (!in || ec) throw bad("cannot be read");
+  auto read_at = [&](std::uint64_t at, std::uint64_t len) {
+    if (at > fsize || len > fsize - at) throw bad(fmt::format("{} bytes at {} lie past the end of the file", len, at));
+    std::string b(static_cast<std::size_t>(len), '\0');
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(b.data(), static_cast<std::streamsize>(len));
+    if (!in) throw bad(fmt::format("{} bytes at {} cannot be read", len, at));
+    return b;
+  };
+  auto le = [](const std::string& b, std::size_t at, int bytes) {
+    std::uint64_t v = 0;
+    for (int k = bytes - 1; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(b[at + static_cast<std::size_t>(k)]);
+    return v;
+  };
+  if (n > fsize / 16) throw bad(fmt::format("{} strings, more than the file can hold", n));
+  const std::string el = read_at(off, n * 16);  // per string: length (4), heap address (8), index (4)
+  std::map<std::uint64_t, std::map<std::uint64_t, std::uint64_t>> heaps;  // collection -> object -> size
+  for (hsize_t i = 0; i < n; ++i) {
+    const std::uint64_t len = le(el, 16 * i, 4), addr = le(el, 16 * i + 4, 8), idx = le(el, 16 * i + 12, 4);
+    if (addr == 0) continue;  // a null string: HDF5 reads nothing
+    auto it = heaps.find(addr);
+    if (it == heaps.end()) {
+      const std::string h = read_at(addr, 16);  // "GCOL", version 1, 3 reserved, collection size (8)
+      const std::uint64_t size = le(h, 8, 8);
+      if (h.compare(0, 4, "GCOL") != 0 || h[4] != 1 || size < 16)
+        throw bad(fmt::format("string {} points to no heap collection at {}", i, addr));
+      const std::string c = read_at(addr, size);
+      std::map<std::uint64_t, std::uint64_t> objs;
+      for (std::uint64_t q = 16; q < size;) {
+        if (size - q < 16) break;  // too small for an object header: free space
+        const std::uint64_t oi = le(c, q, 2), os = le(c, q + 8, 8);
+        if (os > size) throw bad(fmt::format("heap object {} at {} claims {} bytes, its collection holds {}", oi, addr, os, size));
+        const std::uint64_t need = oi == 0 ? os : 16 + ((os + 7) & ~std::uint64_t{7});
+        if (need < 16 || need > size - q)
+          throw bad(fmt::format("heap object {} at {} claims {} bytes, its collection holds {}", oi, addr, os, size));
+        if (oi != 0) objs[oi] = os;
+        q += need;
+      }
+      it = heaps.emplace(addr, std::move(objs)).first;
+    }
+    const auto o = it->second.find(idx);
+    if (o == it->second.end() || o->second != len)
+      throw bad(fmt::format("string {} ({} bytes) has no heap object of that size", i, len));
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> File::read_strings(const std::string& name) const {
   if (!exists(name)) throw InputError(fmt::format("{}: dataset {} is missing", path_, name));
   Handle ds(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path_),
@@ -272,6 +355,7 @@ std::vector<std::string> File::read_strings(const std::string& name) const {
   H5Sget_simple_extent_dims(space, &n, nullptr);
   Type t(H5Tcopy(H5T_C_S1));
   H5Tset_size(t, H5T_VARIABLE);
+  if (n) check_vlen_strings(path_, name, id_, ds, n);
   std::vector<char*> ptrs(n, nullptr);
   std::vector<std::string> out;
   if (n && H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)

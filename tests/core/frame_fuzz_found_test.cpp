@@ -10,17 +10,19 @@ namespace {
 const std::string kBad = std::string(SPH_SOURCE_DIR) + "/tests/bad_input/";
 }  // namespace
 
-// NOT FIXED (disabled): a frame whose global-heap object (the variable-length string of
-// /tag_names) claims a size of about 2^32 bytes; Debian's libhdf5 1.10.8 copies that many bytes
-// in H5HG_read (ASan: memcpy-param-overlap, a heap overflow) before our reader sees a value.
-// read_frame, sphpost and sphpost check all go through it. Enable once the HDF5 layer refuses
-// it (a check of the heap collection before H5Dread, or a libhdf5 that checks object sizes).
-TEST(FrameFuzzFound, DISABLED_HeapObjectSizeIsRefusedNamingTheFile) {
+// A frame whose global-heap object (the variable-length string of /tags) claims about
+// 4 GiB: Debian's libhdf5 1.10.8 copied that many bytes in H5HG_read (ASan: memcpy-param-overlap,
+// a heap overflow) under read_frame, so under every sphpost subcommand and sphpost check. Now
+// refused by read_strings' check of the heap (io/hdf5_file.cpp) before H5Dread.
+TEST(FrameFuzzFound, HeapObjectSizeIsRefusedNamingTheFile) {
   const std::string path = kBad + "frame_fuzz_heap_object_size.h5";
   try {
     sph::read_frame(path);
     FAIL() << "read";
   } catch (const sph::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    const std::string why = e.what();
+    EXPECT_NE(why.find(path), std::string::npos) << why;
+    EXPECT_NE(why.find("heap object"), std::string::npos) << why;
+    EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
   }
 }
