@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/vec.hpp"
+#include "core/vec_format.hpp"
 #include "params/case_input.hpp"
 #include "params/input_error.hpp"
 
@@ -18,9 +19,7 @@ namespace placement {
 
 template <int D>
 std::string str(const Vec<D>& v) {
-  std::string s;
-  for (int d = 0; d < D; ++d) s += fmt::format("{}{:g}", d ? ", " : "", v[d]);
-  return s;
+  return format_coords(v, D);
 }
 
 template <int D>

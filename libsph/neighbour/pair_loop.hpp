@@ -26,6 +26,7 @@
 
 #include <omp.h>
 
+#include "core/parallel_min.hpp"
 #include "core/vec.hpp"
 #include "neighbour/neighbour_filter.hpp"
 #include "neighbour/simd_lanes.hpp"
@@ -50,9 +51,6 @@ struct LaneSums {
 template <int D>
 class PairLoop {
  public:
-  // Below this many particles the loops run on one thread: the work per loop is then smaller
-  // than the cost of waking and joining threads.
-  static constexpr std::size_t kParallelMin = 4096;
   static constexpr int kCellSub = 4;  // fluid cells per 2h along x (sorted_cells.hpp)
 
   // Grid the fluid particles [0, n) of x with cells of interaction radius `support` (2h).

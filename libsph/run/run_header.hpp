@@ -12,6 +12,7 @@
 
 #include "analysis/lattice_stability.hpp"
 #include "core/lattice.hpp"
+#include "core/vec_format.hpp"
 #include "kernel/kernel_kind.hpp"
 #include "params/case_input.hpp"
 #include "run/disk_budget.hpp"
@@ -62,14 +63,8 @@ void log_run_header(RunLog& log, const CaseInput& in, const SolverState<D>& sim,
 // The lines of the case's outflow regions and gates.
 template <int D>
 void log_open_boundaries(RunLog& log, const SolverState<D>& sim, const RunOptions& opt) {
-  for (const auto& o : opt.outflow) {
-    std::string lo, hi;
-    for (int d = 0; d < D; ++d) {
-      lo += fmt::format("{}{:g}", d ? ", " : "", o.first[d]);
-      hi += fmt::format("{}{:g}", d ? ", " : "", o.second[d]);
-    }
-    log.say(fmt::format("outflow region [{}] - [{}]", lo, hi));
-  }
+  for (const auto& o : opt.outflow)
+    log.say(fmt::format("outflow region [{}] - [{}]", format_coords(o.first, D), format_coords(o.second, D)));
   for (const auto& w : sim.walls)
     if (w.gate) log.say(fmt::format("gate '{}': removed at t = 0", sim.tag_label(w.tag)));
 }

@@ -3,17 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel_min.hpp"
 #include "solver/solver_state.hpp"
 
 namespace sph {
-
-inline constexpr std::size_t kDiagnosticsParallelMin = 4096;  // as the pair loops' kParallelMin
 
 template <int D>
 double kinetic_energy(const SolverState<D>& s) {  // of the fluid [J, J/m in 2D]
   double e = 0;
   const std::size_t n = s.fluid_count();
-#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kDiagnosticsParallelMin)
+#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) e += 0.5 * s.P.m[i] * s.P.vel(i).squaredNorm();
   return e;
 }
@@ -21,7 +20,7 @@ template <int D>
 double potential_energy(const SolverState<D>& s) {  // m g z of the fluid
   double e = 0;
   const std::size_t n = s.fluid_count();
-#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kDiagnosticsParallelMin)
+#pragma omp parallel for reduction(+ : e) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) e += s.P.m[i] * s.prm.g * s.P.x[up_axis<D>()][i];
   return e;
 }
@@ -35,7 +34,7 @@ template <int D>
 double max_speed(const SolverState<D>& s) {
   double v2 = 0;
   const std::size_t n = s.fluid_count();
-#pragma omp parallel for reduction(max : v2) schedule(static) if (n > kDiagnosticsParallelMin)
+#pragma omp parallel for reduction(max : v2) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, s.P.vel(i).squaredNorm());
   return std::sqrt(v2);
 }
@@ -53,7 +52,7 @@ template <int D>
 double rms_speed(const SolverState<D>& s) {
   double v2 = 0;
   const std::size_t n = s.fluid_count();
-#pragma omp parallel for reduction(+ : v2) schedule(static) if (n > kDiagnosticsParallelMin)
+#pragma omp parallel for reduction(+ : v2) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) v2 += s.P.vel(i).squaredNorm();
   return n ? std::sqrt(v2 / n) : 0.0;
 }

@@ -26,8 +26,6 @@ namespace sph {
 template <int D>
 class Simulation : public SolverState<D> {
  public:
-  static constexpr std::size_t kParallelMin = PairLoop<D>::kParallelMin;
-
   Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> walls, SolverParams<D> p,
              std::vector<std::string> tags, std::vector<RigidBody<D>> bodies = {});
   Simulation(const Simulation&) = delete;  // the boundary models point into the state

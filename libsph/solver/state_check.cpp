@@ -44,7 +44,7 @@ std::optional<std::string> check_state(const SolverState<D>& s) {
   for (int d = 0; d < D; ++d) x[d] = P.x[d].data(), v[d] = P.v[d].data();
   constexpr std::size_t B = 256;  // particles per block: each test is one vectorised loop over it
   const std::size_t blocks = (n + B - 1) / B;
-#pragma omp parallel for reduction(min : first) schedule(static) if (n > kDiagnosticsParallelMin)
+#pragma omp parallel for reduction(min : first) schedule(static) if (n > kParallelMin)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     const std::size_t b = blk * B, m = std::min(B, n - b);
     alignas(64) std::int32_t ok[B];

@@ -21,7 +21,7 @@ using sph::test::ToolResult;
 
 namespace {
 
-const char* const kTank = sph::test::kTinyTank;
+const std::string& kTank = sph::test::kTinyTank;
 
 // Overwrites the integer attribute `name` of the root group of an HDF5 file.
 void set_int_attr(const fs::path& file, const char* name, long long value) {

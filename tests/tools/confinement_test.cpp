@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tiny_tank.hpp"
 #include "tool_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -25,33 +26,7 @@ using sph::test::ToolResult;
 namespace {
 
 // The tiny 2D tank of output_check_test.cpp (5 frames); "@MONITORS@" takes [[monitor]] entries.
-const char* kTank = R"([case]
-name = "tiny"
-dim = 2
-[resolution]
-h = 0.02
-[time]
-end = 0.02
-[output]
-interval = 0.005
-[damping]
-enabled = false
-[domain]
-min = [-0.1, -0.1]
-max = [0.3, 0.3]
-[[wall]]
-point = [0, 0]
-normal = [0, 1]
-[[wall]]
-point = [0, 0]
-normal = [1, 0]
-[[wall]]
-point = [0.2, 0]
-normal = [-1, 0]
-[[fluid]]
-min = [0, 0]
-max = [0.2, 0.1]
-)";  // 26 lines
+const std::string& kTank = sph::test::kTinyTankWater;
 
 std::string gauge(const std::string& name) {
   return "[[monitor]]\nname = \"" + name + "\"\ntype = \"gauge\"\npoint = [0.1, 0]\n";

@@ -22,7 +22,7 @@ using sph::test::slurp;
 
 namespace {
 
-const char* const kTank = sph::test::kTinyTank;
+const std::string& kTank = sph::test::kTinyTank;
 
 class OutputCheck : public ::testing::Test {
  protected:

@@ -1,10 +1,11 @@
 #pragma once
 // Test helper: the tiny 2D tank the tool tests run (0.2 m x 0.1 m of water at h = 0.02 m, no
-// damping phase, 5 frames, a water-level gauge).
+// damping phase, 5 frames), and the same with a water-level gauge.
+#include <string>
+
 namespace sph::test {
 
-inline const char* kTinyTank = R"(
-[case]
+inline const std::string kTinyTankWater = R"([case]
 name = "tiny"
 dim = 2
 [resolution]
@@ -30,7 +31,9 @@ normal = [-1, 0]
 [[fluid]]
 min = [0, 0]
 max = [0.2, 0.1]
-[[monitor]]
+)";
+// ... with a water-level gauge (RUN/monitors/gauge.csv)
+inline const std::string kTinyTank = kTinyTankWater + R"([[monitor]]
 name = "gauge"
 type = "gauge"
 point = [0.1, 0]
