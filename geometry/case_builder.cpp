@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "crop.hpp"
+#include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
 #include "lattice_jitter.hpp"
 #include "neighbour/cell_list.hpp"
@@ -49,6 +50,13 @@ struct Builder {
   };
   std::vector<Part> parts;
   std::vector<std::string> warnings;  // printed by sphgeom
+  // physics.boundary = "dummy" (dummy_layers.hpp): every wall as layers of particles at dx to the
+  // depth `depth`, on the lattice of `anchor` (the first fluid box's, cell-centred); the walls
+  // kept as surfaces for the fluid's placement
+  bool dummy = false;
+  double depth = 0;
+  Vec<D> anchor = Vec<D>::Zero();
+  std::vector<AnalyticWall<D>> dummy_walls;
 
   explicit Builder(const CaseInput& i) : in(i) {
     h = in["resolution"].real("h");
@@ -56,6 +64,15 @@ struct Builder {
     ds = dx * in["resolution"].real("boundary_spacing");
     r0 = repulsion_constants(in["physics"], dx, 0.0).r0;  // D once the fluid height is known
     g = in["physics"].real("g");
+    dummy = in["physics"].str("boundary") == "dummy";
+    if (dummy) {
+      if (lattice_kind(in["resolution"].str("lattice")) != LatticeKind::Square)
+        throw InputError(in["resolution"].where("lattice") +
+                         ": boundary = \"dummy\" needs the square lattice (allowed: lattice = \"square\")");
+      ds = dx;
+      depth = dummy_layer_count(h, dx) * dx;
+      if (!in.list("fluid").empty()) anchor = Vec<D>(in.list("fluid").front().vec<D>("min").array() + 0.5 * dx);
+    }
     rho0 = in["physics"].real("rho0");
     c = in["physics"].real("c");
     if (r0 >= 2 * h)
@@ -98,6 +115,14 @@ struct Builder {
       } else if (w.has("edges") && !w.vec_list<D>("edges").empty()) {
         throw InputError(w.where("edges") + ": 'edges' is for type = \"patch\" only");
       }
+      if (dummy) {
+        if (aw.gate)
+          throw InputError(w.where("gate") + ": a gate is an analytic wall, and boundary = \"dummy\" has none "
+                                             "(allowed with boundary = \"repulsive\")");
+        dummy_walls.push_back(aw);
+        dummy_decl.push_back(&w);
+        continue;
+      }
       if (w.flag("solid_behind")) {
         if (aw.type != AnalyticWall<D>::Type::Patch)
           throw InputError(w.where("solid_behind") + ": only a patch can have solid ground behind it");
@@ -120,6 +145,30 @@ struct Builder {
         parts.push_back({w.where("point"), fmt::format("the [[wall]] patch '{}'", w.str("tag")), begin, bpts.size(),
                          false});
       }
+    }
+    if (dummy) add_dummy_walls();
+  }
+
+  // The layers of each wall (dummy_layers.hpp); a site that only the grown outline of its patch
+  // reaches is kept where another wall has it behind (a concave corner), not where it would
+  // stand in the fluid (a convex one).
+  std::vector<const ParamSet*> dummy_decl;
+  void add_dummy_walls() {
+    const ParamSet& dom = in["domain"];
+    const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
+    for (std::size_t k = 0; k < dummy_walls.size(); ++k) {
+      const AnalyticWall<D>& w = dummy_walls[k];
+      const std::size_t begin = bpts.size();
+      for (const auto& p : wall_layers<D>(w, anchor, dx, depth, dlo, dhi)) {
+        bool keep = within_outline(w, p, 0.0);
+        for (std::size_t m = 0; m < dummy_walls.size() && !keep; ++m)
+          keep = m != k && depth_behind(dummy_walls[m], p) > 0 && within_outline(dummy_walls[m], p, 0.0);
+        if (!keep) continue;
+        bpts.push_back(p);
+        btag.push_back(w.tag);
+      }
+      parts.push_back({dummy_decl[k]->where("point"), fmt::format("the [[wall]] '{}'", tags[w.tag]), begin,
+                       bpts.size(), false});
     }
   }
 
@@ -151,7 +200,8 @@ struct Builder {
                                      e.where("min"), b.stop_gap));
       bodies.push_back(b);
       const std::size_t begin = body_pts.size();
-      for (const auto& p : sample_box_surface<D>(lo, hi, ds)) body_pts.emplace_back(p, b.tag);
+      for (const auto& p : dummy ? box_layers<D>(lo, hi, dx, depth) : sample_box_surface<D>(lo, hi, ds))
+        body_pts.emplace_back(p, b.tag);
       parts.push_back({e.where("min"), fmt::format("the [[body]] '{}'", b.name), begin, body_pts.size(), true});
       solids.emplace_back(lo, hi);
     }
@@ -164,7 +214,7 @@ struct Builder {
         if (!(hi[d] > lo[d])) throw InputError(b.where("max") + ": must exceed 'min' in every coordinate");
       const int t = tag(b.str("tag"));
       const std::size_t begin = bpts.size();
-      for (const auto& p : sample_box_surface<D>(lo, hi, ds)) {
+      for (const auto& p : dummy ? box_layers<D>(lo, hi, dx, depth) : sample_box_surface<D>(lo, hi, ds)) {
         bpts.push_back(p);
         btag.push_back(t);
       }
@@ -202,6 +252,10 @@ struct Builder {
         req.solid = m.str("fill") == "solid";
         req.allow_open = m.flag("allow_open");
         req.spacing = ds;
+        if (dummy) {
+          req.dummy_depth = depth;
+          for (int d = 0; d < 3; ++d) req.dummy_anchor[d] = anchor[d];
+        }
         auto solid = load(req);
         if (solid->points.empty())
           throw InputError(fmt::format("{}: the mesh '{}' yields no boundary particle at the boundary spacing {:g} m "
@@ -326,7 +380,8 @@ struct Builder {
     CellList<D> bcells;
     bcells.build(bx, bp.size(), r0);
 
-    const double keep_dist = r0 * (1.0 - 1e-6);
+    // the fluid's gap to the walls: r0 (eq. 6), or dx/2 in front of the dummy walls' surface
+    const double keep_dist = (dummy ? 0.5 * dx : r0) * (1.0 - 1e-6);
     const bool hydro = in["physics"].str("initial_density") == "hydrostatic";
     const double mass = rho0 * std::pow(dx, D);
     const LatticeKind kind = lattice_kind(in["resolution"].str("lattice"));
@@ -352,16 +407,18 @@ struct Builder {
       // the square lattice starts at min (its first row off a wall through min is at dx = r0); the
       // hexagonal one, whose rows are closer than dx, at min + r0 in every axis, so a box drawn to
       // the walls has whole rows at r0 from them rather than a gap of up to 2 dx
-      const Vec<D> origin = kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
-      for (const auto& p : lattice_points<D>(origin, hi, lattice)) {
+      // with dummy walls, cell-centred: the rows at dx/2 inside the box's faces
+      const Vec<D> origin = dummy ? Vec<D>(lo.array() + 0.5 * dx) : kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
+      const Vec<D> top = dummy ? Vec<D>(hi.array() - 0.5 * dx) : hi;
+      for (const auto& p : lattice_points<D>(origin, top, lattice)) {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
         ++kept;
       }
       if (kept == 0)
-        throw InputError(fmt::format("{}: this fluid box holds no particle once those within r0 = {:g} m of a "
-                                     "boundary are removed", f.where("min"), r0));
+        throw InputError(fmt::format("{}: this fluid box holds no particle once those within {:g} m of a "
+                                     "boundary are removed", f.where("min"), dummy ? 0.5 * dx : r0));
       check_wall_gaps(f, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()), kind);
       boxes.push_back({lo, hi, vel});
     }
@@ -511,6 +568,8 @@ struct Builder {
       Vec<D> n;
       if (w.distance(p, n) < keep_dist) return false;
     }
+    for (const auto& w : dummy_walls)  // behind a dummy wall, or within keep_dist in front of it
+      if (depth_behind(w, p) > -keep_dist && within_outline(w, p, 0.0)) return false;
     for (const auto& w : ground) {  // behind the patch and within its outline
       const Vec<D> rel = p - w.point;
       bool within = rel.dot(w.normal) < 0;

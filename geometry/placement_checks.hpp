@@ -101,7 +101,7 @@ void check_monitor_points(const CaseInput& in) {
     const Vec<D> p = m.vec<D>("point");
     bool ok = true;
     for (int d = 0; d < D; ++d)
-      if (type == "probe" || d != up_axis<D>()) ok = ok && p[d] >= dlo[d] && p[d] <= dhi[d];
+      if (type != "gauge" || d != up_axis<D>()) ok = ok && p[d] >= dlo[d] && p[d] <= dhi[d];
     if (!ok)
       throw InputError(fmt::format("{}: the {} '{}' at [{}] is not inside the domain [{}] - [{}]; allowed: a point "
                                    "within [domain] min, max{}", m.where("point"), type, m.str("name"), str<D>(p),

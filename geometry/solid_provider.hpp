@@ -24,6 +24,10 @@ struct MeshRequest {
   bool solid = false;      // fill = "solid": boundary particles inside as well as on the surface
   bool allow_open = false;
   double spacing = 0.0;    // boundary particle spacing ds
+  // > 0: dummy wall particles instead (physics.boundary = "dummy"): the sites anchor + spacing k
+  // inside the solid within this depth of its surface, no surface samples
+  double dummy_depth = 0.0;
+  Vec<3> dummy_anchor = Vec<3>::Zero();
 };
 
 // A loaded solid: its boundary particles (with part tags) and the test that keeps the fluid out.

@@ -12,6 +12,7 @@
 
 #include "io/csv_series.hpp"
 #include "monitor/force_monitor.hpp"
+#include "monitor/surface_pressure.hpp"
 #include "monitor/velocity_probe.hpp"
 #include "monitor/water_gauge.hpp"
 #include "params/case_input.hpp"
@@ -131,6 +132,24 @@ class GaugeMonitor final : public PointMonitor<D> {
   }
 };
 
+template <int D>
+class PressureMonitor final : public PointMonitor<D> {
+ public:
+  PressureMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
+      : PointMonitor<D>(name, point, interval, path, "time_s,p_Pa", append) {}
+  std::string describe() const override {
+    return fmt::format("monitor '{}': surface pressure at {}", this->name_, this->where());
+  }
+
+ private:
+  std::vector<double> values(const SolverState<D>& s) const override {
+    const bool walls = s.prm.boundary == BoundaryKind::Dummy;
+    return {visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
+      return surface_pressure<D>(s.P, W, s.prm.h, this->point_, walls);
+    })};
+  }
+};
+
 // The monitors of a case, writing to dir/NAME.csv (append: going on with the files of a
 // restarted run). A probe or gauge with interval 0 samples at out_interval. Throws InputError
 // naming the monitor for a probe or gauge without a 'point'.
@@ -154,6 +173,8 @@ std::vector<std::unique_ptr<Monitor<D>>> make_monitors(const CaseInput& in, cons
     const Vec<D> p = m.vec<D>("point");
     if (type == "probe")
       out.push_back(std::make_unique<ProbeMonitor<D>>(name, p, interval, path, append));
+    else if (type == "pressure")
+      out.push_back(std::make_unique<PressureMonitor<D>>(name, p, interval, path, append));
     else
       out.push_back(std::make_unique<GaugeMonitor<D>>(name, p, interval, path, append));
   }

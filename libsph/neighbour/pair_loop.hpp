@@ -67,6 +67,29 @@ class PairLoop {
   template <class Pass>
   std::int64_t run(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups = 0,
                    std::vector<Vec<D>>* group_sums = nullptr) {
+    return walk(p, X, r2max, groups, group_sums, 1, [&](std::size_t c) { return grid_.neighbour_rows(c); },
+                [](const auto& cell_rows, const double*) -> const auto& { return cell_rows; });
+  }
+  // Runs pass p over the fluid with, as neighbours j, the particles of another set near each
+  // fluid particle: near(xi) gives their index ranges (into the same arrays X, e.g. the
+  // RangeGrid of the wall particles). The pads of a lane chunk are i itself, as in run().
+  template <class Pass, class Near>
+  std::int64_t run_near(const Pass& p, const std::array<const double*, 3>& X, double r2max, const Near& near,
+                        std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr) {
+    return walk(p, X, r2max, groups, group_sums, 0, [](std::size_t) { return 0; },
+                [&](int, const double* xi) { return near(xi); });
+  }
+
+  std::size_t memory_bytes() const {
+    return grid_.memory_bytes() + chunk_sums_.capacity() * sizeof(Vec<D>);
+  }
+
+ private:
+  // The engine of run() and run_near(): cell_rows(c) once per fluid cell, rows(that, xi) the
+  // candidate ranges of each of its particles; self_found: 1 where i is among them.
+  template <class Pass, class CellRows, class Rows>
+  std::int64_t walk(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups,
+                    std::vector<Vec<D>>* group_sums, int self_found, CellRows&& cell_rows, Rows&& rows_of) {
     constexpr int N = Pass::kSums;
     prepare();
     chunk_sums_.assign(schedule_.chunks() * groups, Vec<D>::Zero());
@@ -84,14 +107,14 @@ class PairLoop {
         for (std::size_t c = c0; c < c1; ++c) {
           const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
           if (b == e) continue;
-          const auto rows = grid_.neighbour_rows(c);
+          const auto crow = cell_rows(c);
           for (std::uint32_t i = b; i < e; ++i) {
             const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
             const double xi[3] = {xi0, xi1, xi2};
             const auto own = p.own(i);
             alignas(64) double acc[N][kLanes] = {};
             const std::size_t found =
-                near.run(rows, XX, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+                near.run(rows_of(crow, xi), XX, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
                   PairGeometry g;
                   g.d0 = xi0 - X0[j];
                   g.d1 = xi1 - X1[j];
@@ -100,7 +123,7 @@ class PairLoop {
                   g.r = std::sqrt(g.r2);
                   p.pair(own, j, g, LaneSums<N>{acc, l});
                 });
-            pairs += static_cast<std::int64_t>(found) - 1;  // not i itself
+            pairs += static_cast<std::int64_t>(found) - self_found;  // not i itself
             double sum[N];
             for (int q = 0; q < N; ++q) sum[q] = lane_sum(acc[q]);
             p.finish(i, own, sum, local);
@@ -116,11 +139,6 @@ class PairLoop {
     return pairs;
   }
 
-  std::size_t memory_bytes() const {
-    return grid_.memory_bytes() + chunk_sums_.capacity() * sizeof(Vec<D>);
-  }
-
- private:
   // Cells per chunk: about 256 chunks, the unit of work stealing and of the chunk sums; the
   // same for any thread count.
   std::size_t chunk_cells() const { return std::max<std::size_t>(64, grid_.cells() / 256); }

@@ -87,6 +87,37 @@ class SortedCells {
     return rows;
   }
 
+  // The kRows ranges, shifted by `base`, of the cells around the point xi, which need not lie in
+  // the grid: for a point of another particle set (walls near the fluid, fluid near a wall).
+  // Rows beyond the grid are empty ({base, base}).
+  std::array<Range, kRows> rows_near(const double* xi, std::uint32_t base = 0) const {
+    std::array<Range, kRows> rows;
+    rows.fill({base, base});
+    if (start_.empty()) return rows;
+    std::array<std::int64_t, D> k;
+    for (int d = 0; d < D; ++d) {
+      const double c = std::floor((xi[d] - origin_[d]) * inv_[d]);
+      if (!(c > -4.0 * sub_ && c < static_cast<double>(dims_[d]) + 4.0 * sub_)) return rows;  // far, or NaN
+      k[d] = static_cast<std::int64_t>(c);
+    }
+    const std::int64_t a0 = std::max<std::int64_t>(k[0] - sub_, 0), a1 = std::min<std::int64_t>(k[0] + sub_, dims_[0] - 1);
+    if (a0 > a1) return rows;
+    int r = 0;
+    auto row = [&](std::int64_t b, std::int64_t z) {
+      const int q = r++;
+      if (b < 0 || b >= dims_[1] || z < 0 || (D == 3 && z >= dims_[D - 1])) return;
+      const std::int64_t base_cell = (z * dims_[1] + b) * dims_[0];
+      rows[q] = {base + start_[base_cell + a0], base + start_[base_cell + a1 + 1]};
+    };
+    if constexpr (D == 2) {
+      for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, 0);
+    } else {
+      for (std::int64_t z = k[2] - 1; z <= k[2] + 1; ++z)
+        for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, z);
+    }
+    return rows;
+  }
+
   std::size_t memory_bytes() const {
     std::size_t runs = 0;
     for (const auto& r : runs_) runs += r.capacity() * sizeof(Range);

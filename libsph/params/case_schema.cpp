@@ -43,6 +43,11 @@ Schema build() {
       real(RunTime, "alpha", "-", 0.001, 0.0, 10.0, "artificial viscosity coefficient of eq. (5)"),
       real(RunTime, "epsilon", "-", 0.5, 0.0, 1.0, "XSPH coefficient of eq. (2)"),
       choice(RunTime, "kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "smoothing kernel, support 2h"),
+      choice(Geometry, "boundary", "repulsive", {"repulsive", "dummy"},
+             "boundary model of walls, parts and bodies: repulsive = the paper's eq. (6), one layer of particles "
+             "at boundary_spacing (or analytic planes), the fluid at r0 from them; dummy = layers of particles at dx "
+             "to the depth of the kernel support carrying the fluid's pressure (Adami et al. 2012), the fluid at "
+             "dx/2 from the wall, every wall as particles"),
       real(Geometry, "D", "m^2/s^2", 0.0, 0.0, 1e6,
            "repulsive-force coefficient of eq. (6); 0 = 5 g H with H the initial fluid height (the tallest "
            "[[fluid]] box, at least dx; Monaghan 1994)"),
@@ -139,17 +144,19 @@ Schema build() {
 
   s.sections.push_back({"monitor", true,
       "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
-      "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]) or a water-level gauge "
-      "(time_s,eta_m). A probe or gauge with no fluid near writes nan.", {
+      "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]), a water-level gauge "
+      "(time_s,eta_m) or a surface pressure gauge (time_s,p_Pa). A point monitor with nothing near writes nan.", {
       name(Geometry, "name", NameUse::Unique, "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
-      choice(Geometry, "type", "force", {"force", "probe", "gauge"},
+      choice(Geometry, "type", "force", {"force", "probe", "gauge", "pressure"},
              "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
              "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
-             "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface)"),
+             "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface); pressure: "
+             "the pressure at 'point' on a wall, Shepard-interpolated over the dummy wall particles within 2h "
+             "(boundary = \"dummy\"), or over the fluid (boundary = \"repulsive\", whose walls carry none)"),
       name(Geometry, "tag", NameUse::Pattern, "",
            "force only: boundary group name; a trailing * matches every group starting with the rest "
            "(e.g. \"front_*\")"),
-      vec(Geometry, "point", "m", "probe and gauge (required there): the sampling point; a gauge uses its horizontal "
+      vec(Geometry, "point", "m", "probe, gauge and pressure (required there): the sampling point; a gauge uses its horizontal "
                         "coordinates only", false, ""),
       real(Geometry, "interval", "s", 0.0, 0.0, 1e6,
            "time between samples; 0 = every step for a force monitor, the output interval for a probe or "

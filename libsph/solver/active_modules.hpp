@@ -34,7 +34,9 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
     gates += w.gate;
   }
   add("analytic walls", !sim.walls.empty(), fmt::format("{} ({} planes, {} patches)", sim.walls.size(), planes, patches));
-  add("wall particles", nb > 0, fmt::format("{} boundary particles", nb));
+  add("wall particles", nb > 0,
+      fmt::format("{} boundary particles ({})", nb,
+                  sim.prm.boundary == BoundaryKind::Dummy ? "dummy, Adami et al. 2012" : "repulsive, eq. 6"));
   std::string bodies;
   for (const auto& b : sim.bodies)
     bodies += fmt::format("{}'{}' {:g} {} {}", bodies.empty() ? "" : ", ", b.name, b.mass, D == 2 ? "kg/m" : "kg",
@@ -42,12 +44,13 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
   add("rigid bodies", !sim.bodies.empty(), fmt::format("{} ({} particles): {}", sim.bodies.size(), nbody, bodies));
   add("gates", gates > 0, fmt::format("{} (removed at t = 0)", gates));
   add("outflow", !opt.outflow.empty(), fmt::format("{} region(s)", opt.outflow.size()));
-  std::size_t force = 0, probe = 0, gauge = 0;
+  std::size_t force = 0, probe = 0, gauge = 0, pressure = 0;
   for (const ParamSet& e : in.list("monitor")) {
     const std::string& t = e.str("type");
-    (t == "force" ? force : t == "probe" ? probe : gauge)++;
+    (t == "force" ? force : t == "probe" ? probe : t == "pressure" ? pressure : gauge)++;
   }
-  add("monitors", force + probe + gauge > 0, fmt::format("{} force, {} probe, {} gauge", force, probe, gauge));
+  add("monitors", force + probe + gauge + pressure > 0,
+      fmt::format("{} force, {} probe, {} gauge, {} pressure", force, probe, gauge, pressure));
   add("delta-SPH", sim.prm.delta > 0, fmt::format("delta = {:g}", sim.prm.delta));
   add("XSPH", sim.prm.epsilon > 0, fmt::format("epsilon = {:g}", sim.prm.epsilon));
   add("artificial viscosity", sim.prm.alpha > 0, fmt::format("alpha = {:g}", sim.prm.alpha));

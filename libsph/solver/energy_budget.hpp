@@ -5,7 +5,8 @@
 //   elastic          sum m u(rho), u = C^2 (ln(rho/rho0) + rho0/rho - 1): the work of the
 //                    pressure of eq. (4) on compression, du = P/rho^2 drho (u >= 0, 0 at rho0)
 //   wall             sum m phi of the boundary models (their potential(), boundary_model.hpp):
-//                    eq. (6) between fluid and every active analytic wall and boundary particle
+//                    eq. (6) between fluid and every active analytic wall and boundary particle;
+//                    none with dummy walls (dummy_particles.hpp), whose work is the fluid's pressure
 //   bodies           sum 1/2 M |V|^2 + M g z of the free rigid bodies (eq. 7)
 //   input            the work the prescribed bodies have done on the fluid (body/prescribed_motion.hpp)
 // Energies in J (J/m in 2D). In a closed tank total() - input can only fall (viscosity, the
@@ -37,7 +38,7 @@ EnergyBudget energy_budget(const SolverState<D>& s, RepulsiveParticles<D>& cells
   const double c2 = p.c * p.c;
   const std::size_t nf = s.fluid_count(), n = P.size();
   cells.set_force({p.D_rep, p.r0});
-  cells.grid_fixed(P, nf, n);
+  cells.grid_fixed(P, nf, p.boundary == BoundaryKind::Repulsive ? n : nf);  // dummy walls store no energy
   const RepulsiveWalls<D> walls(s.walls, {p.D_rep, p.r0});
   for (std::size_t i = 0; i < nf; ++i) {
     const Vec<D> r = P.pos(i);

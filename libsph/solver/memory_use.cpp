@@ -13,7 +13,8 @@ std::size_t Simulation<D>::memory_bytes() const {
     add(P.x[d]); add(P.v[d]); add(this->acc[d]); add(this->xsph[d]); add(xsph_new_[d]);
   }
   add(P.rho); add(P.p); add(P.m); add(P.kind); add(P.tag); add(P.id); add(this->drho);
-  return b + osc_.memory_bytes() + reorder_.memory_bytes() + loop_.memory_bytes() + boundary_.memory_bytes();
+  return b + osc_.memory_bytes() + reorder_.memory_bytes() + loop_.memory_bytes() + boundary_.memory_bytes() +
+         dummy_.memory_bytes();
 }
 
 template std::size_t Simulation<2>::memory_bytes() const;

@@ -5,10 +5,12 @@
 #include <array>
 #include <vector>
 
+#include "boundary/dummy_particles.hpp"
 #include "boundary/repulsive_particles.hpp"
 #include "boundary/repulsive_walls.hpp"
 #include "kernel/kernel_kind.hpp"
 #include "neighbour/pair_loop.hpp"
+#include "neighbour/range_pair_loop.hpp"
 #include "solver/solver_state.hpp"
 
 namespace sph {
@@ -20,6 +22,9 @@ struct RateInputs {
   PairLoop<D>& loop;                                // the fluid grid, sorted
   const RepulsiveParticles<D>& particles;           // boundary models
   const RepulsiveWalls<D>& walls;
+  const DummyParticles<D>& dummy;                   // on: the walls are dummy particles
+  RangePairLoop<D>& wall_loop;                      // the pair loops over them
+  const std::vector<Vec<D>>& tag_accel;             // acceleration of each group (a moving body's)
   std::array<std::vector<float>, D>& xsph_out;      // the new XSPH corrections
   bool uniform_mass;                                // every fluid particle of mass m_fluid
   double m_fluid;
@@ -29,7 +34,8 @@ template <int D>
 struct RatePasses {
   // XSPH (eq. 2) into xsph_out, continuity (eq. 3, with density diffusion) into s.drho.
   void (*xsph_continuity)(RateInputs<D>&) = nullptr;
-  // Momentum (eqs. 1, 5) and the boundary models (eqs. 6, 8) into s.acc and s.tag_force.
+  // Momentum (eqs. 1, 5) and the boundary models (eqs. 6, 8; or the dummy walls' pressure,
+  // terms and group forces) into s.acc and s.tag_force.
   void (*momentum)(RateInputs<D>&) = nullptr;
 };
 

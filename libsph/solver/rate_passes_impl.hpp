@@ -4,6 +4,10 @@
 #include "fluid/density_diffusion.hpp"
 #include "fluid/particle_mass.hpp"
 #include "solver/passes/momentum_pass.hpp"
+#include "solver/passes/wall_continuity_pass.hpp"
+#include "solver/passes/wall_force_pass.hpp"
+#include "solver/passes/wall_momentum_pass.hpp"
+#include "solver/passes/wall_pressure_pass.hpp"
 #include "solver/passes/xsph_continuity_pass.hpp"
 #include "solver/rate_passes.hpp"
 
@@ -44,6 +48,42 @@ void xsph_continuity_rates(RateInputs<D>& in) {
     else
       run(mass, NoDensityDiffusion{});
   });
+  if (!in.dummy.on()) return;
+  // with the XSPH velocities of the last evaluation, as the fluid pass
+  const WallContinuityPass<D, K> w{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
+                                   s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
+                                   P.m.data(), s.drho.data(), K(prm.h)};
+  in.loop.run_near(w, fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); });
+}
+
+// The dummy walls around the fluid: their pressure from it, then their terms in its momentum,
+// then their forces per group (the reaction), added to s.tag_force.
+template <int D, class K>
+void wall_momentum_rates(RateInputs<D>& in) {
+  SolverState<D>& s = in.s;
+  auto& P = s.P;
+  const auto& prm = s.prm;
+  const auto X = fluid_coordinates(P);
+  const double r2 = 4.0 * prm.h * prm.h;
+  const std::size_t nf = s.fluid_count();
+  auto fluid_rows = [&](const double* x) { return in.loop.grid().rows_near(x); };
+  WallPressurePass<D, K> wp{P.rho.data(), P.p.data(), P.rho.data(), P.tag.data(),
+                            in.tag_accel.empty() ? nullptr : in.tag_accel.data(), K(prm.h),
+                            LinearEOS(prm.c, prm.rho0), prm.g};
+  in.wall_loop.run(wp, X, r2, nf, P.size(), fluid_rows);
+  const ArtificialViscosity visc{s.alpha, prm.c, prm.h};
+  WallMomentumPass<D, K> wm{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h),
+                             ParticleMass{P.m.data()}, visc},
+                            s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data()};
+  in.loop.run_near(wm, X, r2, [&](const double* x) { return in.dummy.rows_near(x); });
+  std::vector<Vec<D>> wall_force;
+  with_mass(in, [&](auto mass) {
+    WallForcePass<D, K, decltype(mass)> wf{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(),
+                                            P.p.data(), K(prm.h), mass, visc},
+                                           P.m.data(), P.tag.data()};
+    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &wall_force);
+  });
+  for (std::size_t t = 0; t < wall_force.size(); ++t) s.tag_force[t] += wall_force[t];
 }
 
 template <int D, class K>
@@ -53,13 +93,15 @@ void momentum_rates(RateInputs<D>& in) {
   const auto& prm = s.prm;
   with_mass(in, [&](auto mass) {
     MomentumPass<D, K, decltype(mass), RepulsiveParticles<D>, RepulsiveWalls<D>> p{
-        P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
-        P.rho.data(), P.p.data(), P.m.data(), &P,
+        {P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h), mass,
+         ArtificialViscosity{s.alpha, prm.c, prm.h}},
+        P.m.data(), &P,
         s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data(),
-        K(prm.h), mass, ArtificialViscosity{s.alpha, prm.c, prm.h}, prm.g,
+        prm.g,
         {in.particles, in.walls}};
     s.pair_count = in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force);
   });
+  if (in.dummy.on()) wall_momentum_rates<D, K>(in);
 }
 
 template <int D>

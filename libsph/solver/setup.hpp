@@ -29,6 +29,7 @@ SolverParams<D> solver_params(const CaseInput& in, double dx, const RepulsionCon
   p.dom_min = in["domain"].vec<D>("min");
   p.dom_max = in["domain"].vec<D>("max");
   p.kernel = kernel_kind(in["physics"].str("kernel"));
+  p.boundary = boundary_kind(in["physics"].str("boundary"));
   return p;
 }
 

@@ -22,6 +22,7 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   this->tag_names = std::move(tags);
   this->bodies = std::move(bodies);
   this->alpha = p.alpha;
+  if (p.boundary == BoundaryKind::Dummy) dummy_.enable(2.0 * p.h);
   fluid_first();
   resize();
   auto& P = this->P;
@@ -63,7 +64,7 @@ double Simulation<D>::stable_dt() const {
 
 template <int D>
 RateInputs<D> Simulation<D>::rate_inputs() {
-  return {*this, loop_, boundary_, walls_model_, xsph_new_, uniform_mass_, m_fluid_};
+  return {*this, loop_, boundary_, walls_model_, dummy_, wall_loop_, tag_accel_, xsph_new_, uniform_mass_, m_fluid_};
 }
 
 template <int D>
@@ -74,6 +75,11 @@ void Simulation<D>::xsph_continuity_pass() {
 
 template <int D>
 void Simulation<D>::momentum_pass() {
+  if (dummy_.on() && !this->bodies.empty()) {  // the walls' accelerations (wall_pressure.hpp)
+    tag_accel_.assign(this->tag_names.size(), Vec<D>::Zero());
+    for (const auto& b : this->bodies)
+      if (b.tag >= 0 && b.moving()) tag_accel_[b.tag] = b.accel(this->prm.g);
+  }
   RateInputs<D> in = rate_inputs();
   passes_.momentum(in);
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
@@ -146,7 +152,9 @@ void Simulation<D>::resize() {
 template <int D>
 void Simulation<D>::build_boundary_grid() {
   const double t0 = omp_get_wtime();
-  boundary_.grid_fixed(this->P, this->nf, this->nstatic);
+  // dummy walls: their own grid (which puts them in cell order); the repulsive grid stays empty
+  boundary_.grid_fixed(this->P, this->nf, dummy_.on() ? this->nf : this->nstatic);
+  dummy_.grid_fixed(this->P, this->nf, this->nstatic);
   this->timing.neighbours += omp_get_wtime() - t0;
   build_body_grid();
 }
@@ -154,7 +162,8 @@ void Simulation<D>::build_boundary_grid() {
 template <int D>
 void Simulation<D>::build_body_grid() {
   const double t0 = omp_get_wtime();
-  boundary_.grid_bodies(this->P, this->nstatic, this->P.size());
+  boundary_.grid_bodies(this->P, this->nstatic, dummy_.on() ? this->nstatic : this->P.size());
+  dummy_.grid_bodies(this->P, this->nstatic, this->P.size());
   this->timing.neighbours += omp_get_wtime() - t0;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/dummy_particles.hpp"
 #include "boundary/repulsive_particles.hpp"
 #include "boundary/repulsive_walls.hpp"
 #include "fluid/linear_eos.hpp"
@@ -82,6 +83,9 @@ class Simulation : public SolverState<D> {
   CellReorder<D> reorder_;               // the reorder after each cell sort
   RepulsiveParticles<D> boundary_;       // eq. (6) from boundary and body particles
   RepulsiveWalls<D> walls_model_;        // eq. (6) from analytic walls
+  DummyParticles<D> dummy_;              // or the walls as dummy particles (prm.boundary)
+  RangePairLoop<D> wall_loop_;           // the pair loops over the dummy particles
+  std::vector<Vec<D>> tag_accel_;        // acceleration of each group (a moving body's)
   std::array<std::vector<float>, D> xsph_new_;
   DensityOscillation osc_;               // density-change record of the fluid, in particle order
   double m_fluid_ = 0.0;                 // the mass of every fluid particle, if uniform_mass_

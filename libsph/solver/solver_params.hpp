@@ -4,6 +4,7 @@
 // defaults live only in the schema (case_schema.cpp), so the members here are only zero-initialised.
 #include <cstdint>
 
+#include "boundary/boundary_kind.hpp"
 #include "core/vec.hpp"
 #include "kernel/kernel_kind.hpp"
 
@@ -19,6 +20,7 @@ struct SolverParams {
   double cfl{}, force_factor{}, dt_fixed{};  // time.cfl, force_factor, dt
   Vec<D> dom_min = Vec<D>::Zero(), dom_max = Vec<D>::Zero();  // domain.min, max
   KernelKind kernel{};               // physics.kernel
+  BoundaryKind boundary{};           // physics.boundary
 };
 
 }  // namespace sph

@@ -71,9 +71,13 @@ TEST(BoundaryModels, StableStepOfTheRepulsiveStiffness) {
   EXPECT_DOUBLE_EQ(sph::RepulsiveWalls<3>(walls, kRep).stable_dt(), 2.0 / std::sqrt(2 * kRep.D_rep / (r0 * r0)));
   EXPECT_DOUBLE_EQ(sph::RepulsiveParticles<3>(kRep).stable_dt(), sph::RepulsiveWalls<3>(walls, kRep).stable_dt());
   const auto all = sph::boundary_models();
-  ASSERT_EQ(all.size(), 2u);
+  ASSERT_EQ(all.size(), 3u);
   EXPECT_TRUE(all[0].layout.particles);
   EXPECT_FALSE(all[1].layout.particles);
+  // the dummy particles: at the fluid's spacing, the fluid at dx/2 from the wall
+  EXPECT_TRUE(all[2].layout.particles);
+  EXPECT_DOUBLE_EQ(all[2].layout.spacing, 1.0);
+  EXPECT_DOUBLE_EQ(all[2].layout.fluid_gap, 0.5);
 }
 
 TEST(BoundaryModels, FixedStepAboveTheWallLimitIsWarned) {

@@ -94,7 +94,7 @@ TEST(ActiveModules, EveryModuleOfAScene) {
   for (const char* off : {"rigid bodies", "damping phase"}) EXPECT_FALSE(m.at(off).active) << off;
   EXPECT_EQ(m.at("analytic walls").detail, "2 (1 planes, 1 patches)");
   EXPECT_EQ(m.at("gates").detail, "1 (removed at t = 0)");
-  EXPECT_EQ(m.at("monitors").detail, "1 force, 0 probe, 1 gauge");
+  EXPECT_EQ(m.at("monitors").detail, "1 force, 0 probe, 1 gauge, 0 pressure");
   EXPECT_EQ(m.at("delta-SPH").detail, "delta = 0.1");
   EXPECT_EQ(m.at("fixed time step").detail, "dt = 0.0005 s");
   // the two log lines

@@ -53,3 +53,12 @@ TEST(ThreadCount, SolitaryCase2DSameStateOnOneTwoThreeThreads) {
 TEST(ThreadCount, DamBreak3DSameStateOnOneTwoThreeThreads) {
   same_on_any_thread_count<3>("pipelines/bench/dambreak3d.toml", {"resolution.h=0.01143"}, 15);
 }
+// the same with dummy wall particles (boundary/dummy_particles.hpp): their pressure and force
+// passes share out the wall particles in chunks, whose group sums are added in chunk order
+TEST(ThreadCount, SolitaryCase2DDummyWallsSameStateOnOneTwoThreeThreads) {
+  same_on_any_thread_count<2>("pipelines/solitary/solitary.toml", {"resolution.h=0.01", "physics.boundary=\"dummy\""}, 60);
+}
+TEST(ThreadCount, DamBreak3DDummyWallsSameStateOnOneTwoThreeThreads) {
+  same_on_any_thread_count<3>("pipelines/bench/dambreak3d.toml",
+                              {"resolution.h=0.01143", "physics.boundary=\"dummy\""}, 15);
+}

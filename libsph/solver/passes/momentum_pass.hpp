@@ -14,21 +14,17 @@
 
 namespace sph {
 
-template <int D, class Kernel, class Mass, class... Boundaries>
-  requires(BoundaryModel<Boundaries, D> && ...)
-struct MomentumPass {
+// The pair terms of eq. (1) with eq. (5): i and j of any kind (fluid, or a dummy wall particle
+// with its extrapolated pressure, boundary/dummy_particles.hpp).
+template <int D, class Kernel, class Mass>
+struct MomentumTerms {
   static constexpr int kSums = D;  // the components of the pressure and viscous sum
   const double* V0; const double* V1; const double* V2;  // v
   const double* R;                                       // rho
   const double* Pp;                                      // P
-  const double* M;                                       // m (the reactions use m_i)
-  const Particles<D>* P;
-  float* A0; float* A1; float* A2;                       // out: dv/dt
   Kernel K;
   Mass mass;
   ArtificialViscosity visc;
-  double g;
-  std::tuple<const Boundaries&...> boundaries;
 
   struct Own {
     double vi0, vi1, vi2, rhoi;
@@ -49,6 +45,19 @@ struct MomentumPass {
     s[1] -= coef * gm.d1;
     if constexpr (D == 3) s[2] -= coef * gm.d2;
   }
+};
+
+template <int D, class Kernel, class Mass, class... Boundaries>
+  requires(BoundaryModel<Boundaries, D> && ...)
+struct MomentumPass : MomentumTerms<D, Kernel, Mass> {
+  using Own = typename MomentumTerms<D, Kernel, Mass>::Own;
+  static constexpr int kSums = D;
+  const double* M;                                       // m (the reactions use m_i)
+  const Particles<D>* P;
+  float* A0; float* A1; float* A2;                       // out: dv/dt
+  double g;
+  std::tuple<const Boundaries&...> boundaries;
+
   void finish(std::uint32_t i, const Own&, const double (&sum)[kSums], Vec<D>* groups) const {
     Vec<D> a;
     a[0] = sum[0];
