@@ -116,10 +116,15 @@ struct Builder {
         throw InputError(w.where("edges") + ": 'edges' is for type = \"patch\" only");
       }
       if (dummy) {
-        if (aw.gate)
-          throw InputError(w.where("gate") + ": a gate is an analytic wall, and boundary = \"dummy\" has none "
-                                             "(allowed with boundary = \"repulsive\")");
+        if (aw.gate && aw.type != AnalyticWall<D>::Type::Patch)
+          throw InputError(w.where("gate") + ": a gate of dummy particles must be a patch (type = \"patch\")");
+        if (aw.gate) {  // its particles are removed at t = 0; the wall itself never acts
+          aw.active = false;
+          walls.push_back(aw);
+          wall_decl.push_back(&w);
+        }
         dummy_walls.push_back(aw);
+        dummy_solid.push_back(aw.type == AnalyticWall<D>::Type::Plane || w.flag("solid_behind"));
         dummy_decl.push_back(&w);
         continue;
       }
@@ -153,6 +158,7 @@ struct Builder {
   // reaches is kept where another wall has it behind (a concave corner), not where it would
   // stand in the fluid (a convex one).
   std::vector<const ParamSet*> dummy_decl;
+  std::vector<bool> dummy_solid;  // a plane, or a patch with solid_behind: solid to any depth behind
   void add_dummy_walls() {
     const ParamSet& dom = in["domain"];
     const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
@@ -161,7 +167,8 @@ struct Builder {
       const std::size_t begin = bpts.size();
       for (const auto& p : wall_layers<D>(w, anchor, dx, depth, dlo, dhi)) {
         bool keep = within_outline(w, p, 0.0);
-        for (std::size_t m = 0; m < dummy_walls.size() && !keep; ++m)
+        // (not a gate's: its corners would go with it and leave holes in its neighbours)
+        for (std::size_t m = 0; m < dummy_walls.size() && !keep && !w.gate; ++m)
           keep = m != k && depth_behind(dummy_walls[m], p) > 0 && within_outline(dummy_walls[m], p, 0.0);
         if (!keep) continue;
         bpts.push_back(p);
@@ -263,6 +270,16 @@ struct Builder {
                                        "spacings across (check scale, or decrease [resolution] h)",
                                        m.where("file"), m.str("file"), ds, req.scale));
         const std::size_t begin = bpts.size();
+        std::vector<std::size_t> per_part(solid->part_names.size(), 0);
+        for (int k : solid->point_part) ++per_part.at(static_cast<std::size_t>(k));
+        for (std::size_t k = 0; k < per_part.size(); ++k)
+          if (per_part[k] == 0)  // a wall thinner than the rows of particles that would make it
+            throw InputError(fmt::format(
+                "{}: the part '{}' of mesh '{}' holds no boundary particle at {} = {:g} m{}; allowed: parts at "
+                "least that thick (decrease [resolution] h){}", m.where("file"), solid->part_names[k], m.str("file"),
+                dummy ? "dx" : "the boundary spacing", ds,
+                dummy ? " (boundary = \"dummy\" fills each solid with rows of particles at dx)" : "",
+                dummy ? ", or boundary = \"repulsive\", whose particles lie on the surface" : ""));
         std::vector<int> part_tag;
         for (const auto& name : solid->part_names) part_tag.push_back(tag(m.str("prefix") + name));
         for (std::size_t k = 0; k < solid->points.size(); ++k) {
@@ -568,8 +585,11 @@ struct Builder {
       Vec<D> n;
       if (w.distance(p, n) < keep_dist) return false;
     }
-    for (const auto& w : dummy_walls)  // behind a dummy wall, or within keep_dist in front of it
-      if (depth_behind(w, p) > -keep_dist && within_outline(w, p, 0.0)) return false;
+    for (std::size_t k = 0; k < dummy_walls.size(); ++k) {  // behind a dummy wall, or within keep_dist in front
+      const double z = depth_behind(dummy_walls[k], p);       // (a plate: only as deep as its rows)
+      if (z > -keep_dist && (dummy_solid[k] || z < depth + keep_dist) && within_outline(dummy_walls[k], p, 0.0))
+        return false;
+    }
     for (const auto& w : ground) {  // behind the patch and within its outline
       const Vec<D> rel = p - w.point;
       bool within = rel.dot(w.normal) < 0;

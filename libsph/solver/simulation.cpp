@@ -102,8 +102,29 @@ void Simulation<D>::release_bodies() {
 
 template <int D>
 void Simulation<D>::open_gates() {
-  for (auto& w : this->walls)
-    if (w.gate) w.active = false;
+  for (auto& w : this->walls) {
+    if (!w.gate) continue;
+    w.active = false;
+    if (dummy_.on()) remove_boundary_group(w.tag);  // a gate of dummy particles
+  }
+}
+
+// Remove the fixed boundary particles of group `tag` (a gate of dummy particles).
+template <int D>
+void Simulation<D>::remove_boundary_group(std::int32_t tag) {
+  auto& P = this->P;
+  std::vector<std::uint32_t> keep;
+  keep.reserve(P.size());
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool drop = i >= this->nf && i < this->nstatic && P.tag[i] == tag;
+    removed += drop;
+    if (!drop) keep.push_back(static_cast<std::uint32_t>(i));
+  }
+  if (removed == 0) return;
+  P.permute(keep);
+  this->nstatic -= removed;
+  build_boundary_grid();
 }
 
 template <int D>

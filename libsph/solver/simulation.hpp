@@ -99,6 +99,7 @@ class Simulation : public SolverState<D> {
   void resize();
   void build_boundary_grid();
   void build_body_grid();
+  void remove_boundary_group(std::int32_t tag);
   // Leapfrog parts (leapfrog.cpp).
   double kick(double half_dt);
   void drift(double dt);

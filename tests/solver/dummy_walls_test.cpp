@@ -92,3 +92,60 @@ TEST(DummyWalls, TheRepulsiveModelKeepsItsWallsAndGap) {
   EXPECT_NEAR(lowest(*rep->sim), h, 0.1 * h + 1e-9);  // jitter 0.1 dx
   EXPECT_NEAR(lowest(*dum->sim), 0.5 * h, 0.1 * h + 1e-9);
 }
+
+// A gate of dummy particles holds the water through the damping phase, and its particles are
+// gone once it opens at t = 0; the water then runs past where it stood.
+TEST(DummyWalls, GateHoldsTheWaterThenGoes) {
+  const std::string toml = R"([case]
+name = "gate"
+dim = 2
+[resolution]
+h = 0.01
+[physics]
+boundary = "dummy"
+initial_density = "hydrostatic"
+[time]
+end = 0.15
+[damping]
+min_time = 0.1
+max_time = 0.1
+[domain]
+min = [-0.05, -0.05]
+max = [0.65, 0.3]
+[[wall]]
+type = "patch"
+point = [0.1, 0]
+edges = [[0, 0.25]]
+normal = [-1, 0]
+tag = "gate"
+gate = true
+[[fluid]]
+min = [0, 0]
+max = [0.1, 0.2]
+)";
+  sph::test::CaseRun<2> c(toml + sph::test::tank_walls_2d(0.6));
+  auto& s = *c.sim;
+  const int gate = 0;
+  ASSERT_EQ(s.tag_names[gate], "gate");
+  auto count = [&] {
+    std::size_t n = 0;
+    for (std::size_t i = s.fluid_count(); i < s.P.size(); ++i) n += s.P.tag[i] == gate;
+    return n;
+  };
+  auto front = [&] {
+    double x = 0;
+    for (std::size_t i = 0; i < s.fluid_count(); ++i) x = std::max(x, s.P.x[0][i]);
+    return x;
+  };
+  ASSERT_GT(count(), 20u);
+  double held = 0;
+  sph::RunHooks<2> hooks;
+  hooks.on_step = [&](const auto& st) {
+    if (st.time < 0) held = std::max(held, front());
+  };
+  const auto r = sph::run_case(s, c.opt, hooks);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_LT(held, 0.1);           // behind the gate in the damping phase
+  EXPECT_EQ(count(), 0u);          // its particles removed at t = 0
+  EXPECT_GT(front(), 0.15);        // and the surge past it 0.15 s later
+}
