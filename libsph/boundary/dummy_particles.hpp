@@ -7,7 +7,9 @@
 // each tagged group is the sum of the momentum terms over its particles (the reaction of the
 // fluid's). The fixed particles and those of the bodies each have their own grid.
 #include <array>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "boundary/boundary_model.hpp"
 #include "core/particles.hpp"
@@ -31,11 +33,18 @@ class DummyParticles {
   bool on() const { return on_; }
   // Grid (and reorder to cell order) the fixed particles [first, last) of P, or the bodies'.
   void grid_fixed(Particles<D>& P, std::size_t first, std::size_t last) {
-    if (on_) fixed_.build(P, first, last, support_);
+    if (!on_) return;
+    fixed_.build(P, first, last, support_);
+    wet_.assign(P.size(), 1);
   }
   void grid_bodies(Particles<D>& P, std::size_t first, std::size_t last) {
-    if (on_) bodies_.build(P, first, last, support_);
+    if (!on_) return;
+    bodies_.build(P, first, last, support_);
+    wet_.resize(P.size(), 1);
   }
+  // Per particle (index into P): 1 where the last pressure pass found fluid within 2h; the force
+  // pass then leaves the dry ones out. Written by that pass.
+  std::uint8_t* wet() const { return wet_.data(); }
   const RangeGrid<D>& fixed() const { return fixed_; }
   const RangeGrid<D>& bodies() const { return bodies_; }
 
@@ -61,6 +70,7 @@ class DummyParticles {
   bool on_ = false;
   double support_ = 0.0;
   RangeGrid<D> fixed_, bodies_;
+  mutable std::vector<std::uint8_t> wet_;
 };
 
 static_assert(BoundaryModel<DummyParticles<2>, 2> && BoundaryModel<DummyParticles<3>, 3>);

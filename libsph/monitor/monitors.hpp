@@ -145,7 +145,7 @@ class PressureMonitor final : public PointMonitor<D> {
   std::vector<double> values(const SolverState<D>& s) const override {
     const bool walls = s.prm.boundary == BoundaryKind::Dummy;
     return {visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
-      return surface_pressure<D>(s.P, W, s.prm.h, this->point_, walls);
+      return surface_pressure<D>(s.P, W, s.prm.h, s.prm.g, this->point_, walls);
     })};
   }
 };

@@ -1,6 +1,8 @@
 #pragma once
 // Pressure gauge on a surface: the pressure at a point of a wall, kernel-interpolated with Shepard
-// normalisation, P(r) = sum_j V_j P_j W(|r - r_j|) / sum_j V_j W(|r - r_j|), V_j = m_j / rho_j,
+// normalisation, P(r) = sum_j V_j P_j(r) W(|r - r_j|) / sum_j V_j W(|r - r_j|), V_j = m_j / rho_j,
+// each particle's pressure taken to the point with the hydrostatic gradient,
+// P_j(r) = P_j + rho_j g . (r - r_j) (the particles lie behind the surface, or in front of it),
 // over the particles within 2h that carry the wall's pressure: the dummy wall particles
 // (boundary/dummy_particles.hpp) that have fluid within 2h (their pressure is extrapolated from
 // it; a deeper row without fluid near holds none), or, with the repulsive model (no wall
@@ -16,7 +18,8 @@
 namespace sph {
 
 template <int D, class Kernel>
-double surface_pressure(const Particles<D>& P, const Kernel& W, double h, const Vec<D>& r, bool wall_particles) {
+double surface_pressure(const Particles<D>& P, const Kernel& W, double h, double g, const Vec<D>& r,
+                        bool wall_particles) {
   const double R2 = 4.0 * h * h;
   double sw = 0, sp = 0;
   auto dist2 = [&](std::size_t a, const Vec<D>& b) {
@@ -39,7 +42,7 @@ double surface_pressure(const Particles<D>& P, const Kernel& W, double h, const 
     }
     const double w = P.m[j] / P.rho[j] * W.W(std::sqrt(r2));
     sw += w;
-    sp += w * P.p[j];
+    sp += w * (P.p[j] - P.rho[j] * g * (r[up_axis<D>()] - P.x[up_axis<D>()][j]));
   }
   return sw > 0 ? sp / sw : std::numeric_limits<double>::quiet_NaN();
 }

@@ -47,6 +47,8 @@ class RangePairLoop {
         Vec<D>* const local = CS + k * groups;
         const std::size_t b = first + k * kChunk, e = std::min(last, b + kChunk);
         for (std::size_t i = b; i < e; ++i) {
+          if constexpr (requires { p.skip(i); })  // a pass may leave particles out (e.g. walls with no fluid near)
+            if (p.skip(i)) continue;
           const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
           const double xi[3] = {xi0, xi1, xi2};
           const auto own = p.own(static_cast<std::uint32_t>(i));

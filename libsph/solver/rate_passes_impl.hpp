@@ -68,7 +68,7 @@ void wall_momentum_rates(RateInputs<D>& in) {
   const std::size_t nf = s.fluid_count();
   auto fluid_rows = [&](const double* x) { return in.loop.grid().rows_near(x); };
   WallPressurePass<D, K> wp{P.rho.data(), P.p.data(), P.rho.data(), P.tag.data(),
-                            in.tag_accel.empty() ? nullptr : in.tag_accel.data(), K(prm.h),
+                            in.tag_accel.empty() ? nullptr : in.tag_accel.data(), in.dummy.wet(), K(prm.h),
                             LinearEOS(prm.c, prm.rho0), prm.g};
   in.wall_loop.run(wp, X, r2, nf, P.size(), fluid_rows);
   const ArtificialViscosity visc{s.alpha, prm.c, prm.h};
@@ -80,7 +80,7 @@ void wall_momentum_rates(RateInputs<D>& in) {
   with_mass(in, [&](auto mass) {
     WallForcePass<D, K, decltype(mass)> wf{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(),
                                             P.p.data(), K(prm.h), mass, visc},
-                                           P.m.data(), P.tag.data()};
+                                           P.m.data(), P.tag.data(), in.dummy.wet()};
     in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &wall_force);
   });
   for (std::size_t t = 0; t < wall_force.size(); ++t) s.tag_force[t] += wall_force[t];

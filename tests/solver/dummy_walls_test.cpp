@@ -13,14 +13,14 @@
 
 namespace {
 
-constexpr double L = 0.4, d = 0.2, h = 0.01, rho0 = 1000.0, g = 9.8;
+constexpr double L = 0.4, d = 0.2, h = 0.02, rho0 = 1000.0, g = 9.8;
 
 std::unique_ptr<sph::test::CaseRun<2>> still_tank(const std::string& boundary) {
   const std::string toml = R"([case]
 name = "still"
 dim = 2
 [resolution]
-h = 0.01
+h = 0.02
 jitter = 0.1
 [physics]
 boundary = ")" + boundary + R"("
@@ -70,12 +70,11 @@ TEST(DummyWalls, StillTankCarriesTheHydrostaticPressure) {
     worst = std::max(worst, std::abs(s.P.p[i] - expect) / expect);
     ++n;
   }
-  EXPECT_GT(n, 10);
+  EXPECT_GT(n, 5);
   EXPECT_LT(worst, 0.03);
-  // a surface pressure gauge on the bed reads rho0 g d within 3 % (the fluid beside the wall,
-  // which is all the repulsive model can offer, reads less)
+  // a surface pressure gauge on the bed reads rho0 g d within 3 %
   const sph::CubicSpline<2> W(h);
-  const double pd = sph::surface_pressure<2>(s.P, W, h, sph::Vec<2>(0.2, 0.0), true);
+  const double pd = sph::surface_pressure<2>(s.P, W, h, g, sph::Vec<2>(0.2, 0.0), true);
   EXPECT_NEAR(pd, rho0 * g * d, 0.03 * rho0 * g * d);
 }
 

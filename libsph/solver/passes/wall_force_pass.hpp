@@ -15,6 +15,9 @@ struct WallForcePass : MomentumTerms<D, Kernel, Mass> {
   using Own = typename MomentumTerms<D, Kernel, Mass>::Own;
   const double* M;            // m of the wall particles
   const std::int32_t* tag;    // their groups
+  const std::uint8_t* wet;    // 1 where fluid is within 2h (wall_pressure_pass.hpp)
+
+  bool skip(std::size_t i) const { return !wet[i]; }
 
   void finish(std::uint32_t i, const Own&, const double (&sum)[D], Vec<D>* groups) const {
     if (tag[i] < 0) return;

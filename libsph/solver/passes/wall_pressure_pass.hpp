@@ -20,6 +20,7 @@ struct WallPressurePass {
   double* Rw;                           // out: rho of the wall particles
   const std::int32_t* tag;              // groups of the wall particles
   const Vec<D>* tag_accel;              // acceleration per group (null: all zero)
+  std::uint8_t* wet;                    // out: 1 where fluid is within 2h
   Kernel K;
   LinearEOS eos;
   double g;
@@ -43,6 +44,7 @@ struct WallPressurePass {
     const double p = WallPressure::pressure<D>(sum[0], sum[1], srw, ga);
     Pp[i] = p;
     Rw[i] = eos.density(p);
+    wet[i] = sum[0] > 0.0;
   }
 };
 
