@@ -80,6 +80,14 @@ class PairLoop {
                 [&](int, const double* xi) { return near(xi); });
   }
 
+  // True when the index ranges hold no candidate.
+  template <class Rows>
+  static bool no_candidates(const Rows& rows) {
+    for (const auto& r : rows)
+      if (r.end > r.begin) return false;
+    return true;
+  }
+
   std::size_t memory_bytes() const {
     return grid_.memory_bytes() + chunk_sums_.capacity() * sizeof(Vec<D>);
   }
@@ -112,9 +120,15 @@ class PairLoop {
             const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
             const double xi[3] = {xi0, xi1, xi2};
             const auto own = p.own(i);
+            const auto& rows = rows_of(crow, xi);
+            if (self_found == 0 && no_candidates(rows)) {  // another set with none near i: zero sums
+              const double zero[N] = {};
+              p.finish(i, own, zero, local);
+              continue;
+            }
             alignas(64) double acc[N][kLanes] = {};
             const std::size_t found =
-                near.run(rows_of(crow, xi), XX, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+                near.run(rows, XX, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
                   PairGeometry g;
                   g.d0 = xi0 - X0[j];
                   g.d1 = xi1 - X1[j];

@@ -52,8 +52,14 @@ class RangePairLoop {
           const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
           const double xi[3] = {xi0, xi1, xi2};
           const auto own = p.own(static_cast<std::uint32_t>(i));
+          const auto rows = near_rows(xi);
+          if (PairLoop<D>::no_candidates(rows)) {  // no fluid near: zero sums (most of a tall wall)
+            const double zero[N] = {};
+            p.finish(static_cast<std::uint32_t>(i), own, zero, local);
+            continue;
+          }
           alignas(64) double acc[N][kLanes] = {};
-          near.run(near_rows(xi), XX, xi, r2max, static_cast<std::uint32_t>(i),
+          near.run(rows, XX, xi, r2max, static_cast<std::uint32_t>(i),
                    [&](std::size_t j, int l) __attribute__((always_inline)) {
                      PairGeometry g;
                      g.d0 = xi0 - X0[j];
