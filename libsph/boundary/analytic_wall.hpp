@@ -17,7 +17,11 @@ struct AnalyticWall {
   Type type = Type::Plane;
   Vec<D> point = Vec<D>::Zero();
   Vec<D> normal = Vec<D>::UnitX();  // unit; into the fluid
-  std::array<Vec<D>, D - 1> edges{};
+  std::array<Vec<D>, D - 1> edges = [] {  // zero for a plane (Eigen leaves {} uninitialised)
+    std::array<Vec<D>, D - 1> e;
+    e.fill(Vec<D>::Zero());
+    return e;
+  }();
   std::int32_t tag = -1;
   bool active = true;  // a gate is deactivated at t = 0
   bool gate = false;

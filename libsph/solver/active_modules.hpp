@@ -30,10 +30,11 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
   add("fluid", true, fmt::format("{} particles", nf));
   std::size_t planes = 0, patches = 0, gates = 0;
   for (const auto& w : sim.walls) {
-    (w.type == AnalyticWall<D>::Type::Plane ? planes : patches)++;
     gates += w.gate;
+    if (w.gate && sim.prm.boundary == BoundaryKind::Dummy) continue;  // a gate of dummy particles
+    (w.type == AnalyticWall<D>::Type::Plane ? planes : patches)++;
   }
-  add("analytic walls", !sim.walls.empty(), fmt::format("{} ({} planes, {} patches)", sim.walls.size(), planes, patches));
+  add("analytic walls", planes + patches > 0, fmt::format("{} ({} planes, {} patches)", planes + patches, planes, patches));
   add("wall particles", nb > 0,
       fmt::format("{} boundary particles ({})", nb,
                   sim.prm.boundary == BoundaryKind::Dummy ? "dummy, Adami et al. 2012" : "repulsive, eq. 6"));

@@ -26,6 +26,11 @@ done
 row() { echo "| $1 | $2 | $3 | $4 | $5 |" >> "$T"; }
 row still "bed force / weight" "$(awk -F, 'NR>1 && $1>=0.5 {n++; s+=$3} END {printf "%.4f", -s/n}' "$OUT/still.repulsive/monitors/f_bed.csv") / $(awk '/fluid mass/ {print $NF; exit}' "$OUT/still.repulsive.sphgeom.txt")" \
   "$(awk -F, 'NR>1 && $1>=0.5 {n++; s+=$3} END {printf "%.4f", -s/n}' "$OUT/still.dummy/monitors/f_bed.csv") / $(awk '/fluid mass/ {print $NF; exit}' "$OUT/still.dummy.sphgeom.txt")" "g x fluid mass"
+row still "largest speed after damping (% of sqrt(g d))" \
+  "$(awk -F, 'NR>1 && $5>m {m=$5} END {printf "%.3f", 100*m/sqrt(9.8*0.21)}' "$OUT/still.repulsive/energy.csv")" \
+  "$(awk -F, 'NR>1 && $5>m {m=$5} END {printf "%.3f", 100*m/sqrt(9.8*0.21)}' "$OUT/still.dummy/energy.csv")" "1 % (foundation issue)"
+row still "damping phase (s of simulated time)" "$(grep -o 'damping phase: [0-9.]* s' "$OUT/still.repulsive/run.log" | grep -o '[0-9.]* s')" \
+  "$(grep -o 'damping phase: [0-9.]* s' "$OUT/still.dummy/run.log" | grep -o '[0-9.]* s')" ""
 row still "bed pressure at x = 0.2 (Pa)" "$(mean_sd "$OUT/still.repulsive/monitors/p_bed.csv" 2 0.5)" "$(mean_sd "$OUT/still.dummy/monitors/p_bed.csv" 2 0.5)" "rho g d = 2058"
 for m in repulsive dummy; do
   "$BIN/sphpost" front "$OUT/dambreak.$m" -o "$OUT/front.$m.csv" --width 0.1 > /dev/null
@@ -44,5 +49,9 @@ for h in 0.02 0.015 0.01; do
   row "solitary 2D" "A/d, h = $h" "$(cat "$OUT/ad_h$h.repulsive.txt")" "$(cat "$OUT/ad_h$h.dummy.txt")" "0.48 (paper), 0.429 (eq. 12)"
 done
 peak() { awk '$1=="force_N" && $3 ~ /anuga/ {print $5}' "$1"; }
+vrms() { awk '$1=="vx_m_s" && $2 ~ /^paper/ {print $5 " m/s peak, RMS error " $9}' "$1"; }
+wall() { grep -o 'wall [0-9.]* s,' "$1" | head -1 | grep -o '[0-9.]* s'; }
 row "flood, h = 0.02" "column force peak (N)" "$(peak "$OUT/flood_cmp.repulsive/summary.txt")" "$(peak "$OUT/flood_cmp.dummy/summary.txt")" "29.7 (data)"
+row "flood, h = 0.02" "velocity at the paper's probe" "$(vrms "$OUT/flood_cmp.repulsive/summary.txt")" "$(vrms "$OUT/flood_cmp.dummy/summary.txt")" "1.99 m/s peak"
+row "flood, h = 0.02" "wall time, 1 thread" "$(wall "$OUT/flood.repulsive/run.log")" "$(wall "$OUT/flood.dummy/run.log")" ""
 cat "$T"

@@ -54,6 +54,9 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
 {
   echo "# Solitary-wave impact on three house designs (Liang et al. 2010, Section 6)"
   echo
+  first=${DESIGNS%% *}
+  model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
+  echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
   echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8); peaks of a"
   echo "${SMOOTH} s moving average (unsmoothed maxima in peaks_raw.csv)."
   echo "Prototype (Froude scaling, 1/25): velocities x 5, pressures x 25, forces x 15625."

@@ -313,3 +313,36 @@ TEST_F(Restart, AcceptsChangedRestartKeysRefusesChangedRunTimeKeys) {
 }
 
 }  // namespace
+
+// The same case with dummy wall particles (physics.boundary = "dummy"): their rows are put in
+// cell order when gridded and their pressure is rebuilt from the fluid, so a restart from a
+// main-phase checkpoint ends bit for bit where the uninterrupted run does.
+TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
+  const fs::path d = dir_ / "dummy";
+  fs::create_directories(d);
+  const std::string h5 = (d / "case.h5").string(), refd = (d / "ref").string(), run = (d / "from_900").string();
+  const auto g = run_tool("sphgeom", {(dir_ / "case.toml").string(), "-o", h5, "--set", "physics.boundary=\"dummy\""}, dir_);
+  ASSERT_EQ(g.code, 0) << g.err;
+  auto sphrun = [&](const std::string& out, bool restart) {
+    std::vector<std::string> a{h5, "-o", out, "-q", "--set", "checkpoint.every_steps=300", "--set", "checkpoint.keep=100"};
+    if (restart) a.push_back("--restart");
+    return run_tool("sphrun", a, dir_);
+  };
+  const auto r0 = sphrun(refd, false);
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  fs::copy(refd, run, fs::copy_options::recursive);
+  sph::remove_checkpoints_after(run, 900);
+  const auto r1 = sphrun(run, true);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const auto a = sph::list_frames(refd), b = sph::list_frames(run);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 5u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const sph::Frame f = sph::read_frame(a[k]), e = sph::read_frame(b[k]);
+    EXPECT_EQ(f.id, e.id) << b[k];
+    EXPECT_EQ(f.x, e.x) << b[k];
+    EXPECT_EQ(f.v, e.v) << b[k];
+    EXPECT_EQ(f.p, e.p) << b[k];  // the wall particles' extrapolated pressure too
+  }
+  for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(refd) / s), slurp(fs::path(run) / s)) << s;
+}
