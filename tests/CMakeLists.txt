@@ -35,6 +35,10 @@ if(TARGET sphpostlib)
 endif()
 sph_test_folder(tools sph)
 
+# tests/post: the XDMF index and isosurface tests run sphgeom, sphrun and sphpost
+if(TARGET test_post)
+  add_dependencies(test_post sphgeom sphrun sphpost)
+endif()
 # tests/stability/time_step_test.cpp runs sphgeom and sphrun
 if(TARGET test_stability)
   add_dependencies(test_stability sphgeom sphrun)

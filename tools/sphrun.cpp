@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "sphrun: weakly-compressible SPH (Liang et al. 2010, eqs. 1-8) on a case file written by sphgeom.\n"
       "Writes OUT/frames/frame_NNNNNN.h5 (one per output interval; output.fields selects the arrays),\n"
+      "OUT/frames/series.xdmf (their index: open it in ParaView or VisIt) with OUT/frames/vertices.h5,\n"
       "OUT/energy.csv, OUT/bodies.csv, OUT/monitors/NAME.csv, OUT/run.log, and checkpoints\n"
       "OUT/checkpoints/checkpoint_STEP.h5 every checkpoint.every_steps steps or every_minutes minutes.\n"
       "States the size of its output first and refuses to start when the disk cannot hold it.\n"

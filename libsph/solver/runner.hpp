@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "io/frame.hpp"
+#include "io/xdmf_index.hpp"
 #include "solver/progress.hpp"
 #include "solver/run_options.hpp"
 #include "solver/run_state.hpp"
@@ -91,13 +93,18 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
       st.next_out = st.damp_t0;
     }
   }
+  // frames/series.xdmf, the index of the frames (io/xdmf_index.hpp), made at the first frame
+  std::optional<XdmfIndex> index;
   auto write = [&]() {
     if (o.out_dir.empty()) return;
     const double t0 = prog.elapsed();
     const auto dir = std::filesystem::path(o.out_dir) / "frames";
     std::filesystem::create_directories(dir);
-    write_frame((dir / fmt::format("frame_{:06d}.h5", st.frame_no++)).string(), frame_view(sim, o.fields),
-                o.compression);
+    if (!index) index.emplace(dir.string(), st.frame_no, sim.tag_names);
+    const std::string name = fmt::format("frame_{:06d}.h5", st.frame_no++);
+    const FrameView view = frame_view(sim, o.fields);
+    write_frame((dir / name).string(), view, o.compression);
+    index->add(name, view);
     res.output_s += prog.elapsed() - t0;
     if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);
   };

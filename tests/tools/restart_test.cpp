@@ -135,6 +135,8 @@ class Restart : public ::testing::Test {
       EXPECT_EQ(f.tag, g.tag);
     }
     for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(ref()) / s), slurp(fs::path(run) / s)) << s;
+    // the XDMF index (rebuilt from the frames before the checkpoint, then appended to)
+    EXPECT_EQ(slurp(fs::path(ref()) / "frames/series.xdmf"), slurp(fs::path(run) / "frames/series.xdmf"));
     for (const auto& e : fs::recursive_directory_iterator(run))
       EXPECT_NE(e.path().extension(), ".tmp") << e.path();
   }
