@@ -8,10 +8,12 @@
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -97,6 +99,11 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
   pd->AddArray(kind);
   if (htag) pd->AddArray(tag);
   pd->SetActiveScalars(hrho ? "density" : "kind");
+  // The part names, index = tag number, as field data: ParaView's Information panel lists them.
+  vtkNew<vtkStringArray> names;
+  names->SetName("tag_names");
+  for (const auto& t : f.tag_names) names->InsertNextValue(t);
+  grid->GetFieldData()->AddArray(names);
 
   const std::string tmp = path + ".tmp";
   {

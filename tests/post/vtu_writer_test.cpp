@@ -12,6 +12,8 @@
 
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -136,6 +138,12 @@ void expect_matches(const Grid& grid, const sph::Frame& f, bool fluid_only) {
   EXPECT_EQ(kind->GetDataType(), VTK_UNSIGNED_CHAR);  // UInt8
   EXPECT_EQ(tag->GetDataType(), VTK_INT);             // Int32
   EXPECT_EQ(tag->GetDataTypeSize(), 4);
+
+  // the part names as field data, entry k = the name of tag k (issue 24)
+  auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("tag_names"));
+  ASSERT_NE(names, nullptr) << "no field data tag_names";
+  ASSERT_EQ(names->GetNumberOfValues(), vtkIdType(f.tag_names.size()));
+  for (std::size_t t = 0; t < f.tag_names.size(); ++t) EXPECT_EQ(names->GetValue(vtkIdType(t)), f.tag_names[t]);
 
   const int D = f.dim;
   for (std::size_t k = 0; k < idx.size(); ++k) {
