@@ -24,6 +24,7 @@
 #include "params/input_error.hpp"
 #ifdef SPH_HAVE_VTK
 #include "frame_series.hpp"
+#include "isosurface.hpp"
 #endif
 
 namespace {
@@ -278,6 +279,15 @@ int main(int argc, char** argv) {
       ->required();
   vtk->add_option("-o,--output", vtk_dir, "directory for the .vtu files and series.pvd (default: run_dir/vtk)");
   vtk->add_flag("--fluid-only", fluid_only, "write only fluid particles (leave out boundary and body particles)");
+  std::string iso_run, iso_dir;
+  double iso_spacing = 0;
+  auto* iso = app.add_subcommand(
+      "isosurface",
+      "the free surface of every frame as a closed mesh: the kernel-interpolated fluid fraction (as in sphpost surface) "
+      "on an image grid, contoured at 0.5; frame_NNNNNN.vtp and series.pvd (open this one in ParaView)");
+  iso->add_option("run_dir", iso_run, "sphrun output directory (frames need x, kind, rho, mass)")->required();
+  iso->add_option("-o,--output", iso_dir, "directory for the .vtp files and series.pvd (default: run_dir/isosurface)");
+  iso->add_option("--spacing", iso_spacing, "grid spacing [m] (default: half the run's dx)")->check(CLI::PositiveNumber);
 #endif
   try {
     app.parse(argc, argv);
@@ -314,6 +324,13 @@ int main(int argc, char** argv) {
       sph::check_output_folder(vtk_dir, run_inputs(run_dir));
       sph::post::export_vtk(run_dir, vtk_dir, fluid_only);
       std::cerr << fmt::format("sphpost: wrote {}\n", (std::filesystem::path(vtk_dir) / "series.pvd").string());
+      return 0;
+    }
+    if (*iso) {
+      if (iso_dir.empty()) iso_dir = (std::filesystem::path(iso_run) / "isosurface").string();
+      sph::check_output_folder(iso_dir, run_inputs(iso_run));
+      sph::post::export_isosurface(iso_run, iso_dir, iso_spacing);
+      std::cerr << fmt::format("sphpost: wrote {}\n", (std::filesystem::path(iso_dir) / "series.pvd").string());
       return 0;
     }
 #endif
