@@ -347,10 +347,16 @@ void apply_override(CaseInput& in, const Schema& schema, const std::string& a) {
     throw InputError(fmt::format("--set '{}': case.dim cannot be changed on the command line; allowed: the "
                                  "dim of the case file ({}), whose vectors have {} numbers each", a, in.dim, in.dim));
   toml::table t;
-  try {
-    t = toml::parse("v = " + val, std::string("--set"));
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("--set '{}': value is not valid TOML ({})", a, e.description()));
+  // A string key takes a bare word or path as it is (mesh.file=/abs/path); a quoted one is TOML.
+  const bool text_key = d->type == ParamType::String || d->type == ParamType::Choice;
+  if (text_key && (val.empty() || (val.front() != '"' && val.front() != '\''))) {
+    t.insert("v", val);
+  } else {
+    try {
+      t = toml::parse("v = " + val, std::string("--set"));
+    } catch (const toml::parse_error& e) {
+      throw InputError(fmt::format("--set '{}': value is not valid TOML ({})", a, e.description()));
+    }
   }
   ParamValue v = read_value(*d, *t.get("v"), "--set", sec);
   v.line = 0;

@@ -89,6 +89,27 @@ TEST(CaseInput, OverridesAreValidated) {
   EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "nonsense"), sph::InputError);
 }
 
+// --set on a string key takes a bare word or path (issue 24); quoted TOML still works; a bare
+// word on a number key is still an error; a bare word not among a choice's values is refused.
+TEST(CaseInput, OverridesOfStringsNeedNoQuotes) {
+  const std::string base3 = "[case]\ndim = 3\n[resolution]\nh = 0.01\n[time]\nend = 1.0\n[domain]\n"
+                            "min = [0, 0, 0]\nmax = [1, 1, 1]\n[[mesh]]\nfile = \"a.stl\"\n";
+  auto in = sph::parse_case_text(base3, "ok.toml", sph::case_schema());
+  sph::apply_override(in, sph::case_schema(), "mesh.file=/abs/path/house 1.stl");
+  EXPECT_EQ(in.list("mesh")[0].str("file"), "/abs/path/house 1.stl");
+  sph::apply_override(in, sph::case_schema(), "mesh.file=\"quoted.stl\"");
+  EXPECT_EQ(in.list("mesh")[0].str("file"), "quoted.stl");
+  sph::apply_override(in, sph::case_schema(), "physics.kernel=wendland_c2");
+  EXPECT_EQ(in["physics"].str("kernel"), "wendland_c2");
+  EXPECT_THROW(sph::apply_override(in, sph::case_schema(), "physics.kernel=gauss"), sph::InputError);
+  try {
+    sph::apply_override(in, sph::case_schema(), "time.end=soon");
+    FAIL() << "a bare word for a number was taken";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid TOML"), std::string::npos) << e.what();
+  }
+}
+
 // The annotated template in pipelines/ is the generated one: declarations and template agree.
 TEST(CaseInput, CommittedTemplateMatchesDeclarations) {
   std::ifstream f(std::string(SPH_SOURCE_DIR) + "/pipelines/template.toml");
