@@ -50,3 +50,8 @@ if(TARGET test_tools)
     target_compile_definitions(test_tools PRIVATE SPH_HAVE_VTK=1)  # sphpost has its vtk subcommand
   endif()
 endif()
+
+# tests/pipelines: shell checks of Makefile.cases and the scripts (no build of their own)
+add_test(NAME pipelines.tools_only_build
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/tools_only_build_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipelines.tools_only_build PROPERTIES LABELS pipelines)
