@@ -55,3 +55,12 @@ endif()
 add_test(NAME pipelines.tools_only_build
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/tools_only_build_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(pipelines.tools_only_build PROPERTIES LABELS pipelines)
+# scripts/install-deps.sh beside ParaView's Python (fakes of dpkg-query and apt-get)
+add_test(NAME pipelines.install_deps_conflict
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/install_deps_conflict_test.sh ${PROJECT_SOURCE_DIR})
+# pipelines/paraview/house_view.py under Debian's pvbatch, unpacked into the build folder; skipped
+# (exit 77) where apt cannot fetch it or xvfb-run is missing
+add_test(NAME pipelines.paraview_house_view
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/paraview_view_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view PROPERTIES LABELS pipelines)
+set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
