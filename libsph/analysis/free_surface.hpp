@@ -68,8 +68,9 @@ class FreeSurface {
   explicit FreeSurface(const Frame& f) : FreeSurface(fluid_cloud(f)) {}
   explicit FreeSurface(FluidCloud c) : c_(std::move(c)), D_(c_.dim), h_(c_.h), w2_(h_), w3_(h_) {}
 
-  // Surface height at horizontal position xh (x in 2D; (x, y) in 3D). NaN where there is no fluid.
-  double eta(const double* xh) const {
+  // Surface height at horizontal position xh (x in 2D; (x, y) in 3D): the highest point where C
+  // reaches `threshold` (0.5: the definition of sphpost surface). NaN where there is no fluid.
+  double eta(const double* xh, double threshold = 0.5) const {
     const double R = 2.0 * h_;
     std::vector<std::size_t> near;
     double top = -1e300;
@@ -86,8 +87,8 @@ class FreeSurface {
     double prev_z = top + R, prev_c = 0.0;
     for (double z = top + R; z > top - 50 * R; z -= dz) {
       const double c = fraction(xh, z, near);
-      if (c >= 0.5) {  // linear interpolation between the last two samples
-        return prev_c < 0.5 && c > prev_c ? z + (prev_z - z) * (c - 0.5) / (c - prev_c) : z;
+      if (c >= threshold) {  // linear interpolation between the last two samples
+        return prev_c < threshold && c > prev_c ? z + (prev_z - z) * (c - threshold) / (c - prev_c) : z;
       }
       prev_z = z;
       prev_c = c;

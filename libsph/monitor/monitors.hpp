@@ -4,6 +4,7 @@
 // (a CsvSeries: complete rows only). sphrun holds a list of them and calls sample() after every
 // step of the main phase; a checkpoint saves each one's next sample time and CSV mark.
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -116,19 +117,50 @@ class ProbeMonitor final : public PointMonitor<D> {
   }
 };
 
+// A gauge with wet_time also writes first_wet_s, the time of its first sample with water (nan
+// before); a restarted run takes it from the last row of its CSV (already cut back to the checkpoint).
 template <int D>
 class GaugeMonitor final : public PointMonitor<D> {
  public:
-  GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append)
-      : PointMonitor<D>(name, point, interval, path, "time_s,eta_m", append) {}
+  GaugeMonitor(const std::string& name, const Vec<D>& point, double interval, const std::string& path, bool append,
+               double threshold = 0.5, bool wet_time = false)
+      : PointMonitor<D>(name, point, interval, path, wet_time ? "time_s,eta_m,first_wet_s" : "time_s,eta_m", append),
+        threshold_(threshold), wet_time_(wet_time) {
+    if (wet_time_ && append) first_wet_ = last_field(path);
+  }
   std::string describe() const override {
-    return fmt::format("monitor '{}': water-level gauge at {}", this->name_, this->where());
+    // the line of before for a default gauge (scripts/bitcheck.sh compares run.log lines)
+    const std::string extra = threshold_ != 0.5 || wet_time_
+                                  ? fmt::format(", water where the fluid fraction reaches {:g}{}", threshold_,
+                                                wet_time_ ? ", first wetting time" : "")
+                                  : "";
+    return fmt::format("monitor '{}': water-level gauge at {}{}", this->name_, this->where(), extra);
   }
 
  private:
   std::vector<double> values(const SolverState<D>& s) const override {
-    return {gauge_level<D>(s.P, s.prm.h, s.prm.dx, this->point_.data())};
+    const double eta = gauge_level<D>(s.P, s.prm.h, s.prm.dx, this->point_.data(), threshold_);
+    if (!wet_time_) return {eta};
+    if (std::isfinite(eta) && !std::isfinite(first_wet_)) first_wet_ = s.time;
+    return {eta, first_wet_};
   }
+  // The last comma-separated field of the file's last row ("nan", or none: NaN).
+  static double last_field(const std::string& path) {
+    std::ifstream f(path);
+    std::string line, last;
+    for (std::getline(f, line); std::getline(f, line);)
+      if (!line.empty()) last = line;
+    const auto c = last.rfind(',');
+    if (c == std::string::npos) return std::nan("");
+    try {
+      return std::stod(last.substr(c + 1));
+    } catch (...) {
+      return std::nan("");
+    }
+  }
+  double threshold_;
+  bool wet_time_;
+  mutable double first_wet_ = std::nan("");
 };
 
 // The monitors of a case, writing to dir/NAME.csv (append: going on with the files of a
@@ -155,7 +187,8 @@ std::vector<std::unique_ptr<Monitor<D>>> make_monitors(const CaseInput& in, cons
     if (type == "probe")
       out.push_back(std::make_unique<ProbeMonitor<D>>(name, p, interval, path, append));
     else
-      out.push_back(std::make_unique<GaugeMonitor<D>>(name, p, interval, path, append));
+      out.push_back(std::make_unique<GaugeMonitor<D>>(name, p, interval, path, append, m.real("threshold"),
+                                                      m.flag("wet_time")));
   }
   return out;
 }

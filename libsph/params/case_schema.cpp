@@ -154,6 +154,11 @@ Schema build() {
       real(Geometry, "interval", "s", 0.0, 0.0, 1e6,
            "time between samples; 0 = every step for a force monitor, the output interval for a probe or "
            "gauge (each sample of those loops over all fluid particles)"),
+      real(Geometry, "threshold", "-", 0.5, 0.05, 0.95,
+           "gauge only: the kernel fluid fraction that counts as water (0.5 as sphpost surface; lower reads "
+           "a thin bore, one particle layer deep, that 0.5 misses)"),
+      boolean(Geometry, "wet_time", false,
+              "gauge only: add the column first_wet_s, the time of the first sample with water (nan before)"),
   }});
 
   s.sections.push_back({"body", true,

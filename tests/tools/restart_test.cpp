@@ -1,6 +1,6 @@
 // Checkpoint and restart (issue 9) with the real sphrun, on a small 2D case with every feature
-// a restart must carry: a falling rigid block, an outflow region and three monitors (force,
-// gauge, probe). A run killed with SIGKILL, or stopped with SIGINT or SIGTERM, and then
+// a restart must carry: a falling rigid block, an outflow region and four monitors (force,
+// gauge, probe, a gauge with its first-wetting time). A run killed with SIGKILL, or stopped with SIGINT or SIGTERM, and then
 // resumed with --restart ends where an uninterrupted run ends: every frame bit for bit (one
 // thread, the deterministic mode), energy.csv, bodies.csv and the monitor CSVs byte for byte
 // (no gap, no duplicate), frames and CSV rows written after the checkpoint replaced.
@@ -80,10 +80,17 @@ name = "probe"
 type = "probe"
 point = [0.5, 0.1]
 interval = 0.01
+[[monitor]]
+name = "wet_gauge"
+type = "gauge"
+point = [0.5, 0.0]
+threshold = 0.3
+wet_time = true
 )";
 
+// wet_gauge: its first-wetting time, taken back from its CSV on a restart
 const std::vector<std::string> kSeries = {"energy.csv", "bodies.csv", "monitors/block_force.csv", "monitors/gauge.csv",
-                                          "monitors/probe.csv"};
+                                          "monitors/probe.csv", "monitors/wet_gauge.csv"};
 
 class Restart : public ::testing::Test {
  protected:
