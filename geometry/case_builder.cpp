@@ -198,6 +198,18 @@ struct Builder {
         req.scale = m.real("scale");
         req.translate = m.vec<3>("translate");
         req.rotate_z_deg = m.real("rotate_z");
+        req.rotate_deg = m.vec<3>("rotate");
+        for (int d = 0; d < 3; ++d)
+          if (!(std::abs(req.rotate_deg[d]) <= 360.0))
+            throw InputError(fmt::format("{} = [{:g}, {:g}, {:g}] is out of range; allowed: each angle in [-360, 360] "
+                                         "deg", m.where("rotate"), req.rotate_deg[0],
+                                         req.rotate_deg[1], req.rotate_deg[2]));
+        if (req.rotate_z_deg != 0.0 && !req.rotate_deg.isZero(0.0))
+          throw InputError(fmt::format("{}: rotate_z and rotate are both given; allowed: one of them (rotate_z "
+                                       "turns about the file's origin, rotate = [0, 0, angle] about the part's centre)",
+                                       m.where("rotate")));
+        req.has_centre = m.has("centre");
+        if (req.has_centre) req.centre = m.vec<3>("centre");
         req.tag = m.str("tag");
         req.solid = m.str("fill") == "solid";
         req.allow_open = m.flag("allow_open");

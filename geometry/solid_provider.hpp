@@ -20,6 +20,9 @@ struct MeshRequest {
   double scale = 1.0;
   Vec<3> translate = Vec<3>::Zero();
   double rotate_z_deg = 0.0;
+  Vec<3> rotate_deg = Vec<3>::Zero();  // about x, then y, then z, about centre
+  bool has_centre = false;             // no centre: the mesh's bounding-box centre
+  Vec<3> centre = Vec<3>::Zero();
   std::string tag;         // empty: one tag per named part of the mesh
   bool solid = false;      // fill = "solid": boundary particles inside as well as on the surface
   bool allow_open = false;

@@ -155,8 +155,9 @@ TriMesh load_mesh(const MeshPlacement& pl) {
   const std::string& file = pl.file;
   if (!(pl.scale > 0) || !std::isfinite(pl.scale))
     throw InputError(fmt::format("{}: scale must be a positive number, got {}", file, pl.scale));
-  if (!pl.translate.allFinite() || !std::isfinite(pl.rotate_z_deg))
-    throw InputError(fmt::format("{}: translate and rotate_z_deg must be finite", file));
+  if (!pl.translate.allFinite() || !std::isfinite(pl.rotate_z_deg) || !pl.rotate_deg.allFinite() ||
+      (pl.centre && !pl.centre->allFinite()))
+    throw InputError(fmt::format("{}: translate, rotate_z, rotate and centre must be finite", file));
   std::error_code ec;
   if (!fs::exists(file, ec)) throw InputError(fmt::format("{}: no such file", file));
   if (!fs::is_regular_file(file, ec)) throw InputError(fmt::format("{}: not a regular file", file));
@@ -210,7 +211,15 @@ TriMesh load_mesh(const MeshPlacement& pl) {
   TriMesh& m = b.mesh;
   if (m.triangles.empty()) throw InputError(fmt::format("{}: has no triangles", file));
 
-  transform_mesh(m, pl.scale, pl.rotate_z_deg, pl.translate);
+  if (pl.rotate_deg.isZero(0.0)) {
+    transform_mesh(m, pl.scale, pl.rotate_z_deg, pl.translate);  // the placement of before, bit for bit
+  } else {
+    transform_mesh(m, pl.scale, pl.rotate_z_deg, Eigen::Vector3d::Zero());
+    Eigen::Vector3d lo, hi;
+    bounding_box(m, lo, hi);
+    rotate_mesh(m, pl.rotate_deg, pl.centre ? *pl.centre : Eigen::Vector3d(0.5 * (lo + hi)));
+    for (auto& v : m.vertices) v += pl.translate;
+  }
 
   // Degenerate triangles: repeated vertex or area below round-off of the model size.
   Eigen::Vector3d lo, hi;

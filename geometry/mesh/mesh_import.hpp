@@ -18,6 +18,7 @@
 #include "obj_writer.hpp"
 #include "tri_mesh.hpp"
 
+#include <optional>
 #include <string>
 
 namespace sph::mesh {
@@ -27,6 +28,11 @@ struct MeshPlacement {
   double scale = 1.0;  // applied first (CAD in mm: 0.001)
   Eigen::Vector3d translate = Eigen::Vector3d::Zero();  // applied last
   double rotate_z_deg = 0.0;  // about the z axis through the file origin, after scaling
+  // Then rotations by rotate_deg (degrees about x, then y, then z) about `centre` (the file's
+  // coordinates after scaling; none: the centre of the mesh's bounding box, so that a part turned
+  // in place stays where it was put); all zero: no step (old case files place as before).
+  Eigen::Vector3d rotate_deg = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> centre;
   // Empty: one part per named group/node/mesh of the file (OBJ "g"/"o", STL "solid name");
   // non-empty: the whole file is one part with this name.
   std::string tag;

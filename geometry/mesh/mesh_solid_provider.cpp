@@ -42,6 +42,8 @@ std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
     pl.scale = req.scale;
     pl.translate = req.translate;
     pl.rotate_z_deg = req.rotate_z_deg;
+    pl.rotate_deg = req.rotate_deg;
+    if (req.has_centre) pl.centre = req.centre;
     pl.tag = req.tag;
     pl.allow_open = req.allow_open;
     const TriMesh m = load_mesh(pl);

@@ -75,6 +75,19 @@ void append(TriMesh& dst, const TriMesh& src) {
   dst.warnings.insert(dst.warnings.end(), src.warnings.begin(), src.warnings.end());
 }
 
+Eigen::Matrix3d rotation_xyz(const Eigen::Vector3d& deg) {
+  const double k = M_PI / 180.0;
+  return (Eigen::AngleAxisd(deg.z() * k, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(deg.y() * k, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(deg.x() * k, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void rotate_mesh(TriMesh& m, const Eigen::Vector3d& deg, const Eigen::Vector3d& centre) {
+  const Eigen::Matrix3d r = rotation_xyz(deg);
+  for (auto& v : m.vertices) v = centre + r * (v - centre);
+}
+
 void transform_mesh(TriMesh& m, double scale, double rotate_z_deg,
                     const Eigen::Vector3d& translate) {
   const Eigen::Matrix3d r =

@@ -36,5 +36,8 @@ void append(TriMesh& dst, const TriMesh& src);
 // The placement rule of MeshPlacement: scale, then rotate about z, then translate.
 void transform_mesh(TriMesh& m, double scale, double rotate_z_deg,
                     const Eigen::Vector3d& translate);
+// The rotation of MeshPlacement::rotate_deg: degrees about x, then y, then z, about `centre`.
+Eigen::Matrix3d rotation_xyz(const Eigen::Vector3d& deg);
+void rotate_mesh(TriMesh& m, const Eigen::Vector3d& deg, const Eigen::Vector3d& centre);
 
 }  // namespace sph::mesh

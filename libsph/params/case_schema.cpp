@@ -186,11 +186,19 @@ Schema build() {
   s.sections.push_back({"mesh", true,
       "3D only: a solid from a CAD mesh (STL, OBJ, PLY, OFF; e.g. meshes/house_traditional.obj) made of "
       "boundary particles at the boundary spacing; fluid inside it or within r0 of its surface is removed. "
-      "Placement: scale, then rotate about z through the file origin, then translate.", {
+      "Placement: scale, then rotate_z about z through the file origin, or rotate (about x, then y, then z) "
+      "about 'centre' (by default the part's own centre), then translate.", {
       text(Geometry, "file", "", "mesh file; a relative path is taken from the case file's directory", true),
       real_pos(Geometry, "scale", "-", 1.0, 1e6, "scale factor applied first (a CAD file in mm: 0.001)"),
       vec(Geometry, "translate", "m", "translation applied last", false, "[0, 0, 0]"),
-      real(Geometry, "rotate_z", "deg", 0.0, -360.0, 360.0, "rotation about the z axis, after scaling"),
+      real(Geometry, "rotate_z", "deg", 0.0, -360.0, 360.0,
+           "rotation about the z axis through the file's origin, after scaling (see rotate for one about the part's "
+           "centre)"),
+      vec(Geometry, "rotate", "deg", "rotations about the x, then the y, then the z axis, after scaling, about "
+                                     "'centre' (e.g. [0, 0, 30]: the part turned in plan where it stands)", false,
+          "[0, 0, 0]"),
+      vec(Geometry, "centre", "m", "centre of 'rotate', in the file's coordinates after scaling; default: the "
+                                   "centre of the part's bounding box", false, ""),
       name(Geometry, "tag", NameUse::Shared, "", "boundary group name for the whole file; empty = one group per named part of the mesh "
                       "(a house gives front_wall, roof, floor, ...)"),
       name(Geometry, "prefix", NameUse::Shared, "",

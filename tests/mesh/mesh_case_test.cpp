@@ -172,3 +172,46 @@ TEST(MeshCase, MissingFileNamed) {
     EXPECT_NE(msg.find("/tmp/flume.toml:"), std::string::npos) << msg;
   }
 }
+
+// [[mesh]] rotate (issue 24): the house turned in plan about its own centre keeps that centre
+// (the centre of its boundary particles within a spacing); rotate_z with rotate is refused,
+// naming the line and what is allowed; an angle beyond 360 is refused.
+TEST(MeshCase, RotateInPlanAboutTheHouseCentre) {
+  auto centre = [](const sph::CaseData<3>& cd) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (std::size_t i = 0; i < cd.particles.size(); ++i) {
+      if (cd.particles.kind[i] == static_cast<int>(sph::Kind::Fluid)) continue;
+      const auto& name = cd.tags.at(cd.particles.tag[i]);
+      if (name != "house") continue;
+      const Eigen::Vector3d p(cd.particles.x[0][i], cd.particles.x[1][i], cd.particles.x[2][i]);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    return std::pair{Eigen::Vector3d(0.5 * (lo + hi)), Eigen::Vector3d(hi - lo)};
+  };
+  const auto plain = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\n")));
+  const auto turned = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\nrotate = [0, 0, 90]\n")));
+  const auto [c0, e0] = centre(plain);
+  const auto [c1, e1] = centre(turned);
+  const double ds = 0.5 * 0.02;  // boundary spacing dx/2
+  EXPECT_LT((c1 - c0).norm(), ds) << c0.transpose() << " / " << c1.transpose();
+  EXPECT_NEAR(e1.x(), e0.y(), ds);  // turned in plan: the extents in x and y swap
+  EXPECT_NEAR(e1.y(), e0.x(), ds);
+  EXPECT_NEAR(e1.z(), e0.z(), ds);  // (the surface is sampled anew after the turn)
+
+  try {
+    sph::build_case<3>(parse(flume_case(kHouse, "rotate_z = 10\nrotate = [0, 0, 10]\n")));
+    ADD_FAILURE() << "rotate_z with rotate was accepted";
+  } catch (const sph::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("/tmp/mesh_case.toml:38: [mesh] rotate: rotate_z and rotate are both given; allowed: one of them"),
+              std::string::npos) << m;
+  }
+  try {
+    sph::build_case<3>(parse(flume_case(kHouse, "rotate = [0, 400, 0]\n")));
+    ADD_FAILURE() << "rotate = 400 deg was accepted";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp/mesh_case.toml:37: [mesh] rotate = [0, 400, 0] is out of range; "
+                                         "allowed: each angle in [-360, 360] deg"), std::string::npos) << e.what();
+  }
+}

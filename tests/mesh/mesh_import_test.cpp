@@ -168,3 +168,52 @@ TEST(MeshImport, FewDegenerateTrianglesAreDroppedWithWarning) {
   for (const auto& w : m.warnings) said = said || w.find("1 of") != std::string::npos;
   EXPECT_TRUE(said);
 }
+
+// rotate (issue 24): about x, then y, then z, about the part's own centre by default, so that
+// it stays where it was put; about a given centre; rotate = [0, 0, a] about the file's origin
+// is rotate_z = a; translate comes last.
+TEST(MeshImport, PlacementRotateAboutCentre) {
+  test::TempDir dir;
+  TriMesh b = test::cube();
+  for (auto& v : b.vertices) v = v.cwiseProduct(Eigen::Vector3d(2.0, 1.0, 0.5));  // box [0,2]x[0,1]x[0,0.5]
+  const std::string f = test::write_as(b, Format::BinaryStl, dir, "box");
+  auto box_of = [&](const MeshPlacement& p) {
+    const TriMesh m = load_mesh(p);
+    Eigen::Vector3d lo, hi;
+    bounding_box(m, lo, hi);
+    EXPECT_NEAR(signed_volume(m), p.scale * p.scale * p.scale, 1e-9);
+    return std::pair{lo, hi};
+  };
+  MeshPlacement p = test::at(f);
+  p.rotate_deg = {0, 0, 90};  // in plan, about its centre (1, 0.5, 0.25)
+  auto [lo, hi] = box_of(p);
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0.5, -0.5, 0), 1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(1.5, 1.5, 0.5), 1e-9)) << hi.transpose();
+  p.rotate_deg = {90, 0, 0};  // about x: y and z extents swap about the centre
+  std::tie(lo, hi) = box_of(p);
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0, 0.25, -0.25), 1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(2, 0.75, 0.75), 1e-9)) << hi.transpose();
+  p.rotate_deg = {0, 90, 0};  // about y: x and z
+  std::tie(lo, hi) = box_of(p);
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0.75, 0, -0.75), 1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(1.25, 1, 1.25), 1e-9)) << hi.transpose();
+  p.rotate_deg = {90, 0, 90};  // x first, then z: [0,2]x[0.25,0.75]x[-0.25,0.75] turned in plan
+  std::tie(lo, hi) = box_of(p);
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0.75, -0.5, -0.25), 1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(1.25, 1.5, 0.75), 1e-9)) << hi.transpose();
+
+  p.rotate_deg = {0, 0, 90};  // about a given centre, then translated; scale before
+  p.centre = Eigen::Vector3d(0, 0, 0);
+  p.scale = 0.5;
+  p.translate = {4, 0, 1};
+  std::tie(lo, hi) = box_of(p);  // the unit-cube case of PlacementScaleRotateTranslate, stretched
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(3.5, 0, 1), 1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(4.0, 1.0, 1.25), 1e-9)) << hi.transpose();
+  MeshPlacement z = test::at(f);
+  z.scale = 0.5;
+  z.translate = {4, 0, 1};
+  z.rotate_z_deg = 90;
+  const TriMesh a = load_mesh(p), c = load_mesh(z);
+  ASSERT_EQ(a.vertices.size(), c.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_LT((a.vertices[i] - c.vertices[i]).norm(), 1e-12);
+}
