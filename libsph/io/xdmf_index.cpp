@@ -116,7 +116,11 @@ XdmfIndex::XdmfIndex(std::string frames_dir, std::int64_t first, std::vector<std
   for (std::int64_t k = 0; k < first; ++k) {
     const auto p = std::filesystem::path(dir_) / fmt::format("frame_{:06d}.h5", k);
     std::error_code ec;
-    if (std::filesystem::is_regular_file(p, ec)) frames_.push_back(read_xdmf_frame(p.string()));
+    if (!std::filesystem::is_regular_file(p, ec)) continue;
+    try {
+      frames_.push_back(read_xdmf_frame(p.string()));
+    } catch (const InputError&) {  // a damaged earlier frame is left out (sphpost check names it), not fatal
+    }
   }
   if (first > 0) write();
 }

@@ -34,8 +34,9 @@ class XdmfIndex {
   static constexpr const char* kFileName = "series.xdmf";
   // The side-car of the cells: /vertices = 0, 1, ..., n - 1 (int64) for the largest frame's n.
   static constexpr const char* kVertexFile = "vertices.h5";
-  // first: frames 0 .. first-1 already there (a restart), read from their files; the index is
-  // then rewritten at once (the frames after them are gone). tag_names: the case's part names.
+  // first: frames 0 .. first-1 already there (a restart), read from their files (one missing or
+  // unreadable is left out); the index is then rewritten at once (the frames after them are
+  // gone). tag_names: the case's part names.
   XdmfIndex(std::string frames_dir, std::int64_t first, std::vector<std::string> tag_names);
   // After frame file `file` (name in frames_dir) was written from `f`: the index rewritten.
   void add(const std::string& file, const FrameView& f);

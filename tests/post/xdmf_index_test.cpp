@@ -175,3 +175,32 @@ TEST(XdmfIndex, EveryReferencedDatasetIsInTheFrames) {
   const std::size_t nv = sph::h5::File::open((index.parent_path() / "vertices.h5").string()).read_int64("/vertices").size();
   EXPECT_EQ(sph::xdmf_text(entries, f0.tag_names, nv), sph::test::slurp(index));
 }
+
+// A restart's index from the frames kept: one that is damaged (or gone) is left out, not fatal.
+TEST(XdmfIndex, RestartLeavesOutADamagedEarlierFrame) {
+  const fs::path dir = scratch("xdmf_restart") / "frames";
+  fs::create_directories(dir);
+  sph::Frame f;
+  f.dim = 2;
+  f.h = f.dx = 0.01;
+  f.x = {0.0, 0.0, 0.01, 0.0};
+  f.v = {0, 0, 0, 0};
+  f.rho = {1000, 1000};
+  f.p = {0, 0};
+  f.m = {0.1, 0.1};
+  f.id = {0, 1};
+  f.kind = {0, 0};
+  f.tag = {-1, -1};
+  for (int k = 0; k < 3; ++k) {
+    f.time = 0.1 * k;
+    sph::write_frame((dir / fmt::format("frame_{:06d}.h5", k)).string(), f);
+  }
+  std::ofstream(dir / "frame_000001.h5", std::ios::trunc) << "not a frame";
+  const sph::XdmfIndex index(dir.string(), 3, {"wall"});
+  const std::string text = sph::test::slurp(dir / sph::XdmfIndex::kFileName);
+  EXPECT_NE(text.find("frame_000000.h5:/particles/x"), std::string::npos);
+  EXPECT_EQ(text.find("frame_000001.h5"), std::string::npos) << "the damaged frame is listed";
+  EXPECT_NE(text.find("frame_000002.h5:/particles/x"), std::string::npos);
+  EXPECT_NE(text.find("<Time Value=\"0.2\"/>"), std::string::npos);
+  EXPECT_NE(text.find("Value=\"wall\""), std::string::npos);
+}
