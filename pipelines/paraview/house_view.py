@@ -1,9 +1,10 @@
 # pvbatch pipelines/paraview/house_view.py RUN [--times T,T,...] [--movie] [--out DIR] [--size W H]
-#                                              [--parts PATTERN] [--point-size PX] [--no-bar]
+#                                              [--parts PATTERN] [--point-size PX] [--no-bar] [--surface [PVD]]
 # A ready view of an sphrun output (issue 24): the fluid particles coloured by speed, the boundary
 # parts whose names match PATTERN (default house_*, the house of pipelines/houses) in greys;
 # PNGs at the chosen times (DIR/view_t<time>.png) and, with --movie, one PNG per frame
-# (DIR/movie/frame_NNNN.png). RUN is an sphrun output folder (its frames/series.xdmf, else its
+# (DIR/movie/frame_NNNN.png); with --surface the free surface of sphpost isosurface in blue instead
+# of the fluid particles. RUN is an sphrun output folder (its frames/series.xdmf, else its
 # vtk/series.pvd from sphpost vtk) or one of those files. Headless: xvfb-run -a -s "-screen 0
 # 1280x1024x24 -ac" pvbatch ... (ParaView's Python, which cannot be installed beside the build
 # dependencies on Debian 12: README, "ParaView, VisIt, h5py").
@@ -29,6 +30,9 @@ def parse_args(argv):
     p.add_argument("--parts", default="house_*", help="boundary parts to show, by name (fnmatch pattern)")
     p.add_argument("--point-size", type=float, default=3.0, help="particle size on screen [px]")
     p.add_argument("--no-bar", action="store_true", help="no colour legend of the speed")
+    p.add_argument("--surface", nargs="?", const="auto", default="",
+                   help="draw the free surface of sphpost isosurface (RUN/isosurface/series.pvd, or this .pvd) "
+                        "instead of the fluid particles")
     return p.parse_args(argv)
 
 
@@ -96,13 +100,23 @@ def main(argv):
                          ThresholdMethod="Between")
     speed = pv.Calculator(Input=fluid, AttributeType="Point Data", ResultArrayName="speed",
                           Function="mag(velocity)")
-    fd = pv.Show(speed, view)
-    fd.SetRepresentationType("Points")
-    fd.PointSize = args.point_size
-    pv.ColorBy(fd, ("POINTS", "speed"))
     lut = pv.GetColorTransferFunction("speed")
     lut.ApplyPreset("Turbo", True)
-    fd.SetScalarBarVisibility(view, not args.no_bar)
+    if args.surface:
+        surf_file = os.path.join(run_dir, "isosurface", "series.pvd") if args.surface == "auto" else args.surface
+        if not os.path.isfile(surf_file):
+            fail("%s: no free-surface series (make it with: sphpost isosurface %s)" % (surf_file, run_dir))
+        surface = pv.PVDReader(FileName=surf_file)
+        sd = pv.Show(surface, view)
+        sd.SetRepresentationType("Surface")
+        sd.ColorArrayName = ["POINTS", ""]
+        sd.AmbientColor = sd.DiffuseColor = [0.30, 0.55, 0.90]
+    else:
+        fd = pv.Show(speed, view)
+        fd.SetRepresentationType("Points")
+        fd.PointSize = args.point_size
+        pv.ColorBy(fd, ("POINTS", "speed"))
+        fd.SetScalarBarVisibility(view, not args.no_bar)
     palette = [[0.55, 0.55, 0.55], [0.70, 0.70, 0.70], [0.40, 0.40, 0.40], [0.62, 0.62, 0.62]]  # greys: apart from the speed colours
     for i, (k, name) in enumerate(parts):
         part = pv.Threshold(Input=reader, Scalars=["POINTS", "tag"], LowerThreshold=k, UpperThreshold=k,

@@ -5,8 +5,9 @@
 # into BUILD/paraview_pkg (kept for later runs); exit 77 (CTest: skipped) with the reason where
 # apt cannot fetch them, xvfb-run is missing, or a library pvbatch needs is absent.
 # Checks: a tiny 3D run with two house parts, opened from its XDMF index and from sphpost vtk's
-# PVD: exit 0, PNGs of the chosen times and one per frame, each W x H with the fluid coloured and
-# the parts grey; a folder that is no run is refused with exit 1.
+# PVD and with the free surface of sphpost isosurface: exit 0, PNGs of the chosen times and one per
+# frame, each W x H with the fluid (or its surface) coloured and the parts grey; a folder that is
+# no run and a missing surface series are refused with exit 1.
 set -uo pipefail
 src=$1
 build=$2
@@ -91,7 +92,16 @@ echo "$out" | grep "house_view.py:"
 [[ "$out" == *"parts: house_front_wall, house_roof"* ]] || fail "part names not read from the VTU field data: $out"
 pvpy "$src/tests/pipelines/png_check.py" --grey 320 200 "$work/pvd/view_t0.010.png" || fail "PNG (PVD)"
 
+"$bin/sphpost" isosurface "$work/run" 2> /dev/null || fail "sphpost isosurface"
+out=$(pvrun "$view" "$work/run" --surface --times 0.02 --no-bar --size 320 200 --out "$work/surface" 2>&1) ||
+  fail "house_view.py --surface: $out"
+echo "$out" | grep "house_view.py:"
+pvpy "$src/tests/pipelines/png_check.py" --grey 320 200 "$work/surface/view_t0.020.png" || fail "PNG (surface)"
+
 set +e
+out=$(pvrun "$view" "$work/run" --surface "$work/none.pvd" 2>&1)
+rc=$?
+[ "$rc" -eq 1 ] && [[ "$out" == *"none.pvd: no free-surface series"* ]] || fail "a missing surface series: exit $rc: $out"
 out=$(pvrun "$view" "$work/no_such_run" 2>&1)
 rc=$?
 set -e
