@@ -35,6 +35,10 @@ if(TARGET sphpostlib)
 endif()
 sph_test_folder(tools sph)
 
+# tests/post: the XDMF index and isosurface tests run sphgeom, sphrun and sphpost
+if(TARGET test_post)
+  add_dependencies(test_post sphgeom sphrun sphpost)
+endif()
 # tests/stability/time_step_test.cpp runs sphgeom and sphrun
 if(TARGET test_stability)
   add_dependencies(test_stability sphgeom sphrun)
@@ -46,3 +50,17 @@ if(TARGET test_tools)
     target_compile_definitions(test_tools PRIVATE SPH_HAVE_VTK=1)  # sphpost has its vtk subcommand
   endif()
 endif()
+
+# tests/pipelines: shell checks of Makefile.cases and the scripts (no build of their own)
+add_test(NAME pipelines.tools_only_build
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/tools_only_build_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipelines.tools_only_build PROPERTIES LABELS pipelines)
+# scripts/install-deps.sh beside ParaView's Python (fakes of dpkg-query and apt-get)
+add_test(NAME pipelines.install_deps_conflict
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/install_deps_conflict_test.sh ${PROJECT_SOURCE_DIR})
+# pipelines/paraview/house_view.py under Debian's pvbatch, unpacked into the build folder; skipped
+# (exit 77) where apt cannot fetch it or xvfb-run is missing
+add_test(NAME pipelines.paraview_house_view
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/paraview_view_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view PROPERTIES LABELS pipelines)
+set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
