@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "crop.hpp"
+#include "box_faces.hpp"
 #include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
 #include "lattice_jitter.hpp"
@@ -206,6 +207,17 @@ struct Builder {
         throw InputError(fmt::format("{}: the body's bottom is already within stop_gap = {:g} m of the floor",
                                      e.where("min"), b.stop_gap));
       bodies.push_back(b);
+      if (e.str("representation") == "analytic") {
+        if (dummy)
+          throw InputError(e.where("representation") + ": an analytic body exerts eq. (6), and boundary = \"dummy\" "
+                                                        "needs its particles (allowed: representation = \"particles\")");
+        for (const auto& f : box_faces<D>(lo, hi, b.tag)) {  // they move with it (Simulation, by the tag)
+          walls.push_back(f);
+          wall_decl.push_back(&e);
+        }
+        solids.emplace_back(lo, hi);
+        continue;
+      }
       const std::size_t begin = body_pts.size();
       for (const auto& p : dummy ? box_layers<D>(lo, hi, dx, depth) : sample_box_surface<D>(lo, hi, ds))
         body_pts.emplace_back(p, b.tag);

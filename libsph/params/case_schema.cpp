@@ -182,6 +182,9 @@ Schema build() {
       real(Geometry, "floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
       real(Geometry, "stop_gap", "m", 0.0, 0.0, 1e3,
            "the body stops when its bottom comes this close to the floor; 0 = 2h (the paper)"),
+      choice(Geometry, "representation", "particles", {"particles", "analytic"},
+             "particles: boundary particles on its faces (the paper); analytic: its faces as patches that move "
+             "with it, eq. (6) from the distance to them (no particles; boundary = \"repulsive\" only)"),
   }});
 
   s.sections.push_back({"box", true, "A solid box (a column, a block) made of boundary particles on its surface.", {

@@ -17,6 +17,7 @@ void Simulation<D>::step(double dt) {
   auto& timing = this->timing;
   const double g = this->prm.g;
   double t0 = omp_get_wtime();
+  sync_body_walls();  // (a restart restores the bodies after the solver is built)
   kick(0.5 * dt);
   for (auto& b : this->bodies)
     if (b.moving()) motion_of(b).kick(b, this->time, 0.5 * dt, g);
@@ -135,6 +136,7 @@ bool Simulation<D>::move_bodies(double dt) {
     moved = true;
     const Vec<D> dxb = motion_of(b).displacement(b, this->time, dt);
     b.pos += dxb;
+    sync_body_walls();
     for (std::size_t i = this->nstatic; i < P.size(); ++i)
       if (P.tag[i] == b.tag)
         for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];

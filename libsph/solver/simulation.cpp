@@ -28,7 +28,23 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   auto& P = this->P;
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = this->is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
   build_boundary_grid();
+  find_body_walls();
   compute_rates();
+}
+
+// The analytic walls that carry a body's tag are its faces: they move with it.
+template <int D>
+void Simulation<D>::find_body_walls() {
+  body_walls_.clear();
+  for (std::size_t k = 0; k < this->walls.size(); ++k)
+    for (std::size_t b = 0; b < this->bodies.size(); ++b)
+      if (this->walls[k].tag == this->bodies[b].tag)
+        body_walls_.push_back({k, b, this->walls[k].point - this->bodies[b].pos});
+}
+
+template <int D>
+void Simulation<D>::sync_body_walls() {
+  for (const auto& w : body_walls_) this->walls[w.wall].point = this->bodies[w.body].pos + w.offset;
 }
 
 template <int D>

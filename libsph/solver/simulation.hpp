@@ -86,6 +86,11 @@ class Simulation : public SolverState<D> {
   DummyParticles<D> dummy_;              // or the walls as dummy particles (prm.boundary)
   RangePairLoop<D> wall_loop_;           // the pair loops over the dummy particles
   std::vector<Vec<D>> tag_accel_;        // acceleration of each group (a moving body's)
+  struct BodyWall {                      // an analytic face of a body (representation = "analytic")
+    std::size_t wall, body;
+    Vec<D> offset;                       // its point from the body's reference point
+  };
+  std::vector<BodyWall> body_walls_;
   std::array<std::vector<float>, D> xsph_new_;
   DensityOscillation osc_;               // density-change record of the fluid, in particle order
   double m_fluid_ = 0.0;                 // the mass of every fluid particle, if uniform_mass_
@@ -100,6 +105,8 @@ class Simulation : public SolverState<D> {
   void build_boundary_grid();
   void build_body_grid();
   void remove_boundary_group(std::int32_t tag);
+  void find_body_walls();
+  void sync_body_walls();  // the analytic faces where their bodies are
   // Leapfrog parts (leapfrog.cpp).
   double kick(double half_dt);
   void drift(double dt);

@@ -12,20 +12,26 @@ T="$OUT/table.md"
 echo "| case | quantity | repulsive | dummy | reference |" > "$T"
 echo "|---|---|---|---|---|" >> "$T"
 mean_sd() { awk -F, -v c="$2" -v t0="$3" 'NR>1 && $1>=t0 && $c!="nan" {n++; s+=$c; ss+=$c*$c} END {m=s/n; printf "%.1f (sd %.1f)", m, sqrt(ss/n-m*m)}' "$1"; }
-run() {  # NAME CASE MODEL [sphgeom --set ...]
+run() {  # NAME CASE MODEL [sphgeom --set ...]; a run that stops is reported in the table, not fatal
   local name=$1 case=$2 m=$3; shift 3
   "$BIN/sphgeom" "$case" -o "$OUT/$name.$m.h5" --set physics.boundary=\""$m"\" "$@" > "$OUT/$name.$m.sphgeom.txt"
-  "$BIN/sphrun" "$OUT/$name.$m.h5" -o "$OUT/$name.$m" -q -t 1
+  "$BIN/sphrun" "$OUT/$name.$m.h5" -o "$OUT/$name.$m" -q -t 1 || echo "$name $m: sphrun exit $?" >> "$OUT/failed.txt"
 }
 for m in repulsive dummy; do
   run still pipelines/boundary/still2d_gauged.toml $m
-  run dambreak pipelines/boundary/dambreak2d_gauged.toml $m
+  # c = 40 m/s: the surge runs at 3 m/s and its run-up jet at 7 m/s; at the paper's 20 m/s the
+  # dummy walls let a particle of that jet into the far wall (density +30 %, stopped at 0.48 s)
+  run dambreak pipelines/boundary/dambreak2d_gauged.toml $m --set physics.c=40
   for h in 0.02 0.015 0.01; do run solitary_h$h pipelines/solitary/solitary.toml $m --set resolution.h=$h; done
   run flood pipelines/floodwave/floodwave.toml $m --set resolution.h=0.02 --set 'fluid[1].max=[1.6, 0.61, 0.02]'
 done
 row() { echo "| $1 | $2 | $3 | $4 | $5 |" >> "$T"; }
-row still "bed force / weight" "$(awk -F, 'NR>1 && $1>=0.5 {n++; s+=$3} END {printf "%.4f", -s/n}' "$OUT/still.repulsive/monitors/f_bed.csv") / $(awk '/fluid mass/ {print $NF; exit}' "$OUT/still.repulsive.sphgeom.txt")" \
-  "$(awk -F, 'NR>1 && $1>=0.5 {n++; s+=$3} END {printf "%.4f", -s/n}' "$OUT/still.dummy/monitors/f_bed.csv") / $(awk '/fluid mass/ {print $NF; exit}' "$OUT/still.dummy.sphgeom.txt")" "g x fluid mass"
+bed_ratio() {  # mean bed force after t = 0.5 over g x the fluid mass sphgeom reports
+  local m; m=$(grep -o 'fluid mass [0-9.e+]*' "$2" | head -1 | cut -d' ' -f3)
+  awk -F, -v m="$m" 'NR>1 && $1>=0.5 {n++; s+=$3} END {printf "%.4f", -s/n/(9.8*m)}' "$1"
+}
+row still "bed force / weight" "$(bed_ratio "$OUT/still.repulsive/monitors/f_bed.csv" "$OUT/still.repulsive.sphgeom.txt")" \
+  "$(bed_ratio "$OUT/still.dummy/monitors/f_bed.csv" "$OUT/still.dummy.sphgeom.txt")" "1"
 row still "largest speed after damping (% of sqrt(g d))" \
   "$(awk -F, 'NR>1 && $5>m {m=$5} END {printf "%.3f", 100*m/sqrt(9.8*0.21)}' "$OUT/still.repulsive/energy.csv")" \
   "$(awk -F, 'NR>1 && $5>m {m=$5} END {printf "%.3f", 100*m/sqrt(9.8*0.21)}' "$OUT/still.dummy/energy.csv")" "1 % (foundation issue)"
@@ -54,4 +60,5 @@ wall() { grep -o 'wall [0-9.]* s,' "$1" | head -1 | grep -o '[0-9.]* s'; }
 row "flood, h = 0.02" "column force peak (N)" "$(peak "$OUT/flood_cmp.repulsive/summary.txt")" "$(peak "$OUT/flood_cmp.dummy/summary.txt")" "29.7 (data)"
 row "flood, h = 0.02" "velocity at the paper's probe" "$(vrms "$OUT/flood_cmp.repulsive/summary.txt")" "$(vrms "$OUT/flood_cmp.dummy/summary.txt")" "1.99 m/s peak"
 row "flood, h = 0.02" "wall time, 1 thread" "$(wall "$OUT/flood.repulsive/run.log")" "$(wall "$OUT/flood.dummy/run.log")" ""
+[ -f "$OUT/failed.txt" ] && { echo; echo "Runs that stopped:"; cat "$OUT/failed.txt"; } >> "$T"
 cat "$T"

@@ -355,3 +355,28 @@ TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
   }
   for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(refd) / s), slurp(fs::path(run) / s)) << s;
 }
+
+// The same case with the block's faces analytic (representation = "analytic"): the faces follow
+// the body restored from the checkpoint.
+TEST_F(Restart, AnalyticBodyFromMainPhaseCheckpointIsBitForBit) {
+  const fs::path d = dir_ / "analytic";
+  fs::create_directories(d);
+  const std::string h5 = (d / "case.h5").string(), refd = (d / "ref").string(), run = (d / "from_900").string();
+  const auto g = run_tool("sphgeom", {(dir_ / "case.toml").string(), "-o", h5, "--set", "body[0].representation=\"analytic\""}, dir_);
+  ASSERT_EQ(g.code, 0) << g.err;
+  auto sphrun = [&](const std::string& out, bool restart) {
+    std::vector<std::string> a{h5, "-o", out, "-q", "--set", "checkpoint.every_steps=300", "--set", "checkpoint.keep=100"};
+    if (restart) a.push_back("--restart");
+    return run_tool("sphrun", a, dir_);
+  };
+  const auto r0 = sphrun(refd, false);
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  fs::copy(refd, run, fs::copy_options::recursive);
+  sph::remove_checkpoints_after(run, 900);
+  const auto r1 = sphrun(run, true);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(refd) / s), slurp(fs::path(run) / s)) << s;
+  const auto a = sph::list_frames(refd), b = sph::list_frames(run);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(sph::read_frame(a[k]).x, sph::read_frame(b[k]).x) << b[k];
+}
