@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "io/hdf5_chunk_check.hpp"
 #include "io/output_error.hpp"
 #include "params/input_error.hpp"
 
@@ -124,6 +125,7 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
     throw InputError(fmt::format("{}: dataset {} claims {} x {} elements, more than this machine's memory "
                                  "(corrupt file?)", path, name, dims[0], rank == 2 ? dims[1] : 1));
   std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
+  if (!v.empty()) check_chunks(path, name, ds);  // libhdf5 1.10.8 trusts a chunk's filter mask
   if (!v.empty() && H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path, name));
   return v;
@@ -356,6 +358,7 @@ std::vector<std::string> File::read_strings(const std::string& name) const {
   Type t(H5Tcopy(H5T_C_S1));
   H5Tset_size(t, H5T_VARIABLE);
   if (n) check_vlen_strings(path_, name, id_, ds, n);
+  if (n) check_chunks(path_, name, ds);
   std::vector<char*> ptrs(n, nullptr);
   std::vector<std::string> out;
   if (n && H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
