@@ -29,7 +29,7 @@ find_package(OpenMP)
 # the core library and the case builder, instrumented
 file(GLOB_RECURSE LIBSPH_SOURCES CONFIGURE_DEPENDS ${SPH_ROOT}/libsph/*.cpp)
 add_library(sph_fuzz STATIC ${LIBSPH_SOURCES} ${SPH_ROOT}/geometry/case_builder.cpp
-            ${SPH_ROOT}/geometry/solid_provider.cpp)
+            ${SPH_ROOT}/geometry/solid_provider.cpp ${SPH_ROOT}/geometry/mesh_part_name.cpp)
 target_include_directories(sph_fuzz PUBLIC ${SPH_ROOT}/libsph ${SPH_ROOT}/geometry)
 target_include_directories(sph_fuzz SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sph_fuzz PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})

@@ -13,6 +13,7 @@
 #include "crop.hpp"
 #include "lattice_fill.hpp"
 #include "lattice_jitter.hpp"
+#include "mesh_part_name.hpp"
 #include "neighbour/cell_list.hpp"
 #include "params/derived_params.hpp"
 #include "params/input_error.hpp"
@@ -210,7 +211,10 @@ struct Builder {
                                        m.where("file"), m.str("file"), ds, req.scale));
         const std::size_t begin = bpts.size();
         std::vector<int> part_tag;
-        for (const auto& name : solid->part_names) part_tag.push_back(tag(m.str("prefix") + name));
+        for (const auto& name : solid->part_names) {
+          check_mesh_part_name(m.where("file"), req.file, name, m.str("prefix"));
+          part_tag.push_back(tag(m.str("prefix") + name));
+        }
         for (std::size_t k = 0; k < solid->points.size(); ++k) {
           bpts.push_back(solid->points[k]);
           btag.push_back(part_tag.at(solid->point_part[k]));

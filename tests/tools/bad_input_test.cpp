@@ -190,6 +190,14 @@ TEST_F(BadInput, MeshNanVertex) {
   geom("mesh_nan.toml", {at("mesh_nan.toml", "file ="), "[mesh] file", "nan_vertex.obj", "NaN"});
 }
 
+// a mesh part's name (here an OBJ object "../../roof") becomes a boundary group name, so a name in
+// outputs: sphgeom refuses it by the name rule, naming the mesh file's line and the prefix
+TEST_F(BadInput, MeshPartNameBreaksTheNameRule) {
+  geom("mesh_bad_part_name.toml", {at("mesh_bad_part_name.toml", "file ="), "[mesh] file", "bad_part_name.obj:2:",
+                                   "part '../../roof'", "'house_../../roof'", "prefix = \"house_\"",
+                                   "character '/' not allowed", "A-Z a-z 0-9"});
+}
+
 TEST_F(BadInput, MeshNonManifold) {
   geom("mesh_nonmanifold.toml", {at("mesh_nonmanifold.toml", "file ="), "[mesh] file", "nonmanifold.obj",
                                  "non-manifold", "exactly two triangles"});
