@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/output_target.hpp"
 #include "params/input_error.hpp"
 
 namespace sph::post {
@@ -33,35 +34,22 @@ std::string xml_escape(const std::string& s) {
 void write_pvd(const std::vector<std::pair<double, std::string>>& time_file, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::absolute(fs::path(path)).parent_path();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw InputError(fmt::format("{}: cannot write the PVD file (directory missing or not writable?)", path));
-    o << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <Collection>\n";
-    for (const auto& [t, file] : time_file) {
-      fs::path rel(file);
-      if (rel.is_absolute()) rel = rel.lexically_relative(dir);
-      // fmt's "{}" for double is the shortest representation that reads back exactly.
-      o << fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
-                       xml_escape(rel.generic_string()));
-    }
-    o << "  </Collection>\n"
-         "</VTKFile>\n";
-    o.close();
-    if (!o) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(fmt::format("{}: write failed (disk full?)", path));
-    }
+  // written through write_text_file: path.tmp is never a followed symlink, and a symlink at
+  // path is replaced by the rename, not written through
+  std::string o =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  for (const auto& [t, file] : time_file) {
+    fs::path rel(file);
+    if (rel.is_absolute()) rel = rel.lexically_relative(dir);
+    // fmt's "{}" for double is the shortest representation that reads back exactly.
+    o += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
+                     xml_escape(rel.generic_string()));
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot rename {} into place", path, tmp));
-  }
+  o += "  </Collection>\n"
+       "</VTKFile>\n";
+  write_text_file(path, o);
 }
 
 }  // namespace sph::post

@@ -18,6 +18,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include "io/output_target.hpp"
 #include "params/input_error.hpp"
 
 namespace sph::post {
@@ -98,7 +99,6 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
   if (htag) pd->AddArray(tag);
   pd->SetActiveScalars(hrho ? "density" : "kind");
 
-  const std::string tmp = path + ".tmp";
   {
     // Catch the common failure here, with a plain message instead of VTK's error log.
     const std::filesystem::path parent = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
@@ -106,24 +106,19 @@ void write_vtu(const sph::Frame& f, const std::string& path) {
     if (!std::filesystem::is_directory(parent, ec))
       throw InputError(fmt::format("{}: cannot write the VTU file: directory {} does not exist", path, parent.string()));
   }
+  // VTK writes into memory, not to a file it opens itself (it follows a symlink planted at its
+  // file name); write_text_file then writes path.tmp without following a link (a link there is
+  // refused) and renames it over path (a link there is replaced, its target untouched).
   vtkNew<vtkXMLUnstructuredGridWriter> w;
   w->SetInputData(grid);
-  w->SetFileName(tmp.c_str());
+  w->WriteToOutputStringOn();
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary, not base64
   w->SetCompressorTypeToZLib();
   w->SetHeaderTypeToUInt64();  // no 4 GiB limit per array
-  const int ok = w->Write();
-  std::error_code ec;
-  if (ok != 1 || w->GetErrorCode() != 0) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot write the VTU file (directory missing, not writable, or disk full?)", path));
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot rename {} into place: {}", path, tmp, ec.message()));
-  }
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
+    throw InputError(fmt::format("{}: VTK could not encode the VTU file", path));
+  write_text_file(path, w->GetOutputString());
 }
 
 }  // namespace sph::post

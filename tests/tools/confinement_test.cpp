@@ -183,6 +183,33 @@ TEST_F(Confinement, SphrunDoesNotWriteThroughASymlinkInItsFolder) {
   }
 }
 
+#ifdef SPH_HAVE_VTK
+// sphpost vtk: VTK opened its file (NAME.vtu.tmp) itself and followed a symlink planted there,
+// as did series.pvd.tmp; now a link at a .tmp name is refused and one at the final name replaced
+TEST_F(Confinement, SphpostVtkDoesNotWriteThroughASymlinkInItsFolder) {
+  ASSERT_EQ(run(tmp / "run").code, 0);
+  const std::vector<std::string> vtk{"vtk", (tmp / "run").string(), "-o", (tmp / "vtk").string()};
+  ASSERT_EQ(run_tool("sphpost", vtk, tmp).code, 0);
+  std::ofstream(tmp / "victim.txt") << "precious\n";
+  for (const char* f : {"frame_000000.vtu.tmp", "series.pvd.tmp"}) {
+    fs::create_symlink(tmp / "victim.txt", tmp / "vtk" / f);
+    const auto r = run_tool("sphpost", vtk, tmp);
+    EXPECT_EQ(r.code, 2) << f << "\n" << r.err;
+    expect_in(r, {f, "symbolic link"});
+    EXPECT_EQ(slurp(tmp / "victim.txt"), "precious\n") << f;
+    fs::remove(tmp / "vtk" / f);
+  }
+  for (const char* f : {"frame_000000.vtu", "series.pvd"}) {
+    fs::remove(tmp / "vtk" / f);
+    fs::create_symlink(tmp / "victim.txt", tmp / "vtk" / f);
+    const auto r = run_tool("sphpost", vtk, tmp);
+    EXPECT_EQ(r.code, 0) << f << "\n" << r.err;
+    EXPECT_EQ(slurp(tmp / "victim.txt"), "precious\n") << f;
+    EXPECT_EQ(fs::symlink_status(tmp / "vtk" / f).type(), fs::file_type::regular) << f;
+  }
+}
+#endif
+
 TEST_F(Confinement, SecondRunIntoAFolderInUseIsRefusedWithThePid) {
   const std::string h5 = case_h5();
   const fs::path out = tmp / "run";
