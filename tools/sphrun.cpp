@@ -48,8 +48,10 @@ struct Cli {
 
 // The run of a case, step by step (libsph/run/): the solver, a restart's checkpoint, the disk
 // budget, the output folder, the log, the series and checkpoints, the run, its report.
+// `writing` is set once the output folder is accepted and this run writes it: only then are the
+// checkpoints in it this run's (or its restart's), which the stop message may point to.
 template <int D>
-int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
+int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& writing) {
   const std::string& run_dir = cli.out_dir;
   sph::RunOptions opt = sph::run_options(in);
   opt.out_dir = run_dir;
@@ -80,6 +82,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
     lock.emplace(run_dir);
   }
   sph::prepare_output_folder(run_dir, ck ? &ck->meta : nullptr, sim.steps);
+  writing = true;
 
   sph::RunLog log((std::filesystem::path(run_dir) / "run.log").string(), ck.has_value(), cli.quiet);
   log.say(fmt::format("sphrun {} ({}D): {}", in["case"].str("name"), D, cli.case_file));
@@ -114,7 +117,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd) {
 }
 
 template <int D>
-int run_dim(const Cli& cli) {
+int run_dim(const Cli& cli, bool& writing) {
   sph::CaseData<D> cd = sph::read_case_file<D>(cli.case_file);
   const auto& schema = sph::case_schema();
   sph::CaseInput in = sph::parse_case_text(cd.source, cd.source_file, schema);
@@ -126,7 +129,7 @@ int run_dim(const Cli& cli) {
     sph::apply_override(in, schema, s);
   }
   sph::check_ordered_pairs(in);  // e.g. damping.min_time <= max_time, after the --set values
-  return run<D>(cli, in, std::move(cd));
+  return run<D>(cli, in, std::move(cd), writing);
 }
 
 }  // namespace
@@ -162,15 +165,18 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (cli.threads > 0) omp_set_num_threads(cli.threads);
+  bool writing = false;  // the output folder accepted and written by this run
   try {
     const int dim = sph::case_file_dim(cli.case_file);
-    return dim == 2 ? run_dim<2>(cli) : run_dim<3>(cli);
+    return dim == 2 ? run_dim<2>(cli, writing) : run_dim<3>(cli, writing);
   } catch (const sph::InputError& e) {
     std::cerr << "sphrun: error: " << e.what() << "\n";
     return kExitInput;
   } catch (const sph::OutputError& e) {
     std::cerr << "sphrun: error: " << e.what() << "\n";
-    if (cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return kExitOutput;
+    // a refused folder (a symlink in it, another kind) or a refusal before the start: its
+    // checkpoints, if any, are an earlier run's, and freeing space is not the remedy
+    if (!writing || cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return kExitOutput;
     std::cerr << fmt::format("sphrun: the checkpoints in {} are kept: free space, then go on with --restart\n",
                              sph::checkpoint_dir(cli.out_dir));
     return kExitOutput;

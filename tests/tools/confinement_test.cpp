@@ -183,6 +183,23 @@ TEST_F(Confinement, SphrunDoesNotWriteThroughASymlinkInItsFolder) {
   }
 }
 
+// A refused output folder (here an earlier run's, with checkpoints, and a symlink planted as
+// run.log): nothing was written, so the stop message must not say "the checkpoints ... are
+// kept: free space, then go on with --restart" (it did: those were the earlier run's)
+TEST_F(Confinement, RefusedFolderDoesNotClaimCheckpointsKept) {
+  ASSERT_EQ(run(tmp / "run", {"--set", "checkpoint.every_steps=5"}).code, 0);
+  ASSERT_FALSE(fs::is_empty(tmp / "run" / "checkpoints"));
+  std::ofstream(tmp / "victim.txt") << "precious\n";
+  fs::remove(tmp / "run" / "run.log");
+  fs::create_symlink(tmp / "victim.txt", tmp / "run" / "run.log");
+  const auto r = run(tmp / "run", {"--set", "checkpoint.every_steps=5"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  expect_in(r, {"run.log", "symbolic link"});
+  EXPECT_EQ(r.err.find("are kept"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("free space"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(tmp / "victim.txt"), "precious\n");
+}
+
 #ifdef SPH_HAVE_VTK
 // sphpost vtk: VTK opened its file (NAME.vtu.tmp) itself and followed a symlink planted there,
 // as did series.pvd.tmp; now a link at a .tmp name is refused and one at the final name replaced
