@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "solver/blowup_site.hpp"
 #include "solver/energy_budget.hpp"
 #include "core/vec_format.hpp"
 #include "solver/solver_state.hpp"
@@ -44,14 +45,22 @@ class StabilityGuard {
 
   // A reason to stop the run, or nothing. Call after every step (damping phase included).
   std::optional<std::string> check(const SolverState<D>& s) {
+    if (!have_gaps_) gaps0_ = fluid_wall_gaps(s), have_gaps_ = true;  // the fluid's gaps at the start
     if (auto bad = check_oscillation(s)) return bad;
     if (s.time >= 0 && (!started_ || s.steps % o_.energy_every == 0)) return check_energy(s);
     return std::nullopt;
   }
 
-  // The most likely cause of a blow-up (stability_limit.hpp), from the largest fluid speed seen
-  // before it.
-  std::string cause(const SolverState<D>& s) const { return blowup_cause(s.prm, vmax_); }
+  // The cause of a blow-up as the run's data show it: a time step at its limit
+  // (stability_limit.hpp), else the site of the particle that went wrong (blowup_site.hpp): a
+  // gap the fluid started with at a wall is the cause; at a wall, part or body, in a jet or in
+  // the bulk the site comes first, then what the parameters and the largest speed suggest.
+  std::string cause(const SolverState<D>& s) const {
+    if (step_at_limit(s.prm, vmax_)) return blowup_cause(s.prm, vmax_);
+    const BlowupSite site = classify_blowup_site(s, gaps0_, stop_id_);
+    if (site.kind == BlowupSite::Kind::Gap) return site.text;
+    return site.text + "; " + blowup_cause(s.prm, vmax_);
+  }
 
   // Figures of the run so far (for logs and tests).
   double max_speed() const { return vmax_; }
@@ -76,12 +85,16 @@ class StabilityGuard {
   bool started_ = false;
   double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
   RepulsiveParticles<D> energy_cells_;  // kept between the energy checks (no allocation once grown)
+  std::vector<double> gaps0_;           // per wall, the fluid's distance to it at the first check
+  bool have_gaps_ = false;
+  std::int64_t stop_id_ = -1;           // the particle a stop by the oscillation check names
 
   // The solver's drift keeps the record (density_oscillation.hpp); the guard reads its last step.
   std::optional<std::string> check_oscillation(const SolverState<D>& s) {
     const OscillationStep& o = s.oscillation();
     longest_ = std::max(longest_, o.longest);
     if (o.loud_streak >= o_.osc_steps) {
+      stop_id_ = o.loud_id;
       std::string where;
       for (std::size_t i = 0; i < s.fluid_count(); ++i)
         if (s.P.id[i] == o.loud_id) where = " at (" + format_position<D>(s.P.pos(i)) + ")";

@@ -37,6 +37,13 @@ std::optional<std::string> time_step_warning(const SolverParams<D>& p) {
                      stable_step_limit(p));
 }
 
+// Whether the time step itself is at its limit (the first two causes of blowup_cause).
+template <int D>
+bool step_at_limit(const SolverParams<D>& p, double vmax) {
+  return (p.dt_fixed > 0 && p.dt_fixed > 0.9 * stable_step_limit(p, vmax)) ||
+         (p.dt_fixed <= 0 && p.cfl > 0.9 * kCourantLimit);
+}
+
 // The most likely cause of a blow-up, from the parameters and the largest fluid speed seen.
 template <int D>
 std::string blowup_cause(const SolverParams<D>& p, double vmax) {
