@@ -2,12 +2,39 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <vector>
+
+#include <zlib.h>
 
 #include <fmt/format.h>
 
 #include "params/input_error.hpp"
 
 namespace sph::h5 {
+
+namespace {
+
+// The bytes a zlib stream inflates to, counted up to `limit` + 1 (a larger stream is not read to
+// its end); -1 when it is no complete stream (libhdf5's deflate filter fails on it too).
+double inflated_size(const std::vector<unsigned char>& in, double limit) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return -1;
+  z.next_in = const_cast<unsigned char*>(in.data());
+  z.avail_in = static_cast<uInt>(in.size());
+  std::vector<unsigned char> out(65536);
+  double total = 0;
+  int rc = Z_OK;
+  while (rc == Z_OK && total <= limit) {
+    z.next_out = out.data();
+    z.avail_out = static_cast<uInt>(out.size());
+    rc = inflate(&z, Z_NO_FLUSH);
+    total += static_cast<double>(out.size() - z.avail_out);
+  }
+  inflateEnd(&z);
+  return rc == Z_STREAM_END || total > limit ? total : -1;
+}
+
+}  // namespace
 
 void check_chunks(const std::string& path, const std::string& name, hid_t ds) {
   auto bad = [&](const std::string& why) {
@@ -19,9 +46,18 @@ void check_chunks(const std::string& path, const std::string& name, hid_t ds) {
   const bool chunked = H5Pget_layout(dcpl) == H5D_CHUNKED;
   const int rank = chunked ? H5Pget_chunk(dcpl, H5S_MAX_RANK, chunk) : 0;
   const int nfilters = chunked ? H5Pget_nfilters(dcpl) : 0;
+  bool deflate = false, other_filter = false;  // the writer uses shuffle and deflate only
+  for (int k = 0; k < nfilters && k < 32; ++k) {
+    unsigned flags = 0, cd[8] = {};
+    std::size_t ncd = 8;
+    const H5Z_filter_t f = H5Pget_filter2(dcpl, static_cast<unsigned>(k), &flags, &ncd, cd, 0, nullptr, nullptr);
+    deflate = deflate || f == H5Z_FILTER_DEFLATE;
+    other_filter = other_filter || (f != H5Z_FILTER_DEFLATE && f != H5Z_FILTER_SHUFFLE);
+  }
   H5Pclose(dcpl);
   if (!chunked) return;
   if (rank < 1 || nfilters < 0 || nfilters > 32) throw bad("a chunked layout HDF5 cannot describe");
+  if (other_filter) throw bad("a filter other than shuffle and deflate; allowed: the filters sphcoast writes");
   const hid_t ft = H5Dget_type(ds);
   const std::size_t type_size = ft < 0 ? 0 : H5Tget_size(ft);
   if (ft >= 0) H5Tclose(ft);
@@ -61,6 +97,22 @@ void check_chunks(const std::string& path, const std::string& name, hid_t ds) {
                         "an unfiltered chunk of exactly {} bytes, or one with its filters applied",
                         i, nfilters ? fmt::format(" (filter mask {:#x}: its {} filters skipped)", mask, nfilters) : "",
                         size, chunk_bytes, chunk_bytes);
+    // filters applied: libhdf5 1.10.8 copies a whole chunk out of whatever the deflate filter
+    // gives, so the stream must inflate to exactly a chunk (tests/bad_input/frame_fuzz_short_chunk.h5)
+    if (why.empty() && skipped == 0 && deflate) {
+      std::vector<unsigned char> raw(static_cast<std::size_t>(size));
+      std::uint32_t mask_read = 0;
+      const double got = H5Dread_chunk(ds, H5P_DEFAULT, offset, &mask_read, raw.data()) < 0
+                             ? -2 : inflated_size(raw, chunk_bytes);
+      if (got == -2)
+        why = fmt::format("chunk {} ({} bytes at byte {}) cannot be read", i, size, addr);
+      else if (got < 0)
+        why = fmt::format("chunk {} ({} bytes at byte {}) is no complete deflate stream", i, size, addr);
+      else if (got != chunk_bytes)
+        why = fmt::format("chunk {} inflates to {}{} bytes, but a chunk holds {} bytes; allowed: a chunk that "
+                          "inflates to exactly {} bytes", i, got > chunk_bytes ? "more than " : "",
+                          got > chunk_bytes ? chunk_bytes : got, chunk_bytes, chunk_bytes);
+    }
     if (!why.empty()) {
       H5Sclose(space);
       throw bad(why);

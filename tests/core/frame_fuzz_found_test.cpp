@@ -26,3 +26,19 @@ TEST(FrameFuzzFound, HeapObjectSizeIsRefusedNamingTheFile) {
     EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
   }
 }
+
+// A frame whose deflated /particles/x chunk (190 x 2 doubles, 3040 bytes) inflates to 1520 bytes:
+// libhdf5 1.10.8 copied 3040 bytes out of the 1520 (ASan heap-buffer-overflow under H5Dread).
+// Now refused by check_chunks (io/hdf5_chunk_check.cpp), which inflates each chunk first.
+TEST(FrameFuzzFound, ShortChunkIsRefusedNamingTheFile) {
+  const std::string path = kBad + "frame_fuzz_short_chunk.h5";
+  try {
+    sph::read_frame(path);
+    FAIL() << "read";
+  } catch (const sph::InputError& e) {
+    const std::string why = e.what();
+    EXPECT_NE(why.find(path), std::string::npos) << why;
+    EXPECT_NE(why.find("dataset /particles/x"), std::string::npos) << why;
+    EXPECT_NE(why.find("inflates to 1520 bytes, but a chunk holds 3040 bytes"), std::string::npos) << why;
+  }
+}
