@@ -15,6 +15,7 @@
 #include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
 #include "lattice_jitter.hpp"
+#include "mesh_part_name.hpp"
 #include "neighbour/cell_list.hpp"
 #include "params/derived_params.hpp"
 #include "params/input_error.hpp"
@@ -305,7 +306,10 @@ struct Builder {
                 dummy ? " (boundary = \"dummy\" fills each solid with rows of particles at dx)" : "",
                 dummy ? ", or boundary = \"repulsive\", whose particles lie on the surface" : ""));
         std::vector<int> part_tag;
-        for (const auto& name : solid->part_names) part_tag.push_back(tag(m.str("prefix") + name));
+        for (const auto& name : solid->part_names) {
+          check_mesh_part_name(m.where("file"), req.file, name, m.str("prefix"));
+          part_tag.push_back(tag(m.str("prefix") + name));
+        }
         for (std::size_t k = 0; k < solid->points.size(); ++k) {
           bpts.push_back(solid->points[k]);
           btag.push_back(part_tag.at(solid->point_part[k]));
