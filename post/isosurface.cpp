@@ -16,6 +16,7 @@
 
 #include "analysis/free_surface.hpp"
 #include "io/frame_list.hpp"
+#include "io/output_target.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "params/input_error.hpp"
 #include "pvd_writer.hpp"
@@ -49,23 +50,17 @@ void scatter_fraction(const sph::FluidCloud& c, const double* lo, const int* n, 
 }
 
 void write_vtp(vtkPolyData* surface, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  // encoded into memory, then written by write_text_file (path.tmp never a followed symlink,
+  // a link at path replaced): VTK opening the file itself wrote through a planted link
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetInputData(surface);
-  w->SetFileName(tmp.c_str());
+  w->WriteToOutputStringOn();
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
-  std::error_code ec;
-  if (w->Write() != 1 || w->GetErrorCode() != 0) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot write the VTP file (directory missing, not writable, or disk full?)", path));
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot rename {} into place: {}", path, tmp, ec.message()));
-  }
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
+    throw InputError(fmt::format("{}: VTK could not encode the VTP file", path));
+  write_text_file(path, w->GetOutputString());
 }
 
 }  // namespace

@@ -227,6 +227,28 @@ TEST_F(Confinement, SphpostVtkDoesNotWriteThroughASymlinkInItsFolder) {
 }
 #endif
 
+#ifdef SPH_HAVE_VTK
+// sphpost isosurface: the same for its VTP files (VTK had opened NAME.vtp.tmp itself)
+TEST_F(Confinement, SphpostIsosurfaceDoesNotWriteThroughASymlinkInItsFolder) {
+  ASSERT_EQ(run(tmp / "run").code, 0);
+  const std::vector<std::string> iso{"isosurface", (tmp / "run").string(), "-o", (tmp / "iso").string()};
+  const auto first = run_tool("sphpost", iso, tmp);
+  ASSERT_EQ(first.code, 0) << first.err;
+  std::ofstream(tmp / "victim.txt") << "precious\n";
+  fs::create_symlink(tmp / "victim.txt", tmp / "iso" / "frame_000000.vtp.tmp");
+  const auto r = run_tool("sphpost", iso, tmp);
+  EXPECT_EQ(r.code, 2) << r.err;
+  expect_in(r, {"frame_000000.vtp.tmp", "symbolic link"});
+  EXPECT_EQ(slurp(tmp / "victim.txt"), "precious\n");
+  fs::remove(tmp / "iso" / "frame_000000.vtp.tmp");
+  fs::remove(tmp / "iso" / "frame_000000.vtp");
+  fs::create_symlink(tmp / "victim.txt", tmp / "iso" / "frame_000000.vtp");
+  EXPECT_EQ(run_tool("sphpost", iso, tmp).code, 0);
+  EXPECT_EQ(slurp(tmp / "victim.txt"), "precious\n");
+  EXPECT_EQ(fs::symlink_status(tmp / "iso" / "frame_000000.vtp").type(), fs::file_type::regular);
+}
+#endif
+
 TEST_F(Confinement, SecondRunIntoAFolderInUseIsRefusedWithThePid) {
   const std::string h5 = case_h5();
   const fs::path out = tmp / "run";
