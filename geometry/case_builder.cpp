@@ -14,6 +14,7 @@
 #include "box_faces.hpp"
 #include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
+#include "opening_check.hpp"
 #include "lattice_jitter.hpp"
 #include "mesh_part_name.hpp"
 #include "neighbour/cell_list.hpp"
@@ -315,8 +316,31 @@ struct Builder {
           btag.push_back(part_tag.at(solid->point_part[k]));
         }
         parts.push_back({m.where("file"), fmt::format("the mesh '{}'", m.str("file")), begin, bpts.size(), false});
+        check_openings(m, *solid);
         meshes.push_back(std::move(solid));
       }
+    }
+  }
+
+  // opening_check.hpp: a region the fluid cannot enter at this h because every opening to it is
+  // narrower than one column of particles between the gaps it keeps from the walls (2 keep + dx);
+  // said with the h that opens it (a geometric rule: how wide an opening must be to carry the
+  // flow as at a fine h is for the convergence study, issue 21).
+  void check_openings(const ParamSet& m, const SolidProvider& solid) {
+    const double keep = dummy ? 0.5 * dx : r0, pass = keep + 0.5 * dx;
+    for (const ClosedRegion& r : closed_regions(solid, pass, std::pow(3.0 * pass, 3))) {
+      std::size_t near = 0;  // the part nearest the opening
+      for (std::size_t k = 1; k < solid.points.size(); ++k)
+        if ((solid.points[k] - r.opening).squaredNorm() < (solid.points[near] - r.opening).squaredNorm()) near = k;
+      const std::string part = solid.points.empty() ? "?" : m.str("prefix") + solid.part_names.at(solid.point_part.at(near));
+      warnings.push_back(fmt::format(
+          "{}: warning: mesh '{}': a region of {:.2g} m^3 around ({:.3g}, {:.3g}, {:.3g}) is reached only through "
+          "openings narrower than {:.2g} m, the widest about {:.2g} m near ({:.3g}, {:.3g}, {:.3g}) (part '{}'): the "
+          "fluid keeps {:g} m ({}) from every surface, and one column of particles (dx = {:g} m) does not fit between, "
+          "so at h = {:g} m the region stays dry or fills late. It opens below about h = {:.2g} m",
+          m.where("file"), m.str("file"), r.volume, r.inside[0], r.inside[1], r.inside[2], 2 * pass,
+          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : "r0", dx, h,
+          h * r.half_width / pass));
     }
   }
 

@@ -42,6 +42,11 @@ struct SolidProvider {
   // True when a fluid particle at p must be removed: inside the solid, or closer than
   // keep_dist to its surface.
   virtual bool blocks(const Vec<3>& p, double keep_dist) const = 0;
+  // Distance from p to the surface where p is outside the solid, 0 inside; a negative value
+  // where the solid has no inside test (an open mesh).
+  virtual double clearance(const Vec<3>& p) const = 0;
+  // The solid's bounding box.
+  Vec<3> lo = Vec<3>::Zero(), hi = Vec<3>::Zero();
 };
 
 // Throws sph::InputError (naming req.where and the file) for a mesh that cannot be used.

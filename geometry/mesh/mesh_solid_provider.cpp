@@ -18,13 +18,16 @@ namespace {
 
 struct MeshSolid final : SolidProvider {
   std::optional<SolidQuery> query;  // none for an open mesh
-  Eigen::Vector3d lo, hi;           // bounding box of the mesh
 
   bool blocks(const Vec<3>& p, double keep_dist) const override {
     if (!query) return false;
     for (int d = 0; d < 3; ++d)
       if (p[d] < lo[d] - keep_dist || p[d] > hi[d] + keep_dist) return false;
     return query->inside(p) || query->distance(p) < keep_dist;
+  }
+  double clearance(const Vec<3>& p) const override {
+    if (!query) return -1.0;
+    return query->inside(p) ? 0.0 : query->distance(p);
   }
 };
 
