@@ -13,6 +13,8 @@ HOUSE_H   = $(HOUSE_H_$(RES))
 DESIGNS   = traditional original modified
 HOUSE_THREADS ?= 1
 ENSEMBLE_N ?= 4
+# ParaView opens each run's own frames: <design>/run/frames/series.xdmf (no VTU copy; `sphpost vtk
+# RUN -o DIR` still writes one on demand).
 .PHONY: houses houses-ensemble $(addprefix houses-,$(DESIGNS))
 .PRECIOUS: $(HO)/%/done
 
@@ -22,7 +24,6 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
 	  --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
-	$(BIN)/sphpost vtk $(@D)/run -o $(@D)/vtk
 	@touch $@
 
 $(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done

@@ -120,5 +120,5 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   fi
   echo
   echo "Files: fig10.png / fig10.csv (front-wall Fx and roof Fz, three designs), peaks.csv, <design>/side_t*.png"
-  echo "(Fig. 9-style side views), <design>/vtk/series.pvd (ParaView), <design>/run/monitors/*.csv."
+  echo "(Fig. 9-style side views), <design>/run/frames/series.xdmf (ParaView), <design>/run/monitors/*.csv."
 } > "$HO/report.md"
