@@ -323,19 +323,19 @@ TEST_F(Restart, AcceptsChangedRestartKeysRefusesChangedRunTimeKeys) {
 
 }  // namespace
 
-// The same case with dummy wall particles (physics.boundary = "dummy"): their rows are put in
-// cell order when gridded and their pressure is rebuilt from the fluid, so a restart from a
-// main-phase checkpoint ends bit for bit where the uninterrupted run does.
-TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
-  const fs::path d = dir_ / "dummy";
-  fs::create_directories(d);
-  const std::string h5 = (d / "case.h5").string(), refd = (d / "ref").string(), run = (d / "from_900").string();
-  const auto g = run_tool("sphgeom", {(dir_ / "case.toml").string(), "-o", h5, "--set", "physics.boundary=\"dummy\""}, dir_);
+namespace {
+
+// A variant of the case (one sphgeom --set), run uninterrupted and restarted from its main-phase
+// checkpoint at step 900: the same frames and series, bit for bit.
+void expect_variant_restarts_bit_for_bit(const fs::path& dir, const fs::path& toml, const std::string& set) {
+  fs::create_directories(dir);
+  const std::string h5 = (dir / "case.h5").string(), refd = (dir / "ref").string(), run = (dir / "from_900").string();
+  const auto g = run_tool("sphgeom", {toml.string(), "-o", h5, "--set", set}, dir);
   ASSERT_EQ(g.code, 0) << g.err;
   auto sphrun = [&](const std::string& out, bool restart) {
     std::vector<std::string> a{h5, "-o", out, "-q", "--set", "checkpoint.every_steps=300", "--set", "checkpoint.keep=100"};
     if (restart) a.push_back("--restart");
-    return run_tool("sphrun", a, dir_);
+    return run_tool("sphrun", a, dir);
   };
   const auto r0 = sphrun(refd, false);
   ASSERT_EQ(r0.code, 0) << r0.err;
@@ -351,32 +351,21 @@ TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
     EXPECT_EQ(f.id, e.id) << b[k];
     EXPECT_EQ(f.x, e.x) << b[k];
     EXPECT_EQ(f.v, e.v) << b[k];
-    EXPECT_EQ(f.p, e.p) << b[k];  // the wall particles' extrapolated pressure too
+    EXPECT_EQ(f.p, e.p) << b[k];  // with dummy walls, their extrapolated pressure too
   }
   for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(refd) / s), slurp(fs::path(run) / s)) << s;
 }
 
-// The same case with the block's faces analytic (representation = "analytic"): the faces follow
-// the body restored from the checkpoint.
+}  // namespace
+
+// With dummy wall particles (physics.boundary = "dummy"): their rows are put in cell order when
+// gridded and their pressure is rebuilt from the fluid.
+TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
+  expect_variant_restarts_bit_for_bit(dir_ / "dummy", dir_ / "case.toml", "physics.boundary=\"dummy\"");
+}
+
+// With the block's faces analytic (representation = "analytic"): the faces follow the body
+// restored from the checkpoint.
 TEST_F(Restart, AnalyticBodyFromMainPhaseCheckpointIsBitForBit) {
-  const fs::path d = dir_ / "analytic";
-  fs::create_directories(d);
-  const std::string h5 = (d / "case.h5").string(), refd = (d / "ref").string(), run = (d / "from_900").string();
-  const auto g = run_tool("sphgeom", {(dir_ / "case.toml").string(), "-o", h5, "--set", "body[0].representation=\"analytic\""}, dir_);
-  ASSERT_EQ(g.code, 0) << g.err;
-  auto sphrun = [&](const std::string& out, bool restart) {
-    std::vector<std::string> a{h5, "-o", out, "-q", "--set", "checkpoint.every_steps=300", "--set", "checkpoint.keep=100"};
-    if (restart) a.push_back("--restart");
-    return run_tool("sphrun", a, dir_);
-  };
-  const auto r0 = sphrun(refd, false);
-  ASSERT_EQ(r0.code, 0) << r0.err;
-  fs::copy(refd, run, fs::copy_options::recursive);
-  sph::remove_checkpoints_after(run, 900);
-  const auto r1 = sphrun(run, true);
-  ASSERT_EQ(r1.code, 0) << r1.err;
-  for (const auto& s : kSeries) EXPECT_EQ(slurp(fs::path(refd) / s), slurp(fs::path(run) / s)) << s;
-  const auto a = sph::list_frames(refd), b = sph::list_frames(run);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(sph::read_frame(a[k]).x, sph::read_frame(b[k]).x) << b[k];
+  expect_variant_restarts_bit_for_bit(dir_ / "analytic", dir_ / "case.toml", "body[0].representation=\"analytic\"");
 }
