@@ -24,8 +24,9 @@ CONV_VAR_H   = 0.03
 CONV_3D_H    = 0.04
 CONV_HVAR_H  = 0.05
 endif
-CONV_VARIANTS = hdx1.3 wendland cfl0.125 cfl0.5 particles delta0.1
-CONV_RUNS = $(foreach h,$(CONV_SOL_H),sol2d_base_h$(h)) \
+CONV_VARIANTS = hdx1.3 wendland cfl0.125 cfl0.5 particles delta0.1 analytic
+# the 2D solitary series with both boundary models (dummy: pipelines/boundary/README.md)
+CONV_RUNS = $(foreach h,$(CONV_SOL_H),sol2d_base_h$(h) sol2d_dummy_h$(h)) \
             $(foreach v,$(CONV_VARIANTS),sol2d_$(v)_h$(CONV_VAR_H)) \
             $(foreach h,$(CONV_3D_H),sol3d_base_h$(h) $(if $(filter $(h),$(CONV_SOL_H)),,sol2d_base_h$(h))) \
             $(foreach h,$(CONV_HOUSE_H),house_base_h$(h)) \

@@ -32,12 +32,14 @@ case $variant in
   wendland) sets+=(--set 'physics.kernel="wendland_c2"') ;;
   cfl0.125|cfl0.5) sets+=(--set "time.cfl=${variant#cfl}") ;;
   delta0.1) sets+=(--set physics.delta=0.1) ;;
+  dummy) sets+=(--set 'physics.boundary="dummy"') ;;               # pipelines/boundary/README.md
+  analytic) sets+=(--set 'body[0].representation="analytic"') ;;   # the block as analytic faces
   particles)
     [ "$cas" = sol2d ] || { echo "run_case: variant 'particles' is for sol2d only" >&2; exit 2; }
     sets+=(--set 'wall[0].type="patch"' --set 'wall[0].representation="particles"' --set 'wall[0].edges=[[3.0, 0]]'
            --set 'wall[1].type="patch"' --set 'wall[1].representation="particles"' --set 'wall[1].edges=[[0, 1.0]]'
            --set 'wall[2].type="patch"' --set 'wall[2].representation="particles"' --set 'wall[2].edges=[[0, 1.0]]') ;;
-  *) echo "run_case: unknown variant '$variant' in '$name'; allowed: base, hdx1.3, wendland, cfl0.125, cfl0.5, particles, delta0.1" >&2
+  *) echo "run_case: unknown variant '$variant' in '$name'; allowed: base, hdx1.3, wendland, cfl0.125, cfl0.5, particles, delta0.1, dummy, analytic" >&2
      exit 2 ;;
 esac
 

@@ -59,6 +59,7 @@ richardson() {  # name < "h value" lines, finest first
 {
   echo "quantity,what,h_fine_m,h_mid_m,h_coarse_m,value_fine,value_mid,value_coarse,order_p,extrapolated,uncertainty,note"
   series sol2d base "$cAd" | richardson A_over_d_sol2d
+  series sol2d dummy "$cAd" | richardson A_over_d_sol2d_dummy
   series house base "$cF" | richardson front_peak_N_house
 } > "$CV/richardson.csv"
 ref_Ad=$(awk -F, '$1 == "A_over_d_sol2d" && $2 == "extrapolation" && $10 != "" { print $10 }' "$CV/richardson.csv")
