@@ -2,6 +2,7 @@
 // Boundary model: eq. (6) from analytic walls (Section 2.2, "boundary equations"), planes and
 // patches, with the distance to the wall instead of boundary particles; a gate is a wall that
 // is deactivated at t = 0. The reaction goes to the wall's tagged group (eq. 8).
+#include <cmath>
 #include <vector>
 
 #include "boundary/analytic_wall.hpp"
@@ -24,6 +25,8 @@ class RepulsiveWalls {
   void accelerate(const Vec<D>& ri, double mi, Vec<D>& a, Vec<D>* groups) const {
     for (const auto& w : *walls_) {
       if (!w.active) continue;
+      // a patch is at least as far as its plane: most are rejected by one dot product
+      if (w.type == AnalyticWall<D>::Type::Patch && std::abs((ri - w.point).dot(w.normal)) >= rep_.r0) continue;
       Vec<D> nrm;
       const double dist = w.distance(ri, nrm);
       if (dist >= rep_.r0) continue;
