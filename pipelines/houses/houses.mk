@@ -22,7 +22,7 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
 	@test -n "$(HOUSE_H)" || { echo "RES must be quick or paper"; exit 2; }
 	@mkdir -p $(@D)
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
-	  --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt
+	  --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
 	@touch $@
 

@@ -57,6 +57,10 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   first=${DESIGNS%% *}
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
   echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
+  for d in $DESIGNS; do  # sphgeom's warnings: a room the fluid cannot enter at this h (opening_check.hpp)
+    [ -f "$HO/$d/sphgeom.err" ] || continue
+    { grep -o "warning: mesh .*" "$HO/$d/sphgeom.err" || true; } | sed "s|^warning: |**$d**: |" | while read -r w; do echo; echo "$w"; echo; done
+  done
   echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8); peaks of a"
   echo "${SMOOTH} s moving average (unsmoothed maxima in peaks_raw.csv)."
   echo "Prototype (Froude scaling, 1/25): velocities x 5, pressures x 25, forces x 15625."
