@@ -39,9 +39,12 @@ inline std::vector<ClosedRegion> closed_regions(const SolidProvider& s, double k
   std::array<long, 3> n;
   for (int d = 0; d < 3; ++d) n[d] = std::max(2L, static_cast<long>(std::ceil(ext[d] / step)) + 1);
   const std::size_t N = static_cast<std::size_t>(n[0] * n[1] * n[2]);
+  auto ijk = [&](std::size_t v) {  // a voxel's integer coordinates
+    return std::array<long, 3>{static_cast<long>(v % n[0]), static_cast<long>((v / n[0]) % n[1]),
+                               static_cast<long>(v / (n[0] * n[1]))};
+  };
   auto pos = [&](std::size_t v) {
-    const long i = static_cast<long>(v % n[0]), j = static_cast<long>((v / n[0]) % n[1]),
-               k = static_cast<long>(v / (n[0] * n[1]));
+    const auto [i, j, k] = ijk(v);
     return Vec<3>(lo[0] + i * step, lo[1] + j * step, lo[2] + k * step);
   };
   std::vector<double> c(N);
@@ -50,13 +53,11 @@ inline std::vector<ClosedRegion> closed_regions(const SolidProvider& s, double k
     if (c[v] < 0) return out;  // no inside test: nothing to say
   }
   auto edge = [&](std::size_t v) {
-    const long i = static_cast<long>(v % n[0]), j = static_cast<long>((v / n[0]) % n[1]),
-               k = static_cast<long>(v / (n[0] * n[1]));
+    const auto [i, j, k] = ijk(v);
     return i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1;
   };
   auto neighbours = [&](std::size_t v, auto&& f) {
-    const long i = static_cast<long>(v % n[0]), j = static_cast<long>((v / n[0]) % n[1]),
-               k = static_cast<long>(v / (n[0] * n[1]));
+    const auto [i, j, k] = ijk(v);
     if (i > 0) f(v - 1);
     if (i < n[0] - 1) f(v + 1);
     if (j > 0) f(v - n[0]);

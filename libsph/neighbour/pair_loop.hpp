@@ -48,6 +48,50 @@ struct LaneSums {
   double& operator[](int k) const { return a[k][l]; }
 };
 
+// True when the index ranges hold no candidate.
+template <class Rows>
+bool no_candidates(const Rows& rows) {
+  for (const auto& r : rows)
+    if (r.end > r.begin) return false;
+  return true;
+}
+
+// One particle i of a pass, for both engines (PairLoop, RangePairLoop): its candidates `rows`
+// filtered by distance, the pair terms summed in SIMD lanes, then finish(). `other_set`: the rows
+// are of another particle set, so they may hold none (zero sums, no filtering) and never i.
+// Returns the neighbours found (i itself not counted).
+template <int D, class Pass, class Rows>
+[[gnu::always_inline]] inline std::size_t evaluate_particle(const Pass& p, NeighbourFilter<D>& near, const Rows& rows,
+                                                            const double* const (&X)[3], double r2max,
+                                                            std::uint32_t i, Vec<D>* groups, bool other_set) {
+  constexpr int N = Pass::kSums;
+  const double* const X0 = X[0];
+  const double* const X1 = X[1];
+  const double* const X2 = X[2];
+  const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+  const double xi[3] = {xi0, xi1, xi2};
+  const auto own = p.own(i);
+  if (other_set && no_candidates(rows)) {
+    const double zero[N] = {};
+    p.finish(i, own, zero, groups);
+    return 0;
+  }
+  alignas(64) double acc[N][kLanes] = {};
+  const std::size_t found = near.run(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+    PairGeometry g;
+    g.d0 = xi0 - X0[j];
+    g.d1 = xi1 - X1[j];
+    g.d2 = D == 3 ? xi2 - X2[j] : 0.0;
+    g.r2 = g.d0 * g.d0 + g.d1 * g.d1 + g.d2 * g.d2;
+    g.r = std::sqrt(g.r2);
+    p.pair(own, j, g, LaneSums<N>{acc, l});
+  });
+  double sum[N];
+  for (int q = 0; q < N; ++q) sum[q] = lane_sum(acc[q]);
+  p.finish(i, own, sum, groups);
+  return other_set ? found : found - 1;
+}
+
 template <int D>
 class PairLoop {
  public:
@@ -67,7 +111,7 @@ class PairLoop {
   template <class Pass>
   std::int64_t run(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups = 0,
                    std::vector<Vec<D>>* group_sums = nullptr) {
-    return walk(p, X, r2max, groups, group_sums, 1, [&](std::size_t c) { return grid_.neighbour_rows(c); },
+    return walk(p, X, r2max, groups, group_sums, false, [&](std::size_t c) { return grid_.neighbour_rows(c); },
                 [](const auto& cell_rows, const double*) -> const auto& { return cell_rows; });
   }
   // Runs pass p over the fluid with, as neighbours j, the particles of another set near each
@@ -76,16 +120,8 @@ class PairLoop {
   template <class Pass, class Near>
   std::int64_t run_near(const Pass& p, const std::array<const double*, 3>& X, double r2max, const Near& near,
                         std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr) {
-    return walk(p, X, r2max, groups, group_sums, 0, [](std::size_t) { return 0; },
+    return walk(p, X, r2max, groups, group_sums, true, [](std::size_t) { return 0; },
                 [&](int, const double* xi) { return near(xi); });
-  }
-
-  // True when the index ranges hold no candidate.
-  template <class Rows>
-  static bool no_candidates(const Rows& rows) {
-    for (const auto& r : rows)
-      if (r.end > r.begin) return false;
-    return true;
   }
 
   std::size_t memory_bytes() const {
@@ -94,11 +130,10 @@ class PairLoop {
 
  private:
   // The engine of run() and run_near(): cell_rows(c) once per fluid cell, rows(that, xi) the
-  // candidate ranges of each of its particles; self_found: 1 where i is among them.
+  // candidate ranges of each of its particles; other_set: they are not the fluid's (run_near).
   template <class Pass, class CellRows, class Rows>
   std::int64_t walk(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups,
-                    std::vector<Vec<D>>* group_sums, int self_found, CellRows&& cell_rows, Rows&& rows_of) {
-    constexpr int N = Pass::kSums;
+                    std::vector<Vec<D>>* group_sums, bool other_set, CellRows&& cell_rows, Rows&& rows_of) {
     prepare();
     chunk_sums_.assign(schedule_.chunks() * groups, Vec<D>::Zero());
     Vec<D>* const CS = chunk_sums_.data();
@@ -117,30 +152,9 @@ class PairLoop {
           if (b == e) continue;
           const auto crow = cell_rows(c);
           for (std::uint32_t i = b; i < e; ++i) {
-            const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
-            const double xi[3] = {xi0, xi1, xi2};
-            const auto own = p.own(i);
-            const auto& rows = rows_of(crow, xi);
-            if (self_found == 0 && no_candidates(rows)) {  // another set with none near i: zero sums
-              const double zero[N] = {};
-              p.finish(i, own, zero, local);
-              continue;
-            }
-            alignas(64) double acc[N][kLanes] = {};
-            const std::size_t found =
-                near.run(rows, XX, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
-                  PairGeometry g;
-                  g.d0 = xi0 - X0[j];
-                  g.d1 = xi1 - X1[j];
-                  g.d2 = D == 3 ? xi2 - X2[j] : 0.0;
-                  g.r2 = g.d0 * g.d0 + g.d1 * g.d1 + g.d2 * g.d2;
-                  g.r = std::sqrt(g.r2);
-                  p.pair(own, j, g, LaneSums<N>{acc, l});
-                });
-            pairs += static_cast<std::int64_t>(found) - self_found;  // not i itself
-            double sum[N];
-            for (int q = 0; q < N; ++q) sum[q] = lane_sum(acc[q]);
-            p.finish(i, own, sum, local);
+            const double xi[3] = {X0[i], X1[i], X2[i]};
+            pairs += static_cast<std::int64_t>(
+                evaluate_particle<D>(p, near, rows_of(crow, xi), XX, r2max, i, local, other_set));
           }
         }
       });

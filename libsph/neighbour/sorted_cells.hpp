@@ -67,24 +67,7 @@ class SortedCells {
       k[d] = cc % dims_[d];
       cc /= dims_[d];
     }
-    const std::int64_t a0 = std::max<std::int64_t>(k[0] - sub_, 0), a1 = std::min<std::int64_t>(k[0] + sub_, dims_[0] - 1);
-    std::array<Range, kRows> rows;
-    int r = 0;
-    auto row = [&](std::int64_t b, std::int64_t z) {
-      if (b < 0 || b >= dims_[1] || z < 0 || (D == 3 && z >= dims_[D - 1])) {
-        rows[r++] = {0, 0};
-        return;
-      }
-      const std::int64_t base = (z * dims_[1] + b) * dims_[0];
-      rows[r++] = {start_[base + a0], start_[base + a1 + 1]};
-    };
-    if constexpr (D == 2) {
-      for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, 0);
-    } else {
-      for (std::int64_t z = k[2] - 1; z <= k[2] + 1; ++z)
-        for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, z);
-    }
-    return rows;
+    return rows_around(k, 0);
   }
 
   // The kRows ranges, shifted by `base`, of the cells around the point xi, which need not lie in
@@ -100,22 +83,7 @@ class SortedCells {
       if (!(c > -4.0 * sub_ && c < static_cast<double>(dims_[d]) + 4.0 * sub_)) return rows;  // far, or NaN
       k[d] = static_cast<std::int64_t>(c);
     }
-    const std::int64_t a0 = std::max<std::int64_t>(k[0] - sub_, 0), a1 = std::min<std::int64_t>(k[0] + sub_, dims_[0] - 1);
-    if (a0 > a1) return rows;
-    int r = 0;
-    auto row = [&](std::int64_t b, std::int64_t z) {
-      const int q = r++;
-      if (b < 0 || b >= dims_[1] || z < 0 || (D == 3 && z >= dims_[D - 1])) return;
-      const std::int64_t base_cell = (z * dims_[1] + b) * dims_[0];
-      rows[q] = {base + start_[base_cell + a0], base + start_[base_cell + a1 + 1]};
-    };
-    if constexpr (D == 2) {
-      for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, 0);
-    } else {
-      for (std::int64_t z = k[2] - 1; z <= k[2] + 1; ++z)
-        for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, z);
-    }
-    return rows;
+    return rows_around(k, base);
   }
 
   std::size_t memory_bytes() const {
@@ -126,6 +94,30 @@ class SortedCells {
   }
 
  private:
+  // The rows around the cell of integer coordinates k (which may lie outside the grid), shifted
+  // by base; those beyond the grid empty.
+  [[gnu::always_inline]] std::array<Range, kRows> rows_around(const std::array<std::int64_t, D>& k,
+                                                              std::uint32_t base) const {
+    std::array<Range, kRows> rows;
+    rows.fill({base, base});
+    const std::int64_t a0 = std::max<std::int64_t>(k[0] - sub_, 0), a1 = std::min<std::int64_t>(k[0] + sub_, dims_[0] - 1);
+    if (a0 > a1) return rows;
+    int r = 0;
+    auto row = [&](std::int64_t b, std::int64_t z) {
+      const int q = r++;
+      if (b < 0 || b >= dims_[1] || z < 0 || (D == 3 && z >= dims_[D - 1])) return;
+      const std::int64_t cell = (z * dims_[1] + b) * dims_[0];
+      rows[q] = {base + start_[cell + a0], base + start_[cell + a1 + 1]};
+    };
+    if constexpr (D == 2) {
+      for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, 0);
+    } else {
+      for (std::int64_t z = k[2] - 1; z <= k[2] + 1; ++z)
+        for (std::int64_t b = k[1] - 1; b <= k[1] + 1; ++b) row(b, z);
+    }
+    return rows;
+  }
+
   static constexpr std::size_t kMovedGap = 32, kMovedRun = 4096;
   // Each thread finds the runs in its share of the positions (runs end at the shares' bounds),
   // then they are joined in thread order.

@@ -136,11 +136,11 @@ bool Simulation<D>::move_bodies(double dt) {
     moved = true;
     const Vec<D> dxb = motion_of(b).displacement(b, this->time, dt);
     b.pos += dxb;
-    sync_body_walls();
     for (std::size_t i = this->nstatic; i < P.size(); ++i)
       if (P.tag[i] == b.tag)
         for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];
   }
+  if (moved) sync_body_walls();  // their analytic faces, if any
   return moved;
 }
 

@@ -76,14 +76,12 @@ void wall_momentum_rates(RateInputs<D>& in) {
                              ParticleMass{P.m.data()}, visc},
                             s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data()};
   in.loop.run_near(wm, X, r2, [&](const double* x) { return in.dummy.rows_near(x); });
-  std::vector<Vec<D>> wall_force;
   with_mass(in, [&](auto mass) {
     WallForcePass<D, K, decltype(mass)> wf{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(),
                                             P.p.data(), K(prm.h), mass, visc},
                                            P.m.data(), P.tag.data(), in.dummy.wet()};
-    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &wall_force);
+    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &s.tag_force);  // added
   });
-  for (std::size_t t = 0; t < wall_force.size(); ++t) s.tag_force[t] += wall_force[t];
 }
 
 template <int D, class K>
