@@ -25,6 +25,8 @@
 #include "placement_checks.hpp"
 #include "point_dedup.hpp"
 #include "solid_provider.hpp"
+#include "symmetry_cut.hpp"
+#include "symmetry/symmetry_input.hpp"
 #include "wall_gap.hpp"
 
 namespace sph {
@@ -60,6 +62,7 @@ struct Builder {
   double depth = 0;
   Vec<D> anchor = Vec<D>::Zero();
   std::vector<AnalyticWall<D>> dummy_walls;
+  MirrorPlane<D> mirror;  // [domain] symmetry_axis, symmetry_at (symmetry_cut.hpp)
 
   explicit Builder(const CaseInput& i) : in(i) {
     h = in["resolution"].real("h");
@@ -76,6 +79,8 @@ struct Builder {
       depth = dummy_layer_count(h, dx) * dx;
       if (!in.list("fluid").empty()) anchor = Vec<D>(in.list("fluid").front().vec<D>("min").array() + 0.5 * dx);
     }
+    mirror = mirror_plane<D>(in["domain"]);
+    if (mirror.on()) anchor[mirror.axis] += lattice_shift(anchor[mirror.axis], mirror.at, dx);
     rho0 = in["physics"].real("rho0");
     c = in["physics"].real("c");
     if (r0 >= 2 * h)
@@ -477,7 +482,9 @@ struct Builder {
       // hexagonal one, whose rows are closer than dx, at min + r0 in every axis, so a box drawn to
       // the walls has whole rows at r0 from them rather than a gap of up to 2 dx
       // with dummy walls, cell-centred: the rows at dx/2 inside the box's faces
-      const Vec<D> origin = dummy ? Vec<D>(lo.array() + 0.5 * dx) : kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
+      Vec<D> origin = dummy ? Vec<D>(lo.array() + 0.5 * dx) : kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
+      if (mirror.on() && kind == LatticeKind::Square)  // the plane on a row or midway (symmetry_cut.hpp)
+        origin[mirror.axis] += lattice_shift(origin[mirror.axis], mirror.at, dx);
       const Vec<D> top = dummy ? Vec<D>(hi.array() - 0.5 * dx) : hi;
       for (const auto& p : lattice_points<D>(origin, top, lattice)) {
         if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
@@ -523,10 +530,11 @@ struct Builder {
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
     cd.bodies = bodies;
     const CropResult<D> cr = crop(cd, dom);
+    const std::string sym = mirror.on() ? halve(cd) : "";
     if (sum) {
       summarize(cd, *sum);
       sum->warnings = warnings;
-      sum->crop = cr.text() + crop_notes(cr);
+      sum->crop = cr.text() + crop_notes(cr) + sym;
     }
     return cd;
   }
@@ -606,6 +614,52 @@ struct Builder {
       throw InputError(fmt::format("{}: the crop box [{}] - [{}] holds no fluid particle", dom.where("crop_min"),
                                    str(lo), str(hi)));
     return r;
+  }
+
+  // [domain] symmetry_axis (symmetry_cut.hpp): the particles beyond the plane dropped, a body
+  // across it keeps the mass of its kept part and cannot move along the normal, one beyond it is
+  // dropped; a monitor point beyond it is refused. Returns the report's line.
+  std::string halve(CaseData<D>& cd) const {
+    const int a = mirror.axis;
+    const char* ax[] = {"x", "y", "z"};
+    const double tol = 1e-6 * dx;
+    for (const ParamSet& m : in.list("monitor"))
+      if (m.has("point") && m.vec<D>("point")[a] > mirror.at + tol)
+        throw InputError(fmt::format("{}: the point lies beyond the symmetry plane {} = {:g} ([domain] symmetry_axis); "
+                                     "allowed: points with {} <= {:g} (the mirror image of this one: {} = {:g})",
+                                     m.where("point"), ax[a], mirror.at, ax[a], mirror.at, ax[a],
+                                     mirror.reflect(m.vec<D>("point")[a])));
+    std::string notes;
+    std::vector<RigidBody<D>> kept;
+    const auto& list = in.list("body");
+    for (std::size_t k = 0; k < cd.bodies.size(); ++k) {
+      RigidBody<D> b = cd.bodies[k];
+      const double lo = list[k].vec<D>("min")[a], hi = list[k].vec<D>("max")[a];
+      if (lo >= mirror.at - tol) {
+        if (list[k].str("representation") == "analytic")
+          throw InputError(fmt::format("{}: the analytic body '{}' lies beyond the symmetry plane {} = {:g}; allowed: "
+                                       "bodies across the plane or on the kept side {} < {:g}", list[k].where("min"),
+                                       b.name, ax[a], mirror.at, ax[a], mirror.at));
+        auto& P = cd.particles;
+        std::vector<std::uint32_t> rest;
+        for (std::size_t i = 0; i < P.size(); ++i)
+          if (P.tag[i] != b.tag) rest.push_back(static_cast<std::uint32_t>(i));
+        P.permute(rest);
+        notes += fmt::format("  the body '{}' lies beyond the plane: dropped (its mirror twin stands for it)\n", b.name);
+        continue;
+      }
+      if (hi > mirror.at + tol) {
+        const double f = (mirror.at - lo) / (hi - lo);
+        notes += fmt::format("  the body '{}' across the plane: mass {:g} -> {:g} {} (the kept {:.3g}), fixed along {}\n",
+                             b.name, b.mass, b.mass * f, D == 2 ? "kg/m" : "kg", f, ax[a]);
+        b.mass *= f;
+        b.free[a] = false;
+      }
+      kept.push_back(b);
+    }
+    cd.bodies = kept;
+    const SymmetryCut c = cut_at_plane<D>(cd.particles, mirror, !dummy, ds);
+    return c.text(ax[a], mirror.at) + notes;
   }
 
   // A note for every crop face that cuts through fluid with no analytic plane along it: the water

@@ -10,6 +10,7 @@
 #include "core/vec.hpp"
 #include "io/csv_series.hpp"
 #include "params/input_error.hpp"
+#include "symmetry/mirror_plane.hpp"
 
 namespace sph {
 
@@ -38,12 +39,14 @@ class ForceMonitor {
     }
     out_ = CsvSeries(path, D == 2 ? "time_s,Fx_N_per_m,Fy_N_per_m" : "time_s,Fx_N,Fy_N,Fz_N", append);
   }
-  // Record the force at time t if the interval has passed.
-  void sample(double t, const std::vector<Vec<D>>& tag_force) {
+  // Record the force at time t if the interval has passed; under a symmetry plane m, the force
+  // on the groups together with their mirror images (the whole of a part across the plane).
+  void sample(double t, const std::vector<Vec<D>>& tag_force, const MirrorPlane<D>& m = {}) {
     if (t + 1e-12 < next_) return;
     next_ = t + interval_;
     Vec<D> f = Vec<D>::Zero();
     for (int i : ids_) f += tag_force[i];
+    f = m.with_image(f);
     std::string row = fmt::format("{:.6f}", t);
     for (int d = 0; d < D; ++d) row += fmt::format(",{:.6e}", f[d]);
     out_.row(row);

@@ -21,6 +21,7 @@
 #include "params/input_error.hpp"
 #include "kernel/kernel_kind.hpp"
 #include "solver/solver_state.hpp"
+#include "symmetry/ghost_copies.hpp"
 
 namespace sph {
 
@@ -49,7 +50,7 @@ class ForceMonitorEntry final : public Monitor<D> {
   ForceMonitorEntry(const std::string& name, const std::vector<std::string>& tags, const std::string& pattern,
                     double interval, const std::string& path, bool append)
       : Monitor<D>(name), m_(name, tags, pattern, interval, path, append), pattern_(pattern) {}
-  void sample(const SolverState<D>& s) override { m_.sample(s.time, s.tag_force); }
+  void sample(const SolverState<D>& s) override { m_.sample(s.time, s.tag_force, s.prm.mirror); }
   double next_sample() const override { return m_.next_sample(); }
   void set_next_sample(double t) override { m_.set_next_sample(t); }
   const CsvSeries& series() const override { return m_.series(); }
@@ -94,9 +95,18 @@ class PointMonitor : public Monitor<D> {
     for (int d = 0; d < D; ++d) p += fmt::format("{}{:g}", d ? ", " : "", point_[d]);
     return fmt::format("({}), every {:g} s", p, interval_);
   }
+  // The particles to sample: the run's, with their ghosts where a symmetry plane is within reach
+  // (the surface pressure looks 4h around the point).
+  const Particles<D>& sampled(const SolverState<D>& s) const {
+    const double reach = 4.0 * s.prm.h;
+    if (!s.prm.mirror.reaches(point_, 2.0 * reach)) return s.P;
+    scratch_ = with_ghosts<D>(s.P, s.prm.mirror, reach);
+    return scratch_;
+  }
   Vec<D> point_;
   double interval_, next_ = -1e300;
   CsvSeries out_;
+  mutable Particles<D> scratch_;
 };
 
 template <int D>
@@ -112,7 +122,7 @@ class ProbeMonitor final : public PointMonitor<D> {
  private:
   std::vector<double> values(const SolverState<D>& s) const override {
     const Vec<D> v = visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
-      return probe_velocity<D>(s.P, W, s.prm.h, this->point_);
+      return probe_velocity<D>(this->sampled(s), W, s.prm.h, this->point_);
     });
     return std::vector<double>(v.data(), v.data() + D);
   }
@@ -140,7 +150,7 @@ class GaugeMonitor final : public PointMonitor<D> {
 
  private:
   std::vector<double> values(const SolverState<D>& s) const override {
-    const double eta = gauge_level<D>(s.P, s.prm.h, s.prm.dx, this->point_.data(), threshold_);
+    const double eta = gauge_level<D>(this->sampled(s), s.prm.h, s.prm.dx, this->point_.data(), threshold_);
     if (!wet_time_) return {eta};
     if (std::isfinite(eta) && !std::isfinite(first_wet_)) first_wet_ = s.time;
     return {eta, first_wet_};
@@ -177,7 +187,7 @@ class PressureMonitor final : public PointMonitor<D> {
   std::vector<double> values(const SolverState<D>& s) const override {
     const bool walls = s.prm.boundary == BoundaryKind::Dummy;
     return {visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
-      return surface_pressure<D>(s.P, W, s.prm.h, s.prm.g, this->point_, walls);
+      return surface_pressure<D>(this->sampled(s), W, s.prm.h, s.prm.g, this->point_, walls);
     })};
   }
 };

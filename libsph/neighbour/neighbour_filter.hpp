@@ -26,8 +26,9 @@ class NeighbourFilter {
  public:
   // For the particle `self` at xi: calls body(j, l) for every j of `rows` (index ranges into
   // the coordinate arrays X[0..D)) with |x_j - xi|^2 < r2max, self included (it pads the
-  // chunks). Returns the number of such j, self included.
-  template <class Rows, class Body>
+  // chunks). Returns the number of such j, self included. kPad = false: no pads (the last chunk
+  // runs its lanes one by one), for a query point xi that is not x_self (a ghost's).
+  template <bool kPad = true, class Rows, class Body>
   std::size_t run(const Rows& rows, const double* const* X, const double* xi, double r2max, std::uint32_t self,
                   Body&& body) {
     std::size_t cand = 0;
@@ -35,10 +36,19 @@ class NeighbourFilter {
     if (idx_.size() < cand + 8 + kLanes) idx_.resize(2 * (cand + 8 + kLanes));  // grows rarely, then stays
     std::uint32_t* idx = idx_.data();
     const std::size_t k = collect(rows, X[0], X[1], X[D - 1], xi[0], xi[1], xi[D - 1], r2max, idx);
-    for (int p = 0; p < kLanes; ++p) idx[k + p] = self;
-    for (std::size_t q = 0; q < k; q += kLanes) {
+    if constexpr (kPad) {
+      for (int p = 0; p < kLanes; ++p) idx[k + p] = self;
+      for (std::size_t q = 0; q < k; q += kLanes) {
 #pragma omp simd
-      for (int l = 0; l < kLanes; ++l) body(static_cast<std::size_t>(idx[q + l]), l);
+        for (int l = 0; l < kLanes; ++l) body(static_cast<std::size_t>(idx[q + l]), l);
+      }
+    } else {
+      std::size_t q = 0;
+      for (; q + kLanes <= k; q += kLanes) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) body(static_cast<std::size_t>(idx[q + l]), l);
+      }
+      for (int l = 0; q + static_cast<std::size_t>(l) < k; ++l) body(static_cast<std::size_t>(idx[q + l]), l);
     }
     return k;
   }

@@ -18,10 +18,14 @@
 //                                                  chunk's per-group sums (eq. 8)
 // The pad entries of a lane chunk are i itself (r = 0, v_ij = 0): every pass's terms must be
 // exactly zero there, and beyond 2h (the kernel is).
+// With a symmetry plane (symmetry/), i's neighbours include the ghosts of the particles near
+// it: found around i's mirror point, with r_ij = x_i - R(x_j), read through the pass's ghost
+// view, summed into the same lanes (no pads: the ghost of i is not at r = 0).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include <omp.h>
@@ -32,6 +36,7 @@
 #include "neighbour/simd_lanes.hpp"
 #include "neighbour/sorted_cells.hpp"
 #include "solver/cell_schedule.hpp"
+#include "symmetry/mirror_plane.hpp"
 
 namespace sph {
 
@@ -56,14 +61,28 @@ bool no_candidates(const Rows& rows) {
   return true;
 }
 
+// No ghosts (no symmetry plane), or the ghosts of a run: the plane, the pass reading j as its
+// ghost (symmetry/ghost_view.hpp) and rows_of(x), the candidate rows around a point.
+struct NoGhosts {
+  static constexpr bool on = false;
+};
+template <int D, class Pass, class RowsOf>
+struct Ghosts {
+  static constexpr bool on = true;
+  const MirrorPlane<D>& plane;
+  const Pass& view;
+  RowsOf rows_of;
+};
+
 // One particle i of a pass, for both engines (PairLoop, RangePairLoop): its candidates `rows`
 // filtered by distance, the pair terms summed in SIMD lanes, then finish(). `other_set`: the rows
 // are of another particle set, so they may hold none (zero sums, no filtering) and never i.
-// Returns the neighbours found (i itself not counted).
-template <int D, class Pass, class Rows>
+// Returns the neighbours found (i itself not counted; ghosts counted).
+template <int D, class Pass, class Rows, class G = NoGhosts>
 [[gnu::always_inline]] inline std::size_t evaluate_particle(const Pass& p, NeighbourFilter<D>& near, const Rows& rows,
                                                             const double* const (&X)[3], double r2max,
-                                                            std::uint32_t i, Vec<D>* groups, bool other_set) {
+                                                            std::uint32_t i, Vec<D>* groups, bool other_set,
+                                                            const G& ghosts = {}) {
   constexpr int N = Pass::kSums;
   const double* const X0 = X[0];
   const double* const X1 = X[1];
@@ -71,13 +90,15 @@ template <int D, class Pass, class Rows>
   const double xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
   const double xi[3] = {xi0, xi1, xi2};
   const auto own = p.own(i);
-  if (other_set && no_candidates(rows)) {
+  bool mirrored = false;
+  if constexpr (G::on) mirrored = ghosts.plane.reaches(xi, std::sqrt(r2max));
+  if (other_set && !mirrored && no_candidates(rows)) {
     const double zero[N] = {};
     p.finish(i, own, zero, groups);
     return 0;
   }
   alignas(64) double acc[N][kLanes] = {};
-  const std::size_t found = near.run(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+  std::size_t found = near.run(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
     PairGeometry g;
     g.d0 = xi0 - X0[j];
     g.d1 = xi1 - X1[j];
@@ -86,10 +107,31 @@ template <int D, class Pass, class Rows>
     g.r = std::sqrt(g.r2);
     p.pair(own, j, g, LaneSums<N>{acc, l});
   });
+  if (!other_set) --found;  // i itself
+  if constexpr (G::on) {
+    if (mirrored) {  // the ghosts: r_ij = x_i - R(x_j) = S (R(x_i) - x_j)
+      const int a = ghosts.plane.axis;
+      double xm[3] = {xi0, xi1, xi2};
+      xm[a] = ghosts.plane.reflect(xm[a]);
+      const double s0 = a == 0 ? -1.0 : 1.0, s1 = a == 1 ? -1.0 : 1.0, s2 = a == 2 ? -1.0 : 1.0;
+      const double m0 = xm[0], m1 = xm[1], m2 = xm[2];
+      const auto& view = ghosts.view;
+      found += near.template run<false>(ghosts.rows_of(xm), X, xm, r2max, i,
+                                        [&](std::size_t j, int l) __attribute__((always_inline)) {
+        PairGeometry g;
+        g.d0 = s0 * (m0 - X0[j]);
+        g.d1 = s1 * (m1 - X1[j]);
+        g.d2 = D == 3 ? s2 * (m2 - X2[j]) : 0.0;
+        g.r2 = g.d0 * g.d0 + g.d1 * g.d1 + g.d2 * g.d2;
+        g.r = std::sqrt(g.r2);
+        view.pair(own, j, g, LaneSums<N>{acc, l});
+      });
+    }
+  }
   double sum[N];
   for (int q = 0; q < N; ++q) sum[q] = lane_sum(acc[q]);
   p.finish(i, own, sum, groups);
-  return other_set ? found : found - 1;
+  return found;
 }
 
 template <int D>
@@ -108,10 +150,13 @@ class PairLoop {
   // Runs pass p over the fluid (coordinates X, radius^2 r2max); `groups` per-group sums per chunk
   // are added in chunk order into `group_sums` (resized to `groups`). Returns the pairs found
   // (each ordered pair once, i itself not counted).
+  // ghost: the pass reading j as its ghost, required while a symmetry plane is set.
   template <class Pass>
   std::int64_t run(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups = 0,
-                   std::vector<Vec<D>>* group_sums = nullptr) {
-    return walk(p, X, r2max, groups, group_sums, false, [&](std::size_t c) { return grid_.neighbour_rows(c); },
+                   std::vector<Vec<D>>* group_sums = nullptr, const Pass* ghost = nullptr) {
+    auto near_point = [&](const double* x) { return grid_.rows_near(x); };
+    return walk(p, ghost, near_point, X, r2max, groups, group_sums, false,
+                [&](std::size_t c) { return grid_.neighbour_rows(c); },
                 [](const auto& cell_rows, const double*) -> const auto& { return cell_rows; });
   }
   // Runs pass p over the fluid with, as neighbours j, the particles of another set near each
@@ -119,10 +164,14 @@ class PairLoop {
   // RangeGrid of the wall particles). The pads of a lane chunk are i itself, as in run().
   template <class Pass, class Near>
   std::int64_t run_near(const Pass& p, const std::array<const double*, 3>& X, double r2max, const Near& near,
-                        std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr) {
-    return walk(p, X, r2max, groups, group_sums, true, [](std::size_t) { return 0; },
+                        std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr,
+                        const Pass* ghost = nullptr) {
+    return walk(p, ghost, near, X, r2max, groups, group_sums, true, [](std::size_t) { return 0; },
                 [&](int, const double* xi) { return near(xi); });
   }
+  // The symmetry plane of the runs that follow (null or off: none).
+  void set_mirror(const MirrorPlane<D>* m) { mirror_ = m && m->on() ? m : nullptr; }
+  const MirrorPlane<D>* mirror() const { return mirror_; }
 
   std::size_t memory_bytes() const {
     return grid_.memory_bytes() + chunk_sums_.capacity() * sizeof(Vec<D>);
@@ -131,9 +180,21 @@ class PairLoop {
  private:
   // The engine of run() and run_near(): cell_rows(c) once per fluid cell, rows(that, xi) the
   // candidate ranges of each of its particles; other_set: they are not the fluid's (run_near).
-  template <class Pass, class CellRows, class Rows>
-  std::int64_t walk(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t groups,
-                    std::vector<Vec<D>>* group_sums, bool other_set, CellRows&& cell_rows, Rows&& rows_of) {
+  template <class Pass, class NearPoint, class CellRows, class Rows>
+  std::int64_t walk(const Pass& p, const Pass* ghost, const NearPoint& near_point, const std::array<const double*, 3>& X,
+                    double r2max, std::size_t groups, std::vector<Vec<D>>* group_sums, bool other_set,
+                    CellRows&& cell_rows, Rows&& rows_of) {
+    if (mirror_ && !ghost) throw std::logic_error("PairLoop: a pass without its ghost view under a symmetry plane");
+    if (mirror_) {
+      const Ghosts<D, Pass, const NearPoint&> g{*mirror_, *ghost, near_point};
+      return walk_with(p, g, X, r2max, groups, group_sums, other_set, cell_rows, rows_of);
+    }
+    return walk_with(p, NoGhosts{}, X, r2max, groups, group_sums, other_set, cell_rows, rows_of);
+  }
+  template <class Pass, class G, class CellRows, class Rows>
+  std::int64_t walk_with(const Pass& p, const G& ghosts, const std::array<const double*, 3>& X, double r2max,
+                         std::size_t groups, std::vector<Vec<D>>* group_sums, bool other_set, CellRows& cell_rows,
+                         Rows& rows_of) {
     prepare();
     chunk_sums_.assign(schedule_.chunks() * groups, Vec<D>::Zero());
     Vec<D>* const CS = chunk_sums_.data();
@@ -154,7 +215,7 @@ class PairLoop {
           for (std::uint32_t i = b; i < e; ++i) {
             const double xi[3] = {X0[i], X1[i], X2[i]};
             pairs += static_cast<std::int64_t>(
-                evaluate_particle<D>(p, near, rows_of(crow, xi), XX, r2max, i, local, other_set));
+                evaluate_particle<D>(p, near, rows_of(crow, xi), XX, r2max, i, local, other_set, ghosts));
           }
         }
       });
@@ -180,6 +241,7 @@ class PairLoop {
   }
 
   std::size_t n_ = 0;
+  const MirrorPlane<D>* mirror_ = nullptr;
   SortedCells<D> grid_;
   std::vector<NeighbourFilter<D>> filters_;
   CellSchedule schedule_;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include <omp.h>
@@ -25,10 +26,26 @@ class RangePairLoop {
  public:
   static constexpr std::size_t kChunk = 256;
 
-  // group_sums, when given (sized to `groups`), has the per-group sums added to it.
+  // group_sums, when given (sized to `groups`), has the per-group sums added to it. ghost: the
+  // pass reading j as its ghost, required while a symmetry plane is set (pair_loop.hpp).
   template <class Pass, class Near>
   void run(const Pass& p, const std::array<const double*, 3>& X, double r2max, std::size_t first, std::size_t last,
-           const Near& near_rows, std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr) {
+           const Near& near_rows, std::size_t groups = 0, std::vector<Vec<D>>* group_sums = nullptr,
+           const Pass* ghost = nullptr) {
+    if (mirror_ && !ghost) throw std::logic_error("RangePairLoop: a pass without its ghost view under a symmetry plane");
+    if (mirror_)
+      run_with(p, Ghosts<D, Pass, const Near&>{*mirror_, *ghost, near_rows}, X, r2max, first, last, near_rows, groups,
+               group_sums);
+    else
+      run_with(p, NoGhosts{}, X, r2max, first, last, near_rows, groups, group_sums);
+  }
+  void set_mirror(const MirrorPlane<D>* m) { mirror_ = m && m->on() ? m : nullptr; }
+
+ private:
+  template <class Pass, class G, class Near>
+  void run_with(const Pass& p, const G& ghosts, const std::array<const double*, 3>& X, double r2max,
+                std::size_t first, std::size_t last, const Near& near_rows, std::size_t groups,
+                std::vector<Vec<D>>* group_sums) {
     const std::size_t n = last > first ? last - first : 0;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     chunk_sums_.assign(chunks * groups, Vec<D>::Zero());
@@ -49,7 +66,8 @@ class RangePairLoop {
           if constexpr (requires { p.skip(i); })  // a pass may leave particles out (e.g. walls with no fluid near)
             if (p.skip(i)) continue;
           const double xi[3] = {X0[i], X1[i], X2[i]};
-          evaluate_particle<D>(p, near, near_rows(xi), XX, r2max, static_cast<std::uint32_t>(i), CS + k * groups, true);
+          evaluate_particle<D>(p, near, near_rows(xi), XX, r2max, static_cast<std::uint32_t>(i), CS + k * groups, true,
+                               ghosts);
         }
       }
     }
@@ -60,7 +78,7 @@ class RangePairLoop {
     for (std::size_t t = 0; t < groups; ++t) (*group_sums)[t] += totals_[t];
   }
 
- private:
+  const MirrorPlane<D>* mirror_ = nullptr;
   std::vector<NeighbourFilter<D>> filters_;
   std::vector<Vec<D>> chunk_sums_, totals_;
 };

@@ -116,6 +116,12 @@ Schema build() {
           "crop_max] (analytic walls stay; rigid bodies must lie inside); empty = no crop",
           false, ""),
       vec(Geometry, "crop_max", "m", "upper corner of the crop box (with crop_min)", false, ""),
+      choice(Geometry, "symmetry_axis", "none", {"none", "x", "y"},
+             "normal of a mirror-symmetry plane of the scene (a horizontal axis): sphgeom keeps the side "
+             "axis <= symmetry_at and the solver gives the particles near the plane mirror-image ghosts "
+             "(half the particles for a symmetric scene); force monitors then report a part with its "
+             "mirror image; none = no plane"),
+      real(Geometry, "symmetry_at", "m", 0.0, -inf, inf, "position of the symmetry plane along symmetry_axis"),
   }});
 
   s.sections.push_back({"wall", true,

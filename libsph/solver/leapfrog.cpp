@@ -29,6 +29,7 @@ void Simulation<D>::step(double dt) {
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   drift(dt);
+  if (this->prm.mirror.on()) reflect_crossing();
   const bool bodies_moved = move_bodies(dt);
   timing.integration += omp_get_wtime() - t0;
   if (bodies_moved) build_body_grid();
@@ -153,12 +154,28 @@ void Simulation<D>::set_body_particle_velocities() {
         for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
 }
 
+// A fluid particle beyond the symmetry plane is its ghost's place: the particle takes it (position
+// reflected, normal velocity and XSPH correction negated) and its ghost the particle's.
+template <int D>
+void Simulation<D>::reflect_crossing() {
+  const MirrorPlane<D>& m = this->prm.mirror;
+  auto& P = this->P;
+  const int a = m.axis;
+  for (std::size_t i = 0; i < this->nf; ++i)
+    if (P.x[a][i] > m.at) {
+      P.x[a][i] = m.reflect(P.x[a][i]);
+      P.v[a][i] = -P.v[a][i];
+      this->xsph[a][i] = -this->xsph[a][i];
+    }
+}
+
 #define SPH_LEAPFROG(D)                                  \
   template void Simulation<D>::step(double);            \
   template double Simulation<D>::kick(double);          \
   template void Simulation<D>::drift(double);           \
   template bool Simulation<D>::move_bodies(double);     \
-  template void Simulation<D>::set_body_particle_velocities();
+  template void Simulation<D>::set_body_particle_velocities();  \
+  template void Simulation<D>::reflect_crossing();
 SPH_LEAPFROG(2)
 SPH_LEAPFROG(3)
 #undef SPH_LEAPFROG

@@ -12,6 +12,7 @@
 #include "neighbour/pair_loop.hpp"
 #include "neighbour/range_pair_loop.hpp"
 #include "solver/solver_state.hpp"
+#include "symmetry/ghost_view.hpp"
 
 namespace sph {
 
@@ -28,6 +29,7 @@ struct RateInputs {
   std::array<std::vector<float>, D>& xsph_out;      // the new XSPH corrections
   bool uniform_mass;                                // every fluid particle of mass m_fluid
   double m_fluid;
+  const GhostFields<D>* ghosts;                     // a symmetry plane's ghost fields (null: none)
 };
 
 template <int D>

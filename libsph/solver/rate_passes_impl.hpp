@@ -18,6 +18,16 @@ std::array<const double*, 3> fluid_coordinates(const Particles<D>& P) {
   return {P.x[0].data(), P.x[1].data(), P.x[D - 1].data()};
 }
 
+// A pass and, under a symmetry plane, the same pass reading j as its ghost (for the engines).
+template <int D, class Pass>
+struct WithGhost {
+  const Pass& p;
+  Pass view;
+  const Pass* ghost;
+  WithGhost(const Pass& pass, const GhostFields<D>* g)
+      : p(pass), view(g ? ghost_view<D>(pass, *g) : pass), ghost(g ? &view : nullptr) {}
+};
+
 // f(mass) with the case's mass member.
 template <int D, class F>
 void with_mass(const RateInputs<D>& in, F&& f) {
@@ -40,7 +50,8 @@ void xsph_continuity_rates(RateInputs<D>& in) {
         in.xsph_out[0].data(), in.xsph_out[1].data(), in.xsph_out[D - 1].data(),
         s.drho.data(),
         K(prm.h), mass, diffusion, XsphCorrection{prm.epsilon}};
-    in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h);
+    const WithGhost<D, decltype(p)> g(p, in.ghosts);
+    in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h, 0, nullptr, g.ghost);
   };
   with_mass(in, [&](auto mass) {
     if (prm.delta > 0)
@@ -53,7 +64,9 @@ void xsph_continuity_rates(RateInputs<D>& in) {
   const WallContinuityPass<D, K> w{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
                                    s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
                                    P.m.data(), s.drho.data(), K(prm.h)};
-  in.loop.run_near(w, fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); });
+  const WithGhost<D, decltype(w)> g(w, in.ghosts);
+  in.loop.run_near(w, fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); },
+                   0, nullptr, g.ghost);
 }
 
 // The dummy walls around the fluid: their pressure from it, then their terms in its momentum,
@@ -70,17 +83,20 @@ void wall_momentum_rates(RateInputs<D>& in) {
   WallPressurePass<D, K> wp{P.rho.data(), P.p.data(), P.rho.data(), P.tag.data(),
                             in.tag_accel.empty() ? nullptr : in.tag_accel.data(), in.dummy.wet(), K(prm.h),
                             LinearEOS(prm.c, prm.rho0), prm.g};
-  in.wall_loop.run(wp, X, r2, nf, P.size(), fluid_rows);
+  const WithGhost<D, decltype(wp)> gp(wp, in.ghosts);
+  in.wall_loop.run(wp, X, r2, nf, P.size(), fluid_rows, 0, nullptr, gp.ghost);
   const ArtificialViscosity visc{s.alpha, prm.c, prm.h};
   WallMomentumPass<D, K> wm{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h),
                              ParticleMass{P.m.data()}, visc},
                             s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data()};
-  in.loop.run_near(wm, X, r2, [&](const double* x) { return in.dummy.rows_near(x); });
+  const WithGhost<D, decltype(wm)> gm(wm, in.ghosts);
+  in.loop.run_near(wm, X, r2, [&](const double* x) { return in.dummy.rows_near(x); }, 0, nullptr, gm.ghost);
   with_mass(in, [&](auto mass) {
     WallForcePass<D, K, decltype(mass)> wf{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(),
                                             P.p.data(), K(prm.h), mass, visc},
                                            P.m.data(), P.tag.data(), in.dummy.wet()};
-    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &s.tag_force);  // added
+    const WithGhost<D, decltype(wf)> gf(wf, in.ghosts);
+    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &s.tag_force, gf.ghost);  // added
   });
 }
 
@@ -96,8 +112,11 @@ void momentum_rates(RateInputs<D>& in) {
         P.m.data(), &P,
         s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data(),
         prm.g,
-        {in.particles, in.walls}};
-    s.pair_count = in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force);
+        {in.particles, in.walls},
+        in.ghosts ? &in.ghosts->plane : nullptr, prm.r0};
+    const WithGhost<D, decltype(p)> g(p, in.ghosts);
+    s.pair_count = in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force,
+                               g.ghost);
   });
   if (in.dummy.on()) wall_momentum_rates<D, K>(in);
 }

@@ -5,6 +5,7 @@
 #include "params/derived_params.hpp"
 #include "solver/run_options.hpp"
 #include "solver/solver_params.hpp"
+#include "symmetry/symmetry_input.hpp"
 
 namespace sph {
 
@@ -30,6 +31,7 @@ SolverParams<D> solver_params(const CaseInput& in, double dx, const RepulsionCon
   p.dom_max = in["domain"].vec<D>("max");
   p.kernel = kernel_kind(in["physics"].str("kernel"));
   p.boundary = boundary_kind(in["physics"].str("boundary"));
+  p.mirror = mirror_plane<D>(in["domain"]);
   return p;
 }
 

@@ -23,6 +23,13 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   this->bodies = std::move(bodies);
   this->alpha = p.alpha;
   if (p.boundary == BoundaryKind::Dummy) dummy_.enable(2.0 * p.h);
+  if (p.mirror.on()) {
+    if (p.mirror.axis >= D || p.mirror.axis == up_axis<D>())
+      throw std::invalid_argument("symmetry plane: its normal must be a horizontal axis");
+    ghosts_.plane = p.mirror;
+  }
+  loop_.set_mirror(&this->prm.mirror);
+  wall_loop_.set_mirror(&this->prm.mirror);
   fluid_first();
   resize();
   auto& P = this->P;
@@ -80,11 +87,13 @@ double Simulation<D>::stable_dt() const {
 
 template <int D>
 RateInputs<D> Simulation<D>::rate_inputs() {
-  return {*this, loop_, boundary_, walls_model_, dummy_, wall_loop_, tag_accel_, xsph_new_, uniform_mass_, m_fluid_};
+  return {*this, loop_, boundary_, walls_model_, dummy_, wall_loop_, tag_accel_, xsph_new_, uniform_mass_, m_fluid_,
+          this->prm.mirror.on() ? &ghosts_ : nullptr};
 }
 
 template <int D>
 void Simulation<D>::xsph_continuity_pass() {
+  if (this->prm.mirror.on()) ghosts_.refresh(this->P, &this->xsph[this->prm.mirror.axis]);
   RateInputs<D> in = rate_inputs();
   passes_.xsph_continuity(in);
 }
@@ -96,6 +105,7 @@ void Simulation<D>::momentum_pass() {
     for (const auto& b : this->bodies)
       if (b.tag >= 0 && b.moving()) tag_accel_[b.tag] = b.accel(this->prm.g);
   }
+  if (this->prm.mirror.on()) ghosts_.refresh(this->P, nullptr);
   RateInputs<D> in = rate_inputs();
   passes_.momentum(in);
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();

@@ -92,6 +92,7 @@ class Simulation : public SolverState<D> {
   };
   std::vector<BodyWall> body_walls_;
   std::array<std::vector<float>, D> xsph_new_;
+  GhostFields<D> ghosts_;                // a symmetry plane's ghosts (prm.mirror)
   DensityOscillation osc_;               // density-change record of the fluid, in particle order
   double m_fluid_ = 0.0;                 // the mass of every fluid particle, if uniform_mass_
   bool uniform_mass_ = false;
@@ -112,6 +113,7 @@ class Simulation : public SolverState<D> {
   void drift(double dt);
   bool move_bodies(double dt);
   void set_body_particle_velocities();
+  void reflect_crossing();  // fluid that crossed the symmetry plane, back as its mirror image
 };
 
 }  // namespace sph

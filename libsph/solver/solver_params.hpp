@@ -7,6 +7,7 @@
 #include "boundary/boundary_kind.hpp"
 #include "core/vec.hpp"
 #include "kernel/kernel_kind.hpp"
+#include "symmetry/mirror_plane.hpp"
 
 namespace sph {
 
@@ -21,6 +22,7 @@ struct SolverParams {
   Vec<D> dom_min = Vec<D>::Zero(), dom_max = Vec<D>::Zero();  // domain.min, max
   KernelKind kernel{};               // physics.kernel
   BoundaryKind boundary{};           // physics.boundary
+  MirrorPlane<D> mirror;             // domain.symmetry_axis, symmetry_at (axis -1: none)
 };
 
 }  // namespace sph

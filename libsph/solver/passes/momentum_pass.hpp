@@ -11,6 +11,7 @@
 #include "fluid/artificial_viscosity.hpp"
 #include "fluid/momentum_equation.hpp"
 #include "neighbour/pair_loop.hpp"
+#include "symmetry/mirror_plane.hpp"
 
 namespace sph {
 
@@ -57,6 +58,8 @@ struct MomentumPass : MomentumTerms<D, Kernel, Mass> {
   float* A0; float* A1; float* A2;                       // out: dv/dt
   double g;
   std::tuple<const Boundaries&...> boundaries;
+  const MirrorPlane<D>* mirror = nullptr;  // a symmetry plane: the models' ghosts within `reach`
+  double reach = 0.0;
 
   void finish(std::uint32_t i, const Own&, const double (&sum)[kSums], Vec<D>* groups) const {
     Vec<D> a;
@@ -66,9 +69,16 @@ struct MomentumPass : MomentumTerms<D, Kernel, Mass> {
     a[up_axis<D>()] -= g;
     const Vec<D> ri = P->pos(i);
     std::apply([&](const auto&... b) { (b.accelerate(ri, M[i], a, groups), ...); }, boundaries);
+    if (mirror && mirror->reaches(ri, reach))  // (an analytic wall is the whole scene's: no ghost)
+      std::apply([&](const auto&... b) { (accelerate_image(b, ri, M[i], a, groups), ...); }, boundaries);
     A0[i] = static_cast<float>(a[0]);
     A1[i] = static_cast<float>(a[1]);
     if constexpr (D == 3) A2[i] = static_cast<float>(a[2]);
+  }
+  template <class B>
+  void accelerate_image(const B& b, const Vec<D>& ri, double mi, Vec<D>& a, Vec<D>* groups) const {
+    if constexpr (requires { b.accelerate_image(ri, mi, a, groups, *mirror); })
+      b.accelerate_image(ri, mi, a, groups, *mirror);
   }
 };
 
