@@ -567,6 +567,8 @@ struct Builder {
     const char* ax[] = {"x", "y", "z"};
     const double tol = 0.05 * dx;
     for (std::size_t k = 0; k < walls.size(); ++k) {
+      if (mirror.on() && std::abs(walls[k].normal[mirror.axis]) > 0.999 && walls[k].point[mirror.axis] > mirror.at)
+        continue;  // beyond the symmetry plane: the fluid there is dropped
       const auto gap = wall_gap<D>(lo, hi, pts, walls[k], r0);
       // wider than r0 + dx: the fluid does not reach this wall (a ramp or a solid lies between)
       if (!gap || *gap - r0 <= tol || *gap > r0 + dx + tol) continue;

@@ -15,11 +15,14 @@
 
 namespace sph {
 
-// The smallest shift s (|s| <= dx/4) that puts `at` a whole number of dx/2 from origin + s.
+// The smallest shift s >= 0 (below dx/2) that puts `at` a whole number of dx/2 from origin + s:
+// toward the plane, so that the rows move off the wall at origin's side by less than dx/2 (a shift
+// away would drop the first row and widen the gap by dx + s).
 inline double lattice_shift(double origin, double at, double dx) {
   const double half = 0.5 * dx;
   const double r = (at - origin) / half;
-  return (r - std::round(r)) * half;
+  const double s = (r - std::floor(r + 1e-9)) * half;
+  return s < 1e-9 * dx ? 0.0 : s;
 }
 
 struct SymmetryCut {

@@ -3,6 +3,7 @@
 // it (a body loop only with [[body]], outflow compaction only with [[outflow]], the wall loop
 // only with analytic walls, density diffusion only with physics.delta > 0), and sphrun's log
 // lists the modules, active and inactive (one line each: "active: ...", "inactive: ...").
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
                           b.free[up_axis<D>()] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
   add("rigid bodies", !sim.bodies.empty(), fmt::format("{} ({} particles): {}", sim.bodies.size(), nbody, bodies));
   add("gates", gates > 0, fmt::format("{} (removed at t = 0)", gates));
+  const char* axes[] = {"x", "y", "z"};
+  add("symmetry plane", sim.prm.mirror.on(),
+      fmt::format("{} = {:g} (the side below simulated, ghosts beyond; forces of a part with its mirror image)",
+                  axes[std::max(0, sim.prm.mirror.axis)], sim.prm.mirror.at));
   add("outflow", !opt.outflow.empty(), fmt::format("{} region(s)", opt.outflow.size()));
   std::size_t force = 0, probe = 0, gauge = 0, pressure = 0;
   for (const ParamSet& e : in.list("monitor")) {

@@ -6,7 +6,8 @@
 #            script), house (pipelines/houses/houses.toml, traditional design)
 #   variant  base; hdx1.3 (h/dx = 1.3: h kept, dx = h/1.3); wendland (Wendland C2 kernel);
 #            cfl0.125, cfl0.5 (time.cfl); particles (the tank's bed and end walls as boundary
-#            particles instead of analytic planes, sol2d only); delta0.1 (delta-SPH on)
+#            particles instead of analytic planes, sol2d only); delta0.1 (delta-SPH on); sym (house
+#            only: half the flume about its centreline y = 0.2, mirror ghosts)
 # Writes OUT_DIR/row.csv (the columns of HEADER below; wall_s and cpu_s from /usr/bin/time -v: on a
 # shared machine the wall time includes waiting for a core, the CPU time does not) and keeps the tools' outputs beside it;
 # the frames are deleted after the analysis unless CONV_KEEP_FRAMES=1. A run that blows up
@@ -34,6 +35,9 @@ case $variant in
   delta0.1) sets+=(--set physics.delta=0.1) ;;
   dummy) sets+=(--set 'physics.boundary="dummy"') ;;               # pipelines/boundary/README.md
   analytic) sets+=(--set 'body[0].representation="analytic"') ;;   # the block as analytic faces
+  sym)                                                               # half the flume, mirror ghosts
+    [ "$cas" = house ] || { echo "run_case: variant 'sym' is for house only" >&2; exit 2; }
+    sets+=(--set 'domain.symmetry_axis="y"' --set domain.symmetry_at=0.2) ;;
   particles)
     [ "$cas" = sol2d ] || { echo "run_case: variant 'particles' is for sol2d only" >&2; exit 2; }
     sets+=(--set 'wall[0].type="patch"' --set 'wall[0].representation="particles"' --set 'wall[0].edges=[[3.0, 0]]'

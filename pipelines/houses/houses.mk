@@ -1,6 +1,7 @@
 # Section 6: solitary-wave impact on the three house designs (the main job).
 #   make -f Makefile.cases houses            quick resolution (h = 0.02 m)
-#   make -f Makefile.cases houses RES=paper  the paper's h = 0.01 m
+#   make -f Makefile.cases houses RES=paper  the paper's h = 0.01 m and whole flume
+#   make -f Makefile.cases houses SYM=full   the whole flume at the quick h (default: half, SYM=half)
 # The three designs are independent targets (houses-traditional, houses-original,
 # houses-modified): `make -j3` runs them side by side.
 # Measured on 2 shared cores (this session): quick resolution, all three designs with -j2, 3 min
@@ -10,6 +11,13 @@ RES      ?= quick
 HOUSE_H_quick = 0.02
 HOUSE_H_paper = 0.01
 HOUSE_H   = $(HOUSE_H_$(RES))
+# SYM=half: half the flume about its centreline y = 0.2, with mirror ghosts ([domain] symmetry_axis;
+# the scene is symmetric); SYM=full: the whole flume, as the paper (the default of RES=paper).
+SYM_quick = half
+SYM_paper = full
+SYM      ?= $(SYM_$(RES))
+SYM_SET_half = --set domain.symmetry_axis=\"y\" --set domain.symmetry_at=0.2
+SYM_SET_full =
 DESIGNS   = traditional original modified
 HOUSE_THREADS ?= 1
 ENSEMBLE_N ?= 4
@@ -20,9 +28,10 @@ ENSEMBLE_N ?= 4
 
 $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
 	@test -n "$(HOUSE_H)" || { echo "RES must be quick or paper"; exit 2; }
+	@case "$(SYM)" in half|full) ;; *) echo "SYM must be half or full"; exit 2;; esac
 	@mkdir -p $(@D)
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
-	  --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
+	  $(SYM_SET_$(SYM)) --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
 	@touch $@
 

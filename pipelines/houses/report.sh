@@ -57,6 +57,12 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   first=${DESIGNS%% *}
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
   echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
+  sym=$(grep -o "symmetry plane [a-z] = [0-9.]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 || true)
+  if [ -n "$sym" ]; then
+    echo "Domain: half the flume, ${sym} (mirror ghosts; the forces are those of the whole house, each part with its mirror image)."
+  else
+    echo "Domain: the whole flume."
+  fi
   for d in $DESIGNS; do  # sphgeom's warnings: a room the fluid cannot enter at this h (opening_check.hpp)
     [ -f "$HO/$d/sphgeom.err" ] || continue
     { grep -o "warning: mesh .*" "$HO/$d/sphgeom.err" || true; } | sed "s|^warning: |**$d**: |" | while read -r w; do echo; echo "$w"; echo; done

@@ -83,7 +83,7 @@ TEST(SymmetryCut, ShiftsTheLatticeOntoThePlane) {
     const double k = (0.2 - half.particles.x[1][i]) / (0.5 * dx);
     EXPECT_NEAR(k, std::round(k), 1e-6) << "y = " << half.particles.x[1][i];
   }
-  EXPECT_NEAR(sph::lattice_shift(0.0, 0.2, 0.015), 0.2 - 0.0075 * 27, 1e-12);
+  EXPECT_NEAR(sph::lattice_shift(0.0, 0.2, 0.015), 0.2 - 0.0075 * 26, 1e-12);  // toward the plane
   EXPECT_DOUBLE_EQ(sph::lattice_shift(0.0, 0.2, 0.02), 0.0);
 }
 
