@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "analysis/block_motion.hpp"
+#include "analysis/force_spectrum.hpp"
 #include "analysis/free_surface.hpp"
 #include "analysis/solitary_wave.hpp"
 #include "analysis/surge_front.hpp"
@@ -156,6 +157,55 @@ int block_csv(const std::string& run_dir, const std::string& out, const std::str
   return 0;
 }
 
+// The amplitude spectrum of one column of a monitor CSV (analysis/force_spectrum.hpp), as CSV
+// (freq_Hz, amplitude), and on stdout the energy above f_cut and the raw / w-averaged peak ratio.
+int spectrum_csv(const std::string& in, const std::string& out, const std::string& column, double t0, double t1,
+                 double f_cut, double w) {
+  sph::check_series_csv(in);
+  std::ifstream f(in);
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::string> cols;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) cols.push_back(line);
+  const auto it = std::find(cols.begin(), cols.end(), column);
+  if (it == cols.end() || it == cols.begin()) {
+    std::string allowed;
+    for (std::size_t k = 1; k < cols.size(); ++k) allowed += (k > 1 ? ", " : "") + cols[k];
+    throw sph::InputError(fmt::format("{}: no column '{}'; allowed: {}", in, column, allowed));
+  }
+  const std::size_t c = static_cast<std::size_t>(it - cols.begin());
+  std::vector<double> t, v;
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream ss(line); std::getline(ss, line, ',');) cells.push_back(line);
+    const double ti = std::stod(cells.at(0)), vi = std::stod(cells.at(c));
+    if (ti < t0 || ti > t1 || !std::isfinite(vi)) continue;
+    t.push_back(ti);
+    v.push_back(vi);
+  }
+  if (t.size() < 8)
+    throw sph::InputError(fmt::format("{}: {} samples of '{}' in [{:g}, {:g}] s; allowed: 8 or more", in, t.size(),
+                                      column, t0, t1));
+  const sph::Spectrum s = sph::force_spectrum(t, v);
+  std::ostringstream o;
+  o << "freq_Hz,amplitude\n";
+  for (std::size_t k = 0; k < s.amplitude.size(); ++k) o << fmt::format("{:.6g},{:.6e}\n", k * s.df, s.amplitude[k]);
+  sph::write_text_file(out, o.str());
+  double raw = -1e300, avg = -1e300;  // the peak of the samples and of their centred w-average
+  for (std::size_t i = 0, lo = 0, hi = 0; i < t.size(); ++i) {
+    raw = std::max(raw, v[i]);
+    while (lo < t.size() && t[lo] < t[i] - w / 2) ++lo;
+    while (hi + 1 < t.size() && t[hi + 1] <= t[i] + w / 2) ++hi;
+    double sum = 0;
+    for (std::size_t k = lo; k <= hi; ++k) sum += v[k];
+    avg = std::max(avg, sum / static_cast<double>(hi - lo + 1));
+  }
+  std::cout << fmt::format("spectrum: {} samples resampled at dt = {:.3g} s, df = {:.3g} Hz; energy above {:g} Hz: "
+                           "{:.1f} %; peak raw {:.4g}, of the {:g} s average {:.4g} (ratio {:.2f})\n",
+                           s.samples, s.dt, s.df, f_cut, 100 * s.energy_above(f_cut), raw, w, avg, raw / avg);
+  return 0;
+}
+
 // The monitor CSVs of a run (RUN/monitors/*.csv): rows, time range and columns of each.
 int list_monitors(const std::string& run_dir) {
   namespace fs = std::filesystem;
@@ -257,6 +307,19 @@ int main(int argc, char** argv) {
   block->add_option("--length", blen, "block length L [m]")->capture_default_str();
   block->add_option("--rho0", brho, "water density [kg/m^3]")->capture_default_str();
   block->add_option("--g", gravity, "gravitational acceleration [m/s^2]")->capture_default_str();
+  std::string spec_in, spec_col;
+  double spec_t0 = -1e300, spec_t1 = 1e300, spec_cut = 50.0, spec_w = 0.02;
+  auto* spectrum = app.add_subcommand("spectrum", "amplitude spectrum of one column of a monitor CSV (e.g. a force "
+                                                  "sampled every step), as CSV (freq_Hz, amplitude); prints the energy "
+                                                  "above a cut frequency and the raw / averaged peak ratio");
+  spectrum->add_option("csv", spec_in, "monitor CSV (RUN/monitors/NAME.csv)")->required();
+  spectrum->add_option("-o,--output", out, "CSV file to write")->required();
+  spectrum->add_option("--column", spec_col, "column name, e.g. Fx_N")->required();
+  spectrum->add_option("--t0", spec_t0, "first time [s]");
+  spectrum->add_option("--t1", spec_t1, "last time [s]");
+  spectrum->add_option("--cut", spec_cut, "cut frequency [Hz] for the energy above it")->capture_default_str();
+  spectrum->add_option("--average", spec_w, "width [s] of the centred moving average for the peak ratio")
+      ->capture_default_str();
   std::string mon_run;
   auto* monitors = app.add_subcommand("monitors", "list the monitor CSVs of a run (RUN/monitors/NAME.csv, already "
                                                   "the export format): rows, first and last time, columns");
@@ -305,6 +368,7 @@ int main(int argc, char** argv) {
     if (*surface) sph::check_output_file(out, sph::OutputKind::Csv, {surf_frame});
     if (*front) sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(front_run));
     if (*block) sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(block_run));
+    if (*spectrum) sph::check_output_file(out, sph::OutputKind::Csv, {spec_in});
     if (*wave) {
       sph::check_output_file(out, sph::OutputKind::Csv, run_inputs(wave_run));
       sph::check_output_file(wave_summary, sph::OutputKind::Csv, run_inputs(wave_run));
@@ -313,6 +377,7 @@ int main(int argc, char** argv) {
     }
     if (*csv) return frame_csv(in, out);
     if (*monitors) return list_monitors(mon_run);
+    if (*spectrum) return spectrum_csv(spec_in, out, spec_col, spec_t0, spec_t1, spec_cut, spec_w);
     if (*check) return check_run(check_dir);
     if (*front) return front_csv(front_run, out, width, layer, gravity);
     if (*block) return block_csv(block_run, out, block_name, depth, gravity, bmass, bwidth, blen, brho);

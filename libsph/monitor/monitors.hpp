@@ -13,6 +13,7 @@
 
 #include "io/csv_series.hpp"
 #include "monitor/force_monitor.hpp"
+#include "monitor/pressure_panel.hpp"
 #include "monitor/surface_pressure.hpp"
 #include "monitor/velocity_probe.hpp"
 #include "monitor/water_gauge.hpp"
@@ -192,6 +193,55 @@ class PressureMonitor final : public PointMonitor<D> {
   }
 };
 
+// The force of the pressure on a panel (pressure_panel.hpp), with the fraction of its points wet.
+template <int D>
+class PanelMonitor final : public PointMonitor<D> {
+ public:
+  PanelMonitor(const std::string& name, const Panel<D>& panel, double interval, const std::string& path, bool append)
+      : PointMonitor<D>(name, panel.corner, interval, path,
+                        D == 2 ? "time_s,Fx_N_per_m,Fy_N_per_m,wet_fraction" : "time_s,Fx_N,Fy_N,Fz_N,wet_fraction",
+                        append),
+        panel_(panel) {}
+  std::string describe() const override {
+    return fmt::format("monitor '{}': pressure force on a panel of {:.3g} m{} from {} ({} points)", this->name_,
+                       panel_.area(), D == 2 ? "" : "^2", this->where(), D == 2 ? panel_.samples : panel_.samples * panel_.samples);
+  }
+
+ private:
+  std::vector<double> values(const SolverState<D>& s) const override {
+    const Particles<D>& P = s.prm.mirror.on() ? (this->scratch_ = with_ghosts<D>(s.P, s.prm.mirror, 4.0 * s.prm.h)) : s.P;
+    const bool walls = s.prm.boundary == BoundaryKind::Dummy;
+    const PanelForce<D> f = visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
+      return panel_force<D>(P, W, s.prm.h, s.prm.g, panel_, walls, s.prm.mirror);
+    });
+    std::vector<double> v(f.force.data(), f.force.data() + D);
+    v.push_back(f.wet);
+    return v;
+  }
+  Panel<D> panel_;
+};
+
+// The panel of a [[monitor]] type = "panel": point, edges, normal, samples.
+template <int D>
+Panel<D> monitor_panel(const ParamSet& m) {
+  Panel<D> p;
+  p.corner = m.vec<D>("point");
+  const auto e = m.has("edges") ? m.vec_list<D>("edges") : std::vector<Vec<D>>{};
+  if (static_cast<int>(e.size()) != D - 1)
+    throw InputError(fmt::format("{}: a panel in {}D needs {} edge vector(s) in 'edges', got {}", m.where("type"), D,
+                                 D - 1, e.size()));
+  for (int k = 0; k < D - 1; ++k) p.edges[k] = e[k];
+  if (!(p.area() > 0)) throw InputError(m.where("edges") + ": the panel's edges span no area");
+  const Vec<D> n = m.has("normal") ? m.vec<D>("normal") : Vec<D>::Zero();
+  if (n.norm() < 1e-12) throw InputError(m.where("type") + ": a panel needs 'normal', pointing into the fluid (not zero)");
+  p.normal = n.normalized();
+  for (const auto& ed : e)
+    if (std::abs(ed.normalized().dot(p.normal)) > 1e-6)
+      throw InputError(m.where("normal") + ": the normal must be perpendicular to the panel's edges");
+  p.samples = static_cast<int>(m.integer("samples"));
+  return p;
+}
+
 // The monitors of a case, writing to dir/NAME.csv (append: going on with the files of a
 // restarted run). A probe or gauge with interval 0 samples at out_interval. Throws InputError
 // naming the monitor for a probe or gauge without a 'point'.
@@ -213,7 +263,9 @@ std::vector<std::unique_ptr<Monitor<D>>> make_monitors(const CaseInput& in, cons
                                    "coordinates)", m.where("type"), name, type, D));
     const double interval = m.real("interval") > 0 ? m.real("interval") : out_interval;
     const Vec<D> p = m.vec<D>("point");
-    if (type == "probe")
+    if (type == "panel")
+      out.push_back(std::make_unique<PanelMonitor<D>>(name, monitor_panel<D>(m), interval, path, append));
+    else if (type == "probe")
       out.push_back(std::make_unique<ProbeMonitor<D>>(name, p, interval, path, append));
     else if (type == "pressure")
       out.push_back(std::make_unique<PressureMonitor<D>>(name, p, interval, path, append));

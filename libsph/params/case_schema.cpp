@@ -153,17 +153,22 @@ Schema build() {
       "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]), a water-level gauge "
       "(time_s,eta_m) or a surface pressure gauge (time_s,p_Pa). A point monitor with nothing near writes nan.", {
       name(Geometry, "name", NameUse::Unique, "", "file name of the monitor (RUN/monitors/NAME.csv)", true),
-      choice(Geometry, "type", "force", {"force", "probe", "gauge", "pressure"},
+      choice(Geometry, "type", "force", {"force", "probe", "gauge", "pressure", "panel"},
              "force: fluid force on the boundary groups matching 'tag'; probe: fluid velocity at 'point', "
              "kernel-interpolated with Shepard normalisation over the fluid within 2h; gauge: free-surface "
              "height above the horizontal position of 'point' (fluid fraction 0.5, as sphpost surface); pressure: "
              "the pressure at 'point' on a wall, Shepard-interpolated over the dummy wall particles within 2h "
-             "(boundary = \"dummy\"), or over the fluid (boundary = \"repulsive\", whose walls carry none)"),
+             "(boundary = \"dummy\"), or over the fluid (boundary = \"repulsive\", whose walls carry none); "
+             "panel: the force of the pressure on a surface (time_s,Fx_N,...,wet_fraction), -sum p A n over "
+             "'samples' points per edge of the panel from 'point' along 'edges', 'normal' toward the fluid"),
       name(Geometry, "tag", NameUse::Pattern, "",
            "force only: boundary group name; a trailing * matches every group starting with the rest "
            "(e.g. \"front_*\")"),
       vec(Geometry, "point", "m", "probe, gauge and pressure (required there): the sampling point; a gauge uses its horizontal "
                         "coordinates only", false, ""),
+      vec_list(Geometry, "edges", "m", "panel only (required there): dim-1 edge vectors from 'point' spanning it", false),
+      vec(Geometry, "normal", "-", "panel only (required there): its normal, pointing into the fluid", false, ""),
+      integer(Geometry, "samples", 8, 1, 200, "panel only: sample points per edge (samples^(dim-1) in all)"),
       real(Geometry, "interval", "s", 0.0, 0.0, 1e6,
            "time between samples; 0 = every step for a force monitor, the output interval for a probe or "
            "gauge (each sample of those loops over all fluid particles)"),

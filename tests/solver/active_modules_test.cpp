@@ -100,5 +100,5 @@ TEST(ActiveModules, EveryModuleOfAScene) {
   // the two log lines
   const std::string log = sph::format_active_modules(sph::active_modules(*c.sim, c.in, c.opt));
   EXPECT_EQ(log.substr(0, 8), "active: ");
-  EXPECT_NE(log.find("\ninactive: rigid bodies, damping phase"), std::string::npos) << log;
+  EXPECT_NE(log.find("\ninactive: rigid bodies, symmetry plane, damping phase"), std::string::npos) << log;
 }
