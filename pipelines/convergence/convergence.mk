@@ -17,12 +17,14 @@ CONV_HOUSE_H = 0.03 0.02 0.015               # house (traditional design) series
 CONV_VAR_H   = 0.01                           # the option variants of the 2D solitary case
 CONV_3D_H    = 0.02                           # 2D against 3D (solitary)
 CONV_HVAR_H  = 0.02                           # delta-SPH on the house (force noise)
+CONV_HSYM_H  = 0.02 0.015 0.01 0.0075         # house, half the flume (symmetry plane): half the cost
 else
 CONV_SOL_H   = 0.04 0.03 0.02
 CONV_HOUSE_H = 0.05 0.04 0.03
 CONV_VAR_H   = 0.03
 CONV_3D_H    = 0.04
 CONV_HVAR_H  = 0.05
+CONV_HSYM_H  = 0.05 0.04 0.03
 endif
 CONV_VARIANTS = hdx1.3 wendland cfl0.125 cfl0.5 particles delta0.1 analytic
 # the 2D solitary series with both boundary models (dummy: pipelines/boundary/README.md)
@@ -30,6 +32,7 @@ CONV_RUNS = $(foreach h,$(CONV_SOL_H),sol2d_base_h$(h) sol2d_dummy_h$(h)) \
             $(foreach v,$(CONV_VARIANTS),sol2d_$(v)_h$(CONV_VAR_H)) \
             $(foreach h,$(CONV_3D_H),sol3d_base_h$(h) $(if $(filter $(h),$(CONV_SOL_H)),,sol2d_base_h$(h))) \
             $(foreach h,$(CONV_HOUSE_H),house_base_h$(h)) \
+            $(foreach h,$(CONV_HSYM_H),house_sym_h$(h)) \
             house_delta0.1_h$(CONV_HVAR_H)
 CONV_ROWS = $(foreach r,$(sort $(CONV_RUNS)),$(CV)/runs/$(r)/row.csv)
 .PHONY: convergence

@@ -13,7 +13,7 @@
 # the frames are deleted after the analysis unless CONV_KEEP_FRAMES=1. A run that blows up
 # gives a row with status "blowup" (its error in OUT_DIR/run/run.log) and does not fail the make.
 set -euo pipefail
-HEADER="name,case,variant,dim,h_m,particles,fluid,damping_steps,steps,wall_s,cpu_s,peak_mem_mb,est_particles,est_steps,est_mem_mb,est_wall_s,A_over_d,A_over_d_paper,A_over_d_eq12,V_rms_eq11,profile_rms_over_A,block_force_noise,front_peak_N,front_raw_peak_N,front_noise,status"
+HEADER="name,case,variant,dim,h_m,particles,fluid,damping_steps,steps,wall_s,cpu_s,peak_mem_mb,est_particles,est_steps,est_mem_mb,est_wall_s,A_over_d,A_over_d_paper,A_over_d_eq12,V_rms_eq11,profile_rms_over_A,block_force_noise,front_peak_N,front_raw_peak_N,front_noise,roof_peak_N,roof_noise,lift_lag_s,status"
 [ "${1:-}" = "--header" ] && { echo "$HEADER"; exit 0; }
 name=$1; dir=$2; BIN=$3; threads=${4:-1}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -43,7 +43,7 @@ case $variant in
     sets+=(--set 'wall[0].type="patch"' --set 'wall[0].representation="particles"' --set 'wall[0].edges=[[3.0, 0]]'
            --set 'wall[1].type="patch"' --set 'wall[1].representation="particles"' --set 'wall[1].edges=[[0, 1.0]]'
            --set 'wall[2].type="patch"' --set 'wall[2].representation="particles"' --set 'wall[2].edges=[[0, 1.0]]') ;;
-  *) echo "run_case: unknown variant '$variant' in '$name'; allowed: base, hdx1.3, wendland, cfl0.125, cfl0.5, particles, delta0.1, dummy, analytic" >&2
+  *) echo "run_case: unknown variant '$variant' in '$name'; allowed: base, hdx1.3, wendland, cfl0.125, cfl0.5, particles, delta0.1, dummy, analytic, sym" >&2
      exit 2 ;;
 esac
 
@@ -71,7 +71,7 @@ particles=$(grep -m1 '^active:' "$log" | awk -v f="$fluid" '{ n = f
 dsteps=$(grep -oE '^damping phase: [0-9.]+ s in [0-9]+ steps' "$log" | grep -oE '[0-9]+ steps' | grep -oE '[0-9]+' || echo 0)
 steps=$(grep -oE '^done: [0-9]+ steps' "$log" | grep -oE '[0-9]+' || echo nan)
 
-Ad=nan; Ad_paper=0.48; Ad_eq12=nan; Vrms=nan; prof=nan; bnoise=nan; fpeak=nan; fraw=nan; fnoise=nan
+Ad=nan; Ad_paper=0.48; Ad_eq12=nan; Vrms=nan; prof=nan; bnoise=nan; fpeak=nan; fraw=nan; fnoise=nan; rpeak=nan; rnoise=nan; lag=nan
 if [ $status = ok ] && [ $kind = solitary ]; then
   y=(); [ $dim = 3 ] && y=(--y 0.2)
   # Table 1 and eq. (12) (M/W = 38.2 / 0.4 kg/m, L = 0.3 m, d = 0.21 m)
@@ -99,9 +99,12 @@ if [ $status = ok ] && [ $kind = solitary ]; then
   read -r _ _ _ _ bnoise _ < <(awk -F, -v c="$col" -v w=0.02 -v t0=0 -v t1="${tstop:-1e30}" -f pipelines/houses/force_peak.awk "$dir/run/bodies.csv")
 fi
 if [ $status = ok ] && [ $kind = house ]; then
-  read -r fpeak _ fraw _ fnoise _ < <(awk -F, -v c=2 -v w=0.02 -f pipelines/houses/force_peak.awk "$dir/run/monitors/front_wall.csv")
+  read -r fpeak _ fraw _ fnoise frise < <(awk -F, -v c=2 -v w=0.02 -f pipelines/houses/force_peak.awk "$dir/run/monitors/front_wall.csv")
+  # the uplift on the roof, and how long after the horizontal force it rises (issue 21.7: paper ~0.1 s)
+  read -r rpeak _ _ _ rnoise rrise < <(awk -F, -v c=4 -v w=0.02 -f pipelines/houses/force_peak.awk "$dir/run/monitors/roof.csv")
+  lag=$(awk -v a="$frise" -v b="$rrise" 'BEGIN { printf "%.4f", b - a }')
 fi
 [ "${CONV_KEEP_FRAMES:-0}" = 1 ] || rm -rf "$dir/run/frames"
 
-echo "$name,$cas,$variant,$dim,$h,$particles,$fluid,$dsteps,$steps,$wall,$cpu,$mem,$est_particles,$est_steps,$est_mem,$est_wall,$Ad,$Ad_paper,$Ad_eq12,$Vrms,$prof,$bnoise,$fpeak,$fraw,$fnoise,$status" > "$dir/row.csv"
+echo "$name,$cas,$variant,$dim,$h,$particles,$fluid,$dsteps,$steps,$wall,$cpu,$mem,$est_particles,$est_steps,$est_mem,$est_wall,$Ad,$Ad_paper,$Ad_eq12,$Vrms,$prof,$bnoise,$fpeak,$fraw,$fnoise,$rpeak,$rnoise,$lag,$status" > "$dir/row.csv"
 cat "$dir/row.csv"

@@ -61,6 +61,7 @@ richardson() {  # name < "h value" lines, finest first
   series sol2d base "$cAd" | richardson A_over_d_sol2d
   series sol2d dummy "$cAd" | richardson A_over_d_sol2d_dummy
   series house base "$cF" | richardson front_peak_N_house
+  series house sym "$cF" | richardson front_peak_N_house_sym
 } > "$CV/richardson.csv"
 ref_Ad=$(awk -F, '$1 == "A_over_d_sol2d" && $2 == "extrapolation" && $10 != "" { print $10 }' "$CV/richardson.csv")
 ref_F=$(awk -F, '$1 == "front_peak_N_house" && $2 == "extrapolation" && $10 != "" { print $10 }' "$CV/richardson.csv")
