@@ -11,7 +11,10 @@
 #include <fmt/format.h>
 
 #include "crop.hpp"
+#include "absorber_check.hpp"
 #include "box_faces.hpp"
+#include "initial_solitary_wave.hpp"
+#include "body/motion_from_case.hpp"
 #include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
 #include "opening_check.hpp"
@@ -183,6 +186,7 @@ struct Builder {
   }
 
   std::vector<RigidBody<D>> bodies;
+  std::vector<MotionTable> body_tables;  // of a motion = "table" (empty for the others)
   std::vector<std::pair<Vec<D>, std::int32_t>> body_pts;  // body particles (kept apart: kind Body)
 
   // Rigid bodies (Section 2.3): boxes of boundary particles, kept out of the fluid like solids.
@@ -205,7 +209,9 @@ struct Builder {
       b.pos = lo;
       b.floor = e.real("floor");
       b.stop_gap = e.real("stop_gap") > 0 ? e.real("stop_gap") : two_h;
-      if (lo[up_axis<D>()] - b.floor < b.stop_gap)
+      body_tables.push_back(body_motion_table(e));  // a prescribed motion (body/motion_from_case.hpp)
+      b.motion = motion_from_case<D>(e, body_tables.back(), g);
+      if (!b.motion && lo[up_axis<D>()] - b.floor < b.stop_gap)
         throw InputError(fmt::format("{}: the body's bottom is already within stop_gap = {:g} m of the floor",
                                      e.where("min"), b.stop_gap));
       bodies.push_back(b);
@@ -424,6 +430,7 @@ struct Builder {
     check_bodies<D>(in);
     check_monitor_points<D>(in);
     check_outflows<D>(in);
+    check_absorbers<D>(in);
     check_memory();
     add_walls();
     add_boxes();
@@ -457,6 +464,7 @@ struct Builder {
     const auto lattice = make_lattice<D>(kind, dx);
     struct FluidBox {
       Vec<D> lo, hi, vel;
+      InitialSolitaryWave<D> wave;  // wave = "solitary" (initial_solitary_wave.hpp)
     };
     std::vector<FluidBox> boxes;
     std::vector<Vec<D>> fpts;
@@ -471,6 +479,10 @@ struct Builder {
                                        f.where("min"), str(lo), str(hi), str(dlo), str(dhi)));
       }
       const Vec<D> vel = f.has("velocity") ? f.vec<D>("velocity") : Vec<D>::Zero();
+      const InitialSolitaryWave<D> wave(f, g, dx);
+      if (wave.on && in["damping"].flag("enabled"))
+        warnings.push_back(f.where("wave") + ": warning: the damping phase (damping.enabled = true) would take the "
+                                             "wave's velocity away before t = 0; set damping.enabled = false");
       max_height = std::max(max_height, hi[up_axis<D>()] - lo[up_axis<D>()]);
       std::size_t kept = 0;
       // the square lattice starts at min (its first row off a wall through min is at dx = r0); the
@@ -478,9 +490,10 @@ struct Builder {
       // the walls has whole rows at r0 from them rather than a gap of up to 2 dx
       // with dummy walls, cell-centred: the rows at dx/2 inside the box's faces
       const Vec<D> origin = dummy ? Vec<D>(lo.array() + 0.5 * dx) : kind == LatticeKind::Square ? lo : Vec<D>(lo.array() + r0);
-      const Vec<D> top = dummy ? Vec<D>(hi.array() - 0.5 * dx) : hi;
+      Vec<D> top = dummy ? Vec<D>(hi.array() - 0.5 * dx) : hi;
+      top[up_axis<D>()] = wave.top(top[up_axis<D>()]);
       for (const auto& p : lattice_points<D>(origin, top, lattice)) {
-        if (!clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
+        if (!wave.holds(p) || !clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
         ++kept;
@@ -489,7 +502,7 @@ struct Builder {
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within {:g} m of a "
                                      "boundary are removed", f.where("min"), dummy ? 0.5 * dx : r0));
       check_wall_gaps(f, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()), kind);
-      boxes.push_back({lo, hi, vel});
+      boxes.push_back({lo, hi, vel, wave});
     }
     // overlapping fluid boxes: keep the first particle at a site
     const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
@@ -516,12 +529,14 @@ struct Builder {
     auto& P = cd.particles;
     for (auto k : fkeep) {
       const FluidBox& b = boxes[fsrc[k]];
-      const double rho = hydro ? rho0 + rho0 * g * (b.hi[up_axis<D>()] - fpts[k][up_axis<D>()]) / (c * c) : rho0;
-      P.push(fpts[k], b.vel, mass, rho, Kind::Fluid, -1);
+      const double surf = b.wave.surface(fpts[k], b.hi[up_axis<D>()]);
+      const double rho = hydro ? rho0 + rho0 * g * (surf - fpts[k][up_axis<D>()]) / (c * c) : rho0;
+      P.push(fpts[k], Vec<D>(b.vel + b.wave.velocity(fpts[k])), mass, rho, Kind::Fluid, -1);
     }
     for (std::size_t k = 0; k < bp.size(); ++k)
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
     cd.bodies = bodies;
+    cd.body_tables = body_tables;
     const CropResult<D> cr = crop(cd, dom);
     if (sum) {
       summarize(cd, *sum);

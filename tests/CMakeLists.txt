@@ -62,5 +62,9 @@ add_test(NAME pipelines.install_deps_conflict
 # (exit 77) where apt cannot fetch it or xvfb-run is missing
 add_test(NAME pipelines.paraview_house_view
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/paraview_view_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view PROPERTIES LABELS pipelines)
+# pipelines/wavemaker's analyses (two-gauge separation, a gauge's solitary wave) on synthetic records
+add_test(NAME pipelines.wavemaker_analysis
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/wavemaker_analysis_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view pipelines.wavemaker_analysis
+                     PROPERTIES LABELS pipelines)
 set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include "body/motion_from_case.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint_list.hpp"
 #include "io/output_error.hpp"
@@ -129,6 +130,7 @@ int run_dim(const Cli& cli, bool& writing) {
     sph::apply_override(in, schema, s);
   }
   sph::check_ordered_pairs(in);  // e.g. damping.min_time <= max_time, after the --set values
+  sph::attach_body_motions<D>(in, cd.body_tables, cd.bodies);  // prescribed motions (body/motion_from_case.hpp)
   return run<D>(cli, in, std::move(cd), writing);
 }
 

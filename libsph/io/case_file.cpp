@@ -1,5 +1,7 @@
 #include "io/case_file.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "io/hdf5_file.hpp"
@@ -98,6 +100,13 @@ void write_case_file(const std::string& path, const CaseData<D>& c, const CaseIn
     f.write("/bodies/pos", bpos, D);
     f.write("/bodies/floor", bfloor);
     f.write("/bodies/stop_gap", bgap);
+    for (std::size_t k = 0; k < c.body_tables.size(); ++k) {
+      const MotionTable& t = c.body_tables[k];
+      if (t.t.empty()) continue;
+      std::vector<double> rows;
+      for (std::size_t r = 0; r < t.t.size(); ++r) rows.insert(rows.end(), {t.t[r], t.s[r]});
+      f.write(fmt::format("/bodies/table_{}", k), rows, 2);
+    }
     f.write("/tags", c.tags);
     f.group("/parameters");
     for (const auto& s : schema.sections) {
@@ -221,6 +230,19 @@ CaseData<D> read_case_file(const std::string& path) {
         b.pos[d] = bpos[k * D + d];
       }
       c.bodies.push_back(b);
+      MotionTable t;
+      if (const std::string name = fmt::format("/bodies/table_{}", k); f.exists(name)) {
+        const auto rows = f.read_double(name);
+        if (rows.size() % 2 != 0) throw InputError(fmt::format("{}: {} is not a list of (t, s) rows", path, name));
+        for (std::size_t r = 0; r + 1 < rows.size(); r += 2) {
+          if (!std::isfinite(rows[r]) || !std::isfinite(rows[r + 1]) || (!t.t.empty() && !(rows[r] > t.t.back())))
+            throw InputError(fmt::format("{}: {} row {}: not finite or time not increasing", path, name, r / 2));
+          t.t.push_back(rows[r]);
+          t.s.push_back(rows[r + 1]);
+        }
+        if (t.t.size() < 2) throw InputError(fmt::format("{}: {} has fewer than 2 rows", path, name));
+      }
+      c.body_tables.push_back(t);
     }
   }
   c.tags = f.read_strings("/tags");

@@ -5,11 +5,13 @@
 //   /particles/{x,v} (N x dim), /particles/{rho,mass} (N), /particles/{id,kind,tag}
 //   /walls/{type,active,gate} (uint8), /walls/{point,normal} (Nw x dim), /walls/edges (Nw x (dim-1)*dim), /walls/tag
 //   /bodies/{name (strings), tag, mass, free (N x dim uint8), pos (N x dim), floor, stop_gap}
+//   /bodies/table_K (rows x 2: t, s) for body K with motion = "table"
 //   /tags (strings); /parameters: attributes "<section>.<key>" and "<section>.<key>.unit"
 //   root attributes: dim, dx, r0, D (resolved values), source (TOML text), source_file, overrides, format
 #include <string>
 #include <vector>
 
+#include "body/motion_table.hpp"
 #include "body/rigid_body.hpp"
 #include "boundary/analytic_wall.hpp"
 #include "core/particles.hpp"
@@ -22,6 +24,7 @@ struct CaseData {
   Particles<D> particles;
   std::vector<AnalyticWall<D>> walls;
   std::vector<RigidBody<D>> bodies;
+  std::vector<MotionTable> body_tables;  // per body: its motion's table (empty unless motion = "table")
   std::vector<std::string> tags;
   std::string source, source_file;  // TOML text of the case and where it came from
   std::string overrides;            // "section.key=value" lines applied on top of the source

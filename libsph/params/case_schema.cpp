@@ -142,6 +142,17 @@ Schema build() {
       vec(Geometry, "max", "m", "upper corner"),
   }});
 
+  s.sections.push_back({"absorber", true,
+      "An absorbing (sponge) zone, e.g. at a flume's far end: in the box the fluid velocity is relaxed toward "
+      "zero after each step of the main phase, v *= exp(-rate (s/L)^2 dt), s the distance from the zone's "
+      "entrance along 'direction', L the box's length along it.", {
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
+      choice(Geometry, "direction", "+x", {"+x", "-x", "+y", "-y", "+z", "-z"},
+             "the direction the waves travel into the zone: no damping at its entrance, the full rate at the far end"),
+      real_pos(Geometry, "rate", "1/s", 10.0, 1e4, "the relaxation rate at the zone's far end"),
+  }});
+
   s.sections.push_back({"monitor", true,
       "A monitor written to RUN/monitors/NAME.csv: the force of eq. (8) on a boundary group "
       "(time_s,Fx_N[,...]), a velocity probe (time_s,vx_m_s,vy_m_s[,vz_m_s]), a water-level gauge "
@@ -170,15 +181,37 @@ Schema build() {
 
   s.sections.push_back({"body", true,
       "A rigid body (Section 2.3): a box of boundary particles that moves under gravity and the fluid "
-      "force of eq. (8) by eq. (7); held fixed during the damping phase.", {
+      "force of eq. (8) by eq. (7), or by a prescribed motion (a wave maker's paddle); held fixed during the "
+      "damping phase.", {
       name(Geometry, "tag", NameUse::Unique, "body", "name of the body and of its boundary group"),
       vec(Geometry, "min", "m", "lower corner of the box"),
       vec(Geometry, "max", "m", "upper corner of the box"),
       real_pos(Geometry, "mass", "kg", 1.0, 1e9, "mass of the body (in 2D: over the width below)"),
       real_pos(Geometry, "width", "m", 1.0, 1e3,
                "2D only: the tank width W the mass is spread over; the 2D body has mass/width per metre"),
-      choice(Geometry, "motion", "vertical", {"vertical", "translation", "fixed"},
-             "allowed motion: vertical only (the paper's guide rails), any translation, or none"),
+      choice(Geometry, "motion", "vertical",
+             {"vertical", "translation", "fixed", "sine", "table", "piston_solitary", "piston_regular"},
+             "free motion under eq. (7): vertical only (the paper's guide rails), any translation, or none; or "
+             "prescribed from the release at t = 0 along 'axis' (the fluid force is logged, its work declared to the "
+             "stability guard): sine = amplitude sin(2 pi t / period); table = the offsets of a CSV file; "
+             "piston_solitary = Goring's (1978) piston trajectory for a solitary wave of wave_height in depth; "
+             "piston_regular = a piston for regular waves of wave_height and period in depth (first-order Biesel "
+             "stroke)"),
+      choice(Geometry, "axis", "x", {"x", "y", "z"}, "prescribed motions: the axis the body moves along"),
+      real(Geometry, "amplitude", "m", 0.0, 0.0, 1e3, "motion = \"sine\": the amplitude (required there)"),
+      real(Geometry, "period", "s", 0.0, 0.0, 1e4, "motion = \"sine\" and \"piston_regular\": the period (required there)"),
+      text(Geometry, "table", "",
+           "motion = \"table\": CSV file of rows t, s (time from the release in s, offset along 'axis' in m, "
+           "linear between rows, held after the last; times increasing; a header row of names and # comments "
+           "allowed; taken relative to the first row); relative to the case file's folder; kept in the case file"),
+      real(Geometry, "wave_height", "m", 0.0, 0.0, 1e3,
+           "motion = \"piston_solitary\" and \"piston_regular\": the wave height H (crest to trough; a solitary "
+           "wave's crest above still water), required there"),
+      real(Geometry, "depth", "m", 0.0, 0.0, 1e4,
+           "motion = \"piston_solitary\" and \"piston_regular\": the still-water depth d in front of the paddle, "
+           "required there"),
+      real(Geometry, "ramp_periods", "-", 2.0, 0.0, 100.0,
+           "motion = \"piston_regular\": the stroke grows smoothly from 0 over this many periods"),
       real(Geometry, "floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
       real(Geometry, "stop_gap", "m", 0.0, 0.0, 1e3,
            "the body stops when its bottom comes this close to the floor; 0 = 2h (the paper)"),
@@ -226,6 +259,13 @@ Schema build() {
       vec(Geometry, "min", "m", "lower corner"),
       vec(Geometry, "max", "m", "upper corner"),
       vec(Geometry, "velocity", "m/s", "initial velocity", false, ""),
+      choice(Geometry, "wave", "none", {"none", "solitary"},
+             "solitary: the box is the still water (depth d = its height) and starts as a solitary wave travelling "
+             "along +x: filled up to the surface of eq. (9), d + wave_height sech^2(k (x - crest)), with the "
+             "first-order velocity u = c eta / (d + eta), w = -z du/dx (c of eq. 10, z above the box's bottom); run it "
+             "without the damping phase (damping.enabled = false), which would take the wave's velocity away"),
+      real(Geometry, "wave_height", "m", 0.0, 0.0, 1e3, "wave = \"solitary\": the crest's height H above still water"),
+      real(Geometry, "crest", "m", 0.0, -1e6, 1e6, "wave = \"solitary\": the crest's x at t = 0"),
   }});
   return s;
 }

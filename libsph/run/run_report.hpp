@@ -39,6 +39,10 @@ RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulatio
                         r.damp_equilibrium ? "static equilibrium (damping.v_tol and a_tol met)"
                                            : "stopped at damping.max_time before static equilibrium"));
   log.say(guard.summary());
+  for (const auto& b : sim.bodies)  // the energy a wave maker fed in (the guard's budget counts it as input)
+    if (b.motion && b.motion->prescribed())
+      log.say(fmt::format("body '{}' ({}): work done on the fluid {:.6g} J{}", b.name, b.motion->name(), b.work_in,
+                          D == 2 ? "/m" : ""));
   if (!r.ok) {
     log.say_always("error: numerical blow-up: " + r.error);
     log.say_always("cause: " + guard.cause(sim));

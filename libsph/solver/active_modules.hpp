@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "body/body_motion.hpp"
 #include "params/case_input.hpp"
 #include "solver/runner.hpp"
 #include "solver/solver_state.hpp"
@@ -41,7 +42,9 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
   std::string bodies;
   for (const auto& b : sim.bodies)
     bodies += fmt::format("{}'{}' {:g} {} {}", bodies.empty() ? "" : ", ", b.name, b.mass, D == 2 ? "kg/m" : "kg",
-                          b.free[up_axis<D>()] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
+                          b.motion && b.motion->prescribed()
+                              ? fmt::format("prescribed ({})", b.motion->name())
+                              : b.free[up_axis<D>()] && !b.free[0] ? "vertical" : (b.free[0] ? "translation" : "fixed"));
   add("rigid bodies", !sim.bodies.empty(), fmt::format("{} ({} particles): {}", sim.bodies.size(), nbody, bodies));
   add("gates", gates > 0, fmt::format("{} (removed at t = 0)", gates));
   add("outflow", !opt.outflow.empty(), fmt::format("{} region(s)", opt.outflow.size()));
@@ -57,6 +60,7 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
   add("artificial viscosity", sim.prm.alpha > 0, fmt::format("alpha = {:g}", sim.prm.alpha));
   add("damping phase", opt.damping, fmt::format("alpha {:g}, {:g}-{:g} s", opt.damp_alpha, opt.damp_min, opt.damp_max));
   add("fixed time step", sim.prm.dt_fixed > 0, fmt::format("dt = {:g} s", sim.prm.dt_fixed));
+  add("absorbing zones", !opt.absorbers.empty(), fmt::format("{} zone(s)", opt.absorbers.size()));
   return m;
 }
 

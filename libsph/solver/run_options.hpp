@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "solver/absorbing_zone.hpp"
+
 namespace sph {
 
 struct RunOptions {
@@ -16,6 +18,7 @@ struct RunOptions {
   double damp_alpha{}, damp_min{}, damp_max{}, damp_vtol{}, damp_relax{};
   double damp_atol{};  // damping.a_tol: largest fluid acceleration at static equilibrium [m/s^2]; 0 = RMS speed only
   std::vector<std::pair<std::vector<double>, std::vector<double>>> outflow;  // [[outflow]] boxes (min, max)
+  std::vector<AbsorbingZone> absorbers;  // [[absorber]] zones (absorbing_zone.hpp)
   std::vector<std::string> fields;  // output.fields (x, id, kind always written)
   int compression{};                // output.compression: deflate level of the frames (0: none)
   std::int64_t checkpoint_steps{};  // checkpoint.every_steps: a checkpoint every this many steps; 0: none

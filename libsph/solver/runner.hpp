@@ -206,6 +206,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     double dt = sim.stable_dt();
     if (sim.time + dt > st.next_out) dt = std::max(st.next_out - sim.time, 1e-12);  // land on output times
     sim.step(dt);
+    if (!o.absorbers.empty()) absorb<D>(sim, o.absorbers, dt);
     if (!o.outflow.empty()) {
       double mass = 0;
       st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {

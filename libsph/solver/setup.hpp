@@ -57,6 +57,11 @@ inline RunOptions run_options(const CaseInput& in) {
   o.checkpoint_wall_s = 60.0 * in["checkpoint"].real("every_minutes");
   for (const auto& e : in.list("outflow"))
     o.outflow.emplace_back(e.get("min").vecs.at(0), e.get("max").vecs.at(0));
+  for (const auto& e : in.list("absorber")) {
+    const std::string& dir = e.str("direction");  // "+x", "-x", ...
+    o.absorbers.push_back({e.get("min").vecs.at(0), e.get("max").vecs.at(0), dir[1] - 'x', dir[0] == '+' ? 1 : -1,
+                           e.real("rate")});
+  }
   return o;
 }
 

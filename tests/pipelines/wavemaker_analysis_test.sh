@@ -1,0 +1,28 @@
+#!/bin/bash
+# The wave-maker pipeline's analyses on synthetic records with known answers:
+# two_gauge.awk separates a partial standing wave (incident height 0.02 m, reflected 0.006 m) at
+# two gauges a quarter wavelength apart; gauge_wave.awk reads a record of eq. (9) itself (height,
+# width and shape equal to the theory's; crest time where it was put).
+set -euo pipefail
+src=$1
+wm=$src/pipelines/wavemaker
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+awk -v f1="$tmp/g1.csv" -v f2="$tmp/g2.csv" 'BEGIN { k = 5.2; w = 2 * atan2(0, -1); print "t,eta" > f1; print "t,eta" > f2;
+  for (i = 0; i < 2000; i++) { t = i * 0.01;
+    printf "%.2f,%.7f\n", t, 0.2 + 0.01 * cos(w * t - k * 1.5) + 0.003 * cos(w * t + k * 1.5 + 0.7) >> f1;
+    printf "%.2f,%.7f\n", t, 0.2 + 0.01 * cos(w * t - k * 1.8) + 0.003 * cos(w * t + k * 1.8 + 0.7) >> f2 } }'
+read -r HI HR Kr h1 h2 < <(awk -v T=1 -v k=5.2 -v x1=1.5 -v x2=1.8 -v t1=10 -v t2=15 -f "$wm/two_gauge.awk" "$tmp/g1.csv" "$tmp/g2.csv")
+awk -v a="$HI" 'BEGIN { exit !(a > 0.0199 && a < 0.0201) }' || fail "incident height $HI, expected 0.02"
+awk -v a="$Kr" 'BEGIN { exit !(a > 0.299 && a < 0.301) }' || fail "reflection coefficient $Kr, expected 0.3"
+# eq. (9) at x = 1 m, H = 0.06 m, d = 0.2 m, crest at t = 1.5 s, level 0.203 m
+awk -v f="$tmp/sol.csv" 'BEGIN { H = 0.06; d = 0.2; k = sqrt(3 * H / (4 * d^3)); c = sqrt(9.8 * (d + H)); print "t,eta" > f;
+  for (i = 0; i < 400; i++) { t = i * 0.01; x = k * c * (t - 1.5); printf "%.2f,%.7f\n", t, 0.203 + H * 4 / (exp(x) + exp(-x))^2 >> f } }'
+read -r level A tc fw fwt rh ra tail < <(awk -v H=0.06 -v d=0.2 -v g=9.8 -v t_still=0.3 -f "$wm/gauge_wave.awk" "$tmp/sol.csv")
+awk -v a="$level" 'BEGIN { exit !(a > 0.2029 && a < 0.2032) }' || fail "still level $level, expected 0.203"
+awk -v a="$A" 'BEGIN { exit !(a > 0.0598 && a < 0.0601) }' || fail "height $A, expected 0.06"
+awk -v a="$tc" 'BEGIN { exit !(a > 1.495 && a < 1.505) }' || fail "crest time $tc, expected 1.5"
+awk -v a="$fw" -v b="$fwt" 'BEGIN { exit !(a / b > 0.97 && a / b < 1.03) }' || fail "width $fw, eq. 9 $fwt"
+awk -v a="$rh" 'BEGIN { exit !(a < 0.01) }' || fail "shape RMS / H $rh, expected about 0"
+echo "wavemaker analyses: two-gauge H_I $HI K_r $Kr; gauge A $A t_c $tc width $fw / $fwt shape $rh"
