@@ -17,6 +17,7 @@
 #include "io/output_target.hpp"
 #include "io/run_dir.hpp"
 #include "io/run_lock.hpp"
+#include "neighbour/simd_path.hpp"
 #include "params/case_schema.hpp"
 #include "params/input_error.hpp"
 #include "params/ordered_pairs.hpp"
@@ -43,6 +44,7 @@ struct Cli {
   std::string case_file, out_dir;
   std::vector<std::string> sets;
   int threads = 0;
+  std::string simd = "auto";
   bool quiet = false, restart = false;
 };
 
@@ -159,6 +161,20 @@ int main(int argc, char** argv) {
                "(" + sph::keys_allowed(sph::case_schema(), sph::ParamScope::Restart) + " may change)");
   app.add_option("-t,--threads", cli.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 1024));
+  app.add_option("--simd", cli.simd,
+                 "SIMD path of the pair passes: auto (the fastest this CPU runs), scalar, avx2 (AVX2 + FMA) or avx512 "
+                 "(AVX-512 F/VL/BW/DQ/CD); a path this CPU lacks is refused (exit 1). run.log names the path")
+      ->check(CLI::IsMember({"auto", "scalar", "avx2", "avx512"}));
+  app.add_flag_callback(
+      "--cpu-info",
+      [] {
+        std::cout << "CPU " << sph::cpu_description() << "\nSIMD paths it runs:";
+        for (sph::SimdPath p : {sph::SimdPath::Scalar, sph::SimdPath::Avx2, sph::SimdPath::Avx512})
+          if (sph::simd_path_supported(p)) std::cout << " " << sph::simd_path_name(p);
+        std::cout << "\nSIMD path " << sph::simd_path_note() << "\n";
+        throw CLI::Success();
+      },
+      "print the CPU, its SIMD flags, the SIMD paths it runs and the one a run takes by default, then exit");
   app.add_flag("-q,--quiet", cli.quiet, "no progress line or log on stderr");
   try {
     app.parse(argc, argv);
@@ -166,6 +182,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (cli.threads > 0) omp_set_num_threads(cli.threads);
+  if (cli.simd != "auto") try {
+      sph::select_simd_path(*sph::parse_simd_path(cli.simd));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "sphrun: error: --simd " << cli.simd << ": " << e.what() << "\n";
+      return kExitInput;
+    }
   bool writing = false;  // the output folder accepted and written by this run
   try {
     const int dim = sph::case_file_dim(cli.case_file);

@@ -4,7 +4,8 @@
 // and deterministic, so that the physics files hold only their equations:
 //   the grid        SortedCells, cells 1/kCellSub of 2h thin along x (25 % fewer candidates)
 //   the schedule    CellSchedule: contiguous runs of cells per thread, then work stealing
-//   the filter      NeighbourFilter per thread: candidates filtered by distance, kLanes at a time
+//   the filter      NeighbourFilter per thread: candidates filtered by distance on the pass's
+//                   SIMD path (simd_path_of), then run kLanes at a time
 //   the SIMD lanes  per-particle sums kept in lane arrays (one horizontal sum per particle)
 //   chunk sums      per chunk of cells and group, added in chunk order: the same bits on any
 //                   number of threads
@@ -77,7 +78,8 @@ template <int D, class Pass, class Rows>
     return 0;
   }
   alignas(64) double acc[N][kLanes] = {};
-  const std::size_t found = near.run(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+  constexpr SimdPath S = simd_path_of<Pass>();
+  const std::size_t found = near.template run<S>(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
     PairGeometry g;
     g.d0 = xi0 - X0[j];
     g.d1 = xi1 - X1[j];

@@ -14,6 +14,7 @@
 #include "core/lattice.hpp"
 #include "core/vec_format.hpp"
 #include "kernel/kernel_kind.hpp"
+#include "neighbour/simd_path.hpp"
 #include "params/case_input.hpp"
 #include "run/disk_budget.hpp"
 #include "run/run_log.hpp"
@@ -50,8 +51,9 @@ template <int D>
 void log_run_header(RunLog& log, const CaseInput& in, const SolverState<D>& sim,
                     const RunOptions& opt, const DiskBudget& disk) {
   const auto& prm = sim.prm;
-  log.say(fmt::format("threads: {}{}", omp_get_max_threads(),
-                      omp_get_max_threads() == 1 ? " (deterministic: a restart continues bit for bit)" : ""));
+  log.say(fmt::format("threads: {}{}; SIMD path {}; CPU {}", omp_get_max_threads(),
+                      omp_get_max_threads() == 1 ? " (deterministic: a restart continues bit for bit)" : "",
+                      simd_path_note(), cpu_description()));
   log.say(format_active_modules(active_modules(sim, in, opt)));
   log.say(fmt::format("h = {:g} m, dx = {:g} m, c = {:g} m/s, alpha = {:g}, epsilon = {:g}, D = {:g} m^2/s^2, r0 = {:g} m",
                       prm.h, prm.dx, prm.c, prm.alpha, prm.epsilon, prm.D_rep, prm.r0));

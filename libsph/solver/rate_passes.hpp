@@ -1,7 +1,7 @@
 #pragma once
 // The two pair passes of the solver, for the kernel of the run: chosen once (rate_passes()),
 // compiled once per dimension (rate_passes_2d.cpp, rate_passes_3d.cpp), so that nothing else is a
-// template of the kernel.
+// template of the kernel, and once per SIMD path (neighbour/simd_path.hpp), chosen at run time.
 #include <array>
 #include <vector>
 
@@ -11,6 +11,7 @@
 #include "kernel/kernel_kind.hpp"
 #include "neighbour/pair_loop.hpp"
 #include "neighbour/range_pair_loop.hpp"
+#include "neighbour/simd_path.hpp"
 #include "solver/solver_state.hpp"
 
 namespace sph {
@@ -39,10 +40,15 @@ struct RatePasses {
   void (*momentum)(RateInputs<D>&) = nullptr;
 };
 
+// The passes on the SIMD path selected for this process (selected_simd_path()).
 template <int D>
 RatePasses<D> rate_passes(KernelKind k);
 
 extern template RatePasses<2> rate_passes<2>(KernelKind);
 extern template RatePasses<3> rate_passes<3>(KernelKind);
+
+// The passes on path S (rate_passes_2d.cpp, rate_passes_3d.cpp, one object per path).
+template <int D, SimdPath S>
+RatePasses<D> rate_passes_on(KernelKind k);
 
 }  // namespace sph

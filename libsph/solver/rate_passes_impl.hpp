@@ -27,7 +27,7 @@ void with_mass(const RateInputs<D>& in, F&& f) {
     f(ParticleMass{in.s.P.m.data()});
 }
 
-template <int D, class K>
+template <int D, class K, SimdPath S>
 void xsph_continuity_rates(RateInputs<D>& in) {
   SolverState<D>& s = in.s;
   const auto& P = s.P;
@@ -40,7 +40,7 @@ void xsph_continuity_rates(RateInputs<D>& in) {
         in.xsph_out[0].data(), in.xsph_out[1].data(), in.xsph_out[D - 1].data(),
         s.drho.data(),
         K(prm.h), mass, diffusion, XsphCorrection{prm.epsilon}};
-    in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h);
+    in.loop.run(on_simd_path<S>(p), fluid_coordinates(P), 4.0 * prm.h * prm.h);
   };
   with_mass(in, [&](auto mass) {
     if (prm.delta > 0)
@@ -53,12 +53,12 @@ void xsph_continuity_rates(RateInputs<D>& in) {
   const WallContinuityPass<D, K> w{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
                                    s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
                                    P.m.data(), s.drho.data(), K(prm.h)};
-  in.loop.run_near(w, fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); });
+  in.loop.run_near(on_simd_path<S>(w), fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); });
 }
 
 // The dummy walls around the fluid: their pressure from it, then their terms in its momentum,
 // then their forces per group (the reaction), added to s.tag_force.
-template <int D, class K>
+template <int D, class K, SimdPath S>
 void wall_momentum_rates(RateInputs<D>& in) {
   SolverState<D>& s = in.s;
   auto& P = s.P;
@@ -70,21 +70,21 @@ void wall_momentum_rates(RateInputs<D>& in) {
   WallPressurePass<D, K> wp{P.rho.data(), P.p.data(), P.rho.data(), P.tag.data(),
                             in.tag_accel.empty() ? nullptr : in.tag_accel.data(), in.dummy.wet(), K(prm.h),
                             LinearEOS(prm.c, prm.rho0), prm.g};
-  in.wall_loop.run(wp, X, r2, nf, P.size(), fluid_rows);
+  in.wall_loop.run(on_simd_path<S>(wp), X, r2, nf, P.size(), fluid_rows);
   const ArtificialViscosity visc{s.alpha, prm.c, prm.h};
   WallMomentumPass<D, K> wm{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h),
                              ParticleMass{P.m.data()}, visc},
                             s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data()};
-  in.loop.run_near(wm, X, r2, [&](const double* x) { return in.dummy.rows_near(x); });
+  in.loop.run_near(on_simd_path<S>(wm), X, r2, [&](const double* x) { return in.dummy.rows_near(x); });
   with_mass(in, [&](auto mass) {
     WallForcePass<D, K, decltype(mass)> wf{{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(),
                                             P.p.data(), K(prm.h), mass, visc},
                                            P.m.data(), P.tag.data(), in.dummy.wet()};
-    in.wall_loop.run(wf, X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &s.tag_force);  // added
+    in.wall_loop.run(on_simd_path<S>(wf), X, r2, nf, P.size(), fluid_rows, s.tag_names.size(), &s.tag_force);  // added
   });
 }
 
-template <int D, class K>
+template <int D, class K, SimdPath S>
 void momentum_rates(RateInputs<D>& in) {
   SolverState<D>& s = in.s;
   const auto& P = s.P;
@@ -97,16 +97,18 @@ void momentum_rates(RateInputs<D>& in) {
         s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data(),
         prm.g,
         {in.particles, in.walls}};
-    s.pair_count = in.loop.run(p, fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force);
+    s.pair_count = in.loop.run(on_simd_path<S>(p), fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force);
   });
-  if (in.dummy.on()) wall_momentum_rates<D, K>(in);
+  if (in.dummy.on()) wall_momentum_rates<D, K, S>(in);
 }
 
-template <int D>
-RatePasses<D> rate_passes(KernelKind k) {
+// Each pass is tagged with S (on_simd_path), so that the loop engine's instantiations of this
+// path's translation unit are its own.
+template <int D, SimdPath S>
+RatePasses<D> rate_passes_on(KernelKind k) {
   return visit_kernel<D>(k, 1.0, [](auto kernel) {
     using K = decltype(kernel);
-    return RatePasses<D>{&xsph_continuity_rates<D, K>, &momentum_rates<D, K>};
+    return RatePasses<D>{&xsph_continuity_rates<D, K, S>, &momentum_rates<D, K, S>};
   });
 }
 

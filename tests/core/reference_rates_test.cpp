@@ -1,13 +1,15 @@
 // The optimised passes of the solver (sorted cells, distance filter, SIMD lanes, single-
 // precision rates) against the plain pair-by-pair reference, on random particles: a jittered
 // lattice of fluid with random velocities and densities, a row of boundary particles in two
-// tag groups and an analytic wall, in 2D and 3D, for both kernels, with and without delta-SPH.
+// tag groups and an analytic wall, in 2D and 3D, for both kernels, with and without delta-SPH,
+// on every SIMD path this CPU runs (neighbour/simd_path.hpp).
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "kernel/cubic_spline.hpp"
 #include "kernel/wendland_c2.hpp"
+#include "neighbour/simd_path.hpp"
 #include "solver/default_params.hpp"
 #include "solver/reference_rates.hpp"
 #include "solver/simulation.hpp"
@@ -58,7 +60,7 @@ sph::Particles<D> random_particles(unsigned seed, int side, double dx) {
 }
 
 template <int D, class K>
-void compare(double delta, unsigned seed) {
+void compare_on_path(double delta, unsigned seed) {
   const double dx = 0.01;
   sph::SolverParams<D> prm = sph::default_solver_params<D>(dx, 0.2);  // h = dx, r0 = dx, D = 5 g 0.2 m
   prm.delta = delta;
@@ -105,6 +107,21 @@ void compare(double delta, unsigned seed) {
     for (std::size_t j = 0; j < sim.fluid_count(); ++j)
       pairs += i != j && (sim.P.pos(i) - sim.P.pos(j)).norm() < 2 * dx;
   EXPECT_EQ(sim.pair_count, pairs);
+}
+
+template <int D, class K>
+void compare(double delta, unsigned seed) {
+  const sph::SimdPath before = sph::selected_simd_path();
+  int paths = 0;
+  for (sph::SimdPath path : {sph::SimdPath::Scalar, sph::SimdPath::Avx2, sph::SimdPath::Avx512}) {
+    if (!sph::simd_path_supported(path)) continue;
+    SCOPED_TRACE(std::string("SIMD path ") + sph::simd_path_name(path));
+    sph::select_simd_path(path);
+    compare_on_path<D, K>(delta, seed);
+    ++paths;
+  }
+  sph::select_simd_path(before);
+  EXPECT_GE(paths, 1);
 }
 
 }  // namespace
