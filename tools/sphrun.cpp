@@ -1,5 +1,6 @@
 // sphrun: run the SPH solver on a case file written by sphgeom; checkpoints, --restart, stop on
 // SIGINT/SIGTERM, and the output's size against the free disk space (issue 9).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -34,6 +36,7 @@
 #include "solver/setup.hpp"
 #include "solver/stability_guard.hpp"
 #include "solver/stop_request.hpp"
+#include "solver/thread_chooser.hpp"
 
 namespace {
 
@@ -108,8 +111,22 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   sph::install_stop_handlers();
   sph::StabilityGuard<D> guard;  // growing oscillation, energy (stability_guard.hpp)
   hooks.check = [&](const sph::SolverState<D>& s) { return guard.check(s); };
+  // the thread count: fixed by -t or OMP_NUM_THREADS, else chosen by timing (thread_chooser.hpp)
+  sph::ThreadChooser chooser(omp_get_max_threads(), cli.threads > 0 || std::getenv("OMP_NUM_THREADS"));
+  if (chooser.adaptive()) {
+    log.say(fmt::format("threads: chosen by timing among {} ({} timed steps each, again after {} to {} steps; -t N "
+                        "fixes N)",
+                        fmt::join(chooser.candidates(), ", "), sph::ThreadChooser::kTimed, sph::ThreadChooser::kHold,
+                        sph::ThreadChooser::kHoldMax));
+    omp_set_num_threads(chooser.threads());
+    hooks.step_timed = [&](double s) {
+      const int n = chooser.step_done(s);
+      if (n != omp_get_max_threads()) omp_set_num_threads(n);
+    };
+  }
 
   const sph::RunResult r = sph::run_case(sim, opt, hooks, resume);
+  if (chooser.adaptive()) log.say("threads: " + chooser.summary());
   switch (sph::report_run(r, opt, sim, guard, id.mass0, last_checkpoint, {cli.case_file, cli.out_dir}, log)) {
     case sph::RunOutcome::BlowUp: return kExitBlowUp;
     case sph::RunOutcome::Stopped: return kExitStopped;
@@ -159,7 +176,11 @@ int main(int argc, char** argv) {
                "resume from the newest readable checkpoint in OUT/checkpoints: the CSV series are cut back to it and "
                "appended to, frames written after it are replaced; give the same case file and --set options "
                "(" + sph::keys_allowed(sph::case_schema(), sph::ParamScope::Restart) + " may change)");
-  app.add_option("-t,--threads", cli.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+  app.add_option("-t,--threads", cli.threads,
+                 "OpenMP threads, fixed (default: OMP_NUM_THREADS, fixed, or else chosen during the run by timing "
+                 "steps at all cores and fewer, re-timed after " + std::to_string(sph::ThreadChooser::kHold) + " to " +
+                     std::to_string(sph::ThreadChooser::kHoldMax) +
+                     " steps: a busy core slows a run on all cores; run.log says the choice)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--simd", cli.simd,
                  "SIMD path of the pair passes: auto (the fastest this CPU runs), scalar, avx2 (AVX2 + FMA) or avx512 "

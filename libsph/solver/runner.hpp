@@ -71,6 +71,8 @@ struct RunHooks {
   std::function<bool()> stop_requested;
   // after every step (damping phase too): a reason to stop the run, or nothing (stability_guard.hpp)
   std::function<std::optional<std::string>(const SolverState<D>&)> check;
+  // after every step (damping phase too): the step's wall time (the thread count's choice)
+  std::function<void(double)> step_timed;
 };
 
 // The run from the start, or from `resume` (a state saved by the checkpoint hook, with the
@@ -178,7 +180,9 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
         st.next_out += o.out_interval;
       }
       const double dt = std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12);
+      const double w0 = prog.elapsed();
       sim.step(dt);
+      if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       ++st.damping_steps;
       if (auto bad = check_state(sim)) return fail("during the damping phase: " + *bad);
@@ -205,7 +209,9 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   while (sim.time < o.t_end - 1e-12) {
     double dt = sim.stable_dt();
     if (sim.time + dt > st.next_out) dt = std::max(st.next_out - sim.time, 1e-12);  // land on output times
+    const double w0 = prog.elapsed();
     sim.step(dt);
+    if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
     if (!o.outflow.empty()) {
       double mass = 0;
       st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {

@@ -15,7 +15,8 @@
 # The host first (host.txt, also at the top of summary.txt): the CPU's model and which of sse4.2
 # avx2 fma avx512f avx512vl it has, the SIMD path the runs take (sphrun --cpu-info), uptime and
 # the thread counts. simd.csv: the 3D dam break on each SIMD path this CPU runs (sphrun --simd),
-# 1 thread, alternated (simd_paths.sh).
+# 1 thread, alternated (simd_paths.sh). busy.csv: the 3D dam break beside a busy loop on one
+# core, default thread count against -t 1 and -t 2 (busy_core.sh).
 # The machine is shared: quote the median of BENCH_REPEAT runs (bench.csv has every run; the
 # 1-thread, 2-thread and side-by-side runs alternate); the summary (summary.awk) prints the
 # medians and the speed-up of 2 threads over 1, of the whole run and of the time stepping alone
@@ -37,14 +38,15 @@ SCALE_H      = 0.0112 0.0072 0.004536 0.00334
 # simulated time of each case's runs (the pinned house runs use the house's), main phase only
 BENCH_END    = dambreak3d:0.01 solitary2d:0.2 house:0.05
 BENCH_RUN    = --set damping.enabled=false --set output.interval=1
-# simulated time of the SIMD-path runs of the 3D dam break
+# simulated time of the SIMD-path and busy-core runs of the 3D dam break
 BENCH_SIMD_END = 0.005
+BENCH_BUSY_END = 0.02
 .PHONY: bench
 
 bench: build
 	@mkdir -p $(BE)
 	@{ $(BIN)/sphrun --cpu-info | sed 's/^/host: /'; echo "host: uptime: $$(uptime)"; \
-	  echo "host: $$(nproc) cores; runs at -t 1, -t 2 and two -t 1 side by side"; } | tee $(BE)/host.txt
+	  echo "host: $$(nproc) cores; runs at -t 1, -t 2, two -t 1 side by side, and the default (chosen by timing)"; } | tee $(BE)/host.txt
 	$(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/dambreak3d.h5 > /dev/null
 	$(BIN)/sphgeom pipelines/solitary/solitary.toml -o $(BE)/solitary2d.h5 --set resolution.h=0.01 > /dev/null
 	$(BIN)/sphgeom pipelines/houses/houses.toml -o $(BE)/house.h5 --set resolution.h=0.02 \
@@ -89,7 +91,10 @@ bench: build
 	-gnuplot -e "in='$(BE)/scaling.csv'; out='$(BE)/scaling.png'" pipelines/bench/scaling.gp
 	@bash pipelines/bench/simd_paths.sh $(BIN) $(BE)/dambreak3d.h5 $(BE) $(BENCH_REPEAT) \
 	  --set time.end=$(BENCH_SIMD_END) $(BENCH_RUN) > $(BE)/simd.txt
+	@bash pipelines/bench/busy_core.sh $(BIN) $(BE)/dambreak3d.h5 $(BE) $(BENCH_REPEAT) \
+	  --set time.end=$(BENCH_BUSY_END) $(BENCH_RUN) > $(BE)/busy.txt
 	@{ cat $(BE)/host.txt; echo "host: uptime at the end: $$(uptime)"; \
 	  echo "pair interactions: ordered pairs (i, j) within 2h per step, so each pair counts twice"; \
 	  awk -f pipelines/bench/summary.awk $(BE)/bench.csv; column -s, -t $(BE)/scaling.csv; \
-	  echo "SIMD paths, 3D dam break, 1 thread (simd.csv):"; cat $(BE)/simd.txt; } | tee $(BE)/summary.txt
+	  echo "SIMD paths, 3D dam break, 1 thread (simd.csv):"; cat $(BE)/simd.txt; \
+	  echo "beside a busy loop on one core, 3D dam break (busy.csv):"; cat $(BE)/busy.txt; } | tee $(BE)/summary.txt
