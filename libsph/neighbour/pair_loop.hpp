@@ -4,7 +4,8 @@
 // and deterministic, so that the physics files hold only their equations:
 //   the grid        SortedCells, cells 1/kCellSub of 2h thin along x (25 % fewer candidates)
 //   the schedule    CellSchedule: contiguous runs of cells per thread, then work stealing
-//   the filter      NeighbourFilter per thread: candidates filtered by distance, kLanes at a time
+//   the filter      NeighbourFilter per thread: candidates filtered by distance on the pass's
+//                   SIMD path (simd_path_of), then run kLanes at a time
 //   the SIMD lanes  per-particle sums kept in lane arrays (one horizontal sum per particle)
 //   chunk sums      per chunk of cells and group, added in chunk order: the same bits on any
 //                   number of threads
@@ -98,7 +99,8 @@ template <int D, class Pass, class Rows, class G = NoGhosts>
     return 0;
   }
   alignas(64) double acc[N][kLanes] = {};
-  std::size_t found = near.run(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
+  constexpr SimdPath S = simd_path_of<Pass>();
+  std::size_t found = near.template run<S>(rows, X, xi, r2max, i, [&](std::size_t j, int l) __attribute__((always_inline)) {
     PairGeometry g;
     g.d0 = xi0 - X0[j];
     g.d1 = xi1 - X1[j];
@@ -116,7 +118,7 @@ template <int D, class Pass, class Rows, class G = NoGhosts>
       const double s0 = a == 0 ? -1.0 : 1.0, s1 = a == 1 ? -1.0 : 1.0, s2 = a == 2 ? -1.0 : 1.0;
       const double m0 = xm[0], m1 = xm[1], m2 = xm[2];
       const auto& view = ghosts.view;
-      found += near.template run<false>(ghosts.rows_of(xm), X, xm, r2max, i,
+      found += near.template run<S, false>(ghosts.rows_of(xm), X, xm, r2max, i,
                                         [&](std::size_t j, int l) __attribute__((always_inline)) {
         PairGeometry g;
         g.d0 = s0 * (m0 - X0[j]);
