@@ -4,8 +4,9 @@
 #   make -f Makefile.cases houses SYM=full   the whole flume at the quick h (default: half, SYM=half)
 # The three designs are independent targets (houses-traditional, houses-original,
 # houses-modified): `make -j3` runs them side by side.
-# Measured on 2 shared cores (this session): quick resolution, all three designs with -j2, 3 min
-# (about 90 s of sphrun per design: 24.9 k particles, 4020 damping + 9800 steps).
+# Measured on 2 shared cores: quick resolution, all three designs with -j2, 3 min (about 90 s of
+# sphrun per design: 24.9 k particles, 4020 damping + 9800 steps); with the half flume (SYM=half,
+# 12.8 k particles), `make -j3 houses` 1 min 46 s after the build (session 11, load about 3).
 HO        = $(RESULTS)/houses
 RES      ?= quick
 HOUSE_H_quick = 0.02
