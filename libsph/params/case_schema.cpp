@@ -175,8 +175,8 @@ Schema build() {
       name(Geometry, "tag", NameUse::Pattern, "",
            "force only: boundary group name; a trailing * matches every group starting with the rest "
            "(e.g. \"front_*\")"),
-      vec(Geometry, "point", "m", "probe, gauge and pressure (required there): the sampling point; a gauge uses its horizontal "
-                        "coordinates only", false, ""),
+      vec(Geometry, "point", "m", "probe, gauge, pressure and panel (required there): the sampling point (a panel's corner); a "
+                        "gauge uses its horizontal coordinates only", false, ""),
       vec_list(Geometry, "edges", "m", "panel only (required there): dim-1 edge vectors from 'point' spanning it", false),
       vec(Geometry, "normal", "-", "panel only (required there): its normal, pointing into the fluid", false, ""),
       integer(Geometry, "samples", 8, 1, 200, "panel only: sample points per edge (samples^(dim-1) in all)"),
