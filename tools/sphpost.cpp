@@ -192,13 +192,12 @@ int spectrum_csv(const std::string& in, const std::string& out, const std::strin
   for (std::size_t k = 0; k < s.amplitude.size(); ++k) o << fmt::format("{:.6g},{:.6e}\n", k * s.df, s.amplitude[k]);
   sph::write_text_file(out, o.str());
   double raw = -1e300, avg = -1e300;  // the peak of the samples and of their centred w-average
-  for (std::size_t i = 0, lo = 0, hi = 0; i < t.size(); ++i) {
+  double sum = 0;  // of v[lo, end): the window slides, each sample added and removed once
+  for (std::size_t i = 0, lo = 0, end = 0; i < t.size(); ++i) {
     raw = std::max(raw, v[i]);
-    while (lo < t.size() && t[lo] < t[i] - w / 2) ++lo;
-    while (hi + 1 < t.size() && t[hi + 1] <= t[i] + w / 2) ++hi;
-    double sum = 0;
-    for (std::size_t k = lo; k <= hi; ++k) sum += v[k];
-    avg = std::max(avg, sum / static_cast<double>(hi - lo + 1));
+    for (; end < t.size() && t[end] <= t[i] + w / 2; ++end) sum += v[end];
+    for (; t[lo] < t[i] - w / 2; ++lo) sum -= v[lo];
+    avg = std::max(avg, sum / static_cast<double>(end - lo));
   }
   std::cout << fmt::format("spectrum: {} samples resampled at dt = {:.3g} s, df = {:.3g} Hz; energy above {:g} Hz: "
                            "{:.1f} %; peak raw {:.4g}, of the {:g} s average {:.4g} (ratio {:.2f})\n",
