@@ -101,7 +101,7 @@ class PointMonitor : public Monitor<D> {
   const Particles<D>& sampled(const SolverState<D>& s) const {
     const double reach = 4.0 * s.prm.h;
     if (!s.prm.mirror.reaches(point_, 2.0 * reach)) return s.P;
-    scratch_ = with_ghosts<D>(s.P, s.prm.mirror, reach);
+    with_ghosts<D>(s.P, s.prm.mirror, reach, scratch_);
     return scratch_;
   }
   Vec<D> point_;
@@ -209,7 +209,8 @@ class PanelMonitor final : public PointMonitor<D> {
 
  private:
   std::vector<double> values(const SolverState<D>& s) const override {
-    const Particles<D>& P = s.prm.mirror.on() ? (this->scratch_ = with_ghosts<D>(s.P, s.prm.mirror, 4.0 * s.prm.h)) : s.P;
+    if (s.prm.mirror.on()) with_ghosts<D>(s.P, s.prm.mirror, 4.0 * s.prm.h, this->scratch_);
+    const Particles<D>& P = s.prm.mirror.on() ? this->scratch_ : s.P;
     const bool walls = s.prm.boundary == BoundaryKind::Dummy;
     const PanelForce<D> f = visit_kernel<D>(s.prm.kernel, s.prm.h, [&](const auto& W) {
       return panel_force<D>(P, W, s.prm.h, s.prm.g, panel_, walls, s.prm.mirror);

@@ -7,10 +7,11 @@
 
 namespace sph {
 
+// Into `out`, whose arrays keep their capacity from one sample to the next (no allocation).
 template <int D>
-Particles<D> with_ghosts(const Particles<D>& P, const MirrorPlane<D>& m, double reach) {
-  Particles<D> out = P;
-  if (!m.on()) return out;
+void with_ghosts(const Particles<D>& P, const MirrorPlane<D>& m, double reach, Particles<D>& out) {
+  out = P;
+  if (!m.on()) return;
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!m.reaches(P.pos(i), reach)) continue;
     Vec<D> v;
@@ -19,6 +20,11 @@ Particles<D> with_ghosts(const Particles<D>& P, const MirrorPlane<D>& m, double 
     out.p.back() = P.p[i];
     out.id.back() = P.id[i];
   }
+}
+template <int D>
+Particles<D> with_ghosts(const Particles<D>& P, const MirrorPlane<D>& m, double reach) {
+  Particles<D> out;
+  with_ghosts<D>(P, m, reach, out);
   return out;
 }
 
