@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include "crop.hpp"
 #include "absorber_check.hpp"
 #include "box_faces.hpp"
+#include "fluid_from_frame.hpp"
 #include "initial_solitary_wave.hpp"
 #include "body/motion_from_case.hpp"
 #include "dummy_layers.hpp"
@@ -58,6 +60,7 @@ struct Builder {
   };
   std::vector<Part> parts;
   std::vector<std::string> warnings;  // printed by sphgeom
+  std::vector<std::string> nesting;   // wave = "from_frame": what each nested box holds (fluid_from_frame.hpp)
   // physics.boundary = "dummy" (dummy_layers.hpp): every wall as layers of particles at dx to the
   // depth `depth`, on the lattice of `anchor` (the first fluid box's, cell-centred); the walls
   // kept as surfaces for the fluid's placement
@@ -474,6 +477,8 @@ struct Builder {
     std::vector<FluidBox> boxes;
     std::vector<Vec<D>> fpts;
     std::vector<std::uint32_t> fsrc;  // the fluid box of each point
+    std::vector<FrameSample> fsample;  // wave = "from_frame": the 2D frame's state at each point (fluid_from_frame.hpp)
+    std::vector<bool> fnested;
     double max_height = 0;
     for (const ParamSet& f : in.list("fluid")) {
       const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
@@ -499,12 +504,20 @@ struct Builder {
         origin[mirror.axis] += lattice_shift(origin[mirror.axis], mirror.at, dx);
       Vec<D> top = dummy ? Vec<D>(hi.array() - 0.5 * dx) : hi;
       top[up_axis<D>()] = wave.top(top[up_axis<D>()]);
+      const std::unique_ptr<FluidFromFrame> from = fluid_from_frame(f);
+      if (from) top[up_axis<D>()] = std::max(top[up_axis<D>()], from->top() + dx);
+      const double lift = from && !dummy ? 0.5 * (dx - from->dx()) : 0.0;  // (fluid_from_frame.hpp)
       for (const auto& p : lattice_points<D>(origin, top, lattice)) {
+        FrameSample sample;
+        if (from && (sample = from->at(p[0], p[up_axis<D>()] - lift)).phi < 0.5) continue;
         if (!wave.holds(p) || !clear_of_boundaries(p, bp, bcells, keep_dist)) continue;
         fpts.push_back(p);
         fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
+        fsample.push_back(sample);
+        fnested.push_back(from != nullptr);
         ++kept;
       }
+      if (from) nesting_note(f, *from, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()));
       if (kept == 0)
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within {:g} m of a "
                                      "boundary are removed", f.where("min"), dummy ? 0.5 * dx : r0));
@@ -537,8 +550,14 @@ struct Builder {
     for (auto k : fkeep) {
       const FluidBox& b = boxes[fsrc[k]];
       const double surf = b.wave.surface(fpts[k], b.hi[up_axis<D>()]);
-      const double rho = hydro ? rho0 + rho0 * g * (surf - fpts[k][up_axis<D>()]) / (c * c) : rho0;
-      P.push(fpts[k], Vec<D>(b.vel + b.wave.velocity(fpts[k])), mass, rho, Kind::Fluid, -1);
+      double rho = hydro ? rho0 + rho0 * g * (surf - fpts[k][up_axis<D>()]) / (c * c) : rho0;
+      Vec<D> vel = b.vel + b.wave.velocity(fpts[k]);
+      if (fnested[k]) {  // the 2D frame's state (fluid_from_frame.hpp)
+        rho = fsample[k].rho;
+        vel[0] += fsample[k].u;
+        vel[up_axis<D>()] += fsample[k].w;
+      }
+      P.push(fpts[k], vel, mass, rho, Kind::Fluid, -1);
     }
     for (std::size_t k = 0; k < bp.size(); ++k)
       P.push(bp[k], Vec<D>::Zero(), mass, rho0, keep[k] >= nfixed ? Kind::Body : Kind::Boundary, bt[k]);
@@ -550,8 +569,46 @@ struct Builder {
       summarize(cd, *sum);
       sum->warnings = warnings;
       sum->crop = cr.text() + crop_notes(cr) + sym;
+      for (const auto& n : nesting) sum->crop += n + "\n";
     }
     return cd;
+  }
+
+  // wave = "from_frame": the 2D frame the box samples (fluid_from_frame.hpp), or none.
+  std::unique_ptr<FluidFromFrame> fluid_from_frame(const ParamSet& f) {
+    if (f.str("wave") != "from_frame") return nullptr;
+    const std::string& name = f.str("frame");
+    if (name.empty())
+      throw InputError(f.where("frame") + ": wave = \"from_frame\" needs frame = \"RUN/frames/frame_NNNNNN.h5\" "
+                                          "(a frame of a 2D run)");
+    if (in["damping"].flag("enabled"))
+      warnings.push_back(f.where("wave") + ": warning: the damping phase (damping.enabled = true) would take the "
+                                           "frame's velocity away before t = 0; set damping.enabled = false");
+    namespace fs = std::filesystem;
+    fs::path p(name);
+    if (p.is_relative()) p = fs::path(f.file).parent_path() / p;
+    try {
+      return std::make_unique<FluidFromFrame>(p.string());
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", f.where("frame"), e.what()));
+    }
+  }
+
+  // What the nested box holds against the frame's water over the box's x-range, per unit width: in
+  // 3D over the width its rows of particles cover (a row of dx each), which the gaps at side walls
+  // make narrower than the box.
+  void nesting_note(const ParamSet& f, const FluidFromFrame& from, const Vec<D>& lo, const Vec<D>& hi,
+                    const std::vector<Vec<D>>& pts) {
+    std::set<long> rows;
+    for (const auto& p : pts) rows.insert(std::lround(p[1] / (0.25 * dx)));
+    const double width = D == 3 ? static_cast<double>(rows.size()) * dx : 1.0;
+    const std::size_t kept = pts.size();
+    const double filled = static_cast<double>(kept) * std::pow(dx, D) / width, frame = from.area(lo[0], hi[0]);
+    nesting.push_back(fmt::format(
+        "{}: fluid from a 2D run's frame (t = {:g} s, h = {:g} m, {} fluid particles): {:.5g} m^2 of water over x = "
+        "[{:g}, {:g}], filled with {} particles = {:.5g} m^2{} ({:+.2f} %); this run's t = 0 is the frame's t = {:g} s",
+        f.where("frame"), from.time(), from.h(), from.count(), frame, lo[0], hi[0], kept, filled,
+        D == 3 ? " per metre of width" : "", 100.0 * (filled / frame - 1.0), from.time()));
   }
 
   // Every declared part keeps some boundary particle inside the domain (`keep`: the indices into

@@ -270,13 +270,22 @@ Schema build() {
       vec(Geometry, "min", "m", "lower corner"),
       vec(Geometry, "max", "m", "upper corner"),
       vec(Geometry, "velocity", "m/s", "initial velocity", false, ""),
-      choice(Geometry, "wave", "none", {"none", "solitary"},
+      choice(Geometry, "wave", "none", {"none", "solitary", "from_frame"},
              "solitary: the box is the still water (depth d = its height) and starts as a solitary wave travelling "
              "along +x: filled up to the surface of eq. (9), d + wave_height sech^2(k (x - crest)), with the "
-             "first-order velocity u = c eta / (d + eta), w = -z du/dx (c of eq. 10, z above the box's bottom); run it "
-             "without the damping phase (damping.enabled = false), which would take the wave's velocity away"),
+             "first-order velocity u = c eta / (d + eta), w = -z du/dx (c of eq. 10, z above the box's bottom); "
+             "from_frame: the box's lattice is water where the 2D run's frame 'frame' holds fluid (fluid fraction >= "
+             "1/2) and takes its interpolated velocity and density; in 3D the frame's (x, z) plane is extruded "
+             "across y (a laterally uniform flow computed in 2D, nested into a 3D scene; the fill reaches above the "
+             "box's top to the frame's surface); run either without the damping phase (damping.enabled = false), "
+             "which would take the wave's velocity away"),
       real(Geometry, "wave_height", "m", 0.0, 0.0, 1e3, "wave = \"solitary\": the crest's height H above still water"),
       real(Geometry, "crest", "m", 0.0, -1e6, 1e6, "wave = \"solitary\": the crest's x at t = 0"),
+      text(Geometry, "frame", "",
+           "wave = \"from_frame\": a frame file (RUN/frames/frame_NNNNNN.h5) of a 2D run with the same fluid "
+           "(rest density, C) and boundary model, and the fields x, v, rho, mass; relative to the case file's "
+           "folder. With repulsive walls the frame is sampled (dx - its dx) / 2 lower, so that the water's depth "
+           "above a bed is the frame's. This run's t = 0 is the frame's time (sphgeom prints it)"),
   }});
   return s;
 }

@@ -19,6 +19,19 @@ SYM_paper = full
 SYM      ?= $(SYM_$(RES))
 SYM_SET_half = --set domain.symmetry_axis=\"y\" --set domain.symmetry_at=0.2
 SYM_SET_full =
+# WAVE=2d (the default of RES=quick): the wave the falling block makes is computed in 2D
+# (house2d.toml, the flume's x-z plane, upstream of the house laterally uniform) at WAVE2D_H, and its
+# state at t = NEST_T nested into the 3D scene (nest_sets.sh: [[fluid]] wave = "from_frame", the
+# block following the 2D block's path); WAVE=block (the default of RES=paper): the paper's 3D falling
+# block. pipelines/houses/README.md has the measurements behind the choice.
+WAVE_quick = 2d
+WAVE_paper = block
+WAVE     ?= $(WAVE_$(RES))
+WAVE2D_H ?= 0.0035
+NEST_T    = 0.55
+HOUSE_END = 2.2
+WAVE_DEP_2d    = $(HO)/wave2d/done
+WAVE_DEP_block =
 DESIGNS   = traditional original modified
 HOUSE_THREADS ?= 1
 ENSEMBLE_N ?= 4
@@ -27,12 +40,21 @@ ENSEMBLE_N ?= 4
 .PHONY: houses houses-ensemble $(addprefix houses-,$(DESIGNS))
 .PRECIOUS: $(HO)/%/done
 
-$(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj | build
+# the 2D wave (WAVE=2d): run to when the block has stopped (its path after NEST_T goes to the 3D block)
+$(HO)/wave2d/done: pipelines/houses/house2d.toml | build
+	@mkdir -p $(@D)
+	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$(WAVE2D_H) --set time.end=1.1 > $(@D)/sphgeom.txt
+	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
+	@touch $@
+
+$(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)) | build
 	@test -n "$(HOUSE_H)" || { echo "RES must be quick or paper"; exit 2; }
 	@case "$(SYM)" in half|full) ;; *) echo "SYM must be half or full"; exit 2;; esac
+	@case "$(WAVE)" in 2d|block) ;; *) echo "WAVE must be 2d or block"; exit 2;; esac
 	@mkdir -p $(@D)
+	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H); fi) || exit 2; \
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
-	  $(SYM_SET_$(SYM)) --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
+	  $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
 	@touch $@
 

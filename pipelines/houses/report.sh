@@ -5,12 +5,17 @@
 set -euo pipefail
 HO=$1; BIN=$2; DESIGNS=$3; H=$4
 here=$(dirname "$0")
+first=${DESIGNS%% *}
+# a run nested from a 2D wave (houses.mk WAVE=2d) starts at the 2D run's t = T0: every time below is
+# the block's release time, T0 added to the run's own
+T0=$(grep -o "this run's t = 0 is the frame's t = [0-9.eE+-]* s" "$HO/$first/sphgeom.txt" 2>/dev/null | awk '{ print $(NF - 1) }' | head -1 || true)
+T0=${T0:-0}
 
 # Fig. 10 data: time, design, front-wall Fx, roof Fz (N, model scale)
 echo "design,time_s,front_wall_Fx_N,roof_Fz_N" > "$HO/fig10.csv"
 for d in $DESIGNS; do
   paste -d, "$HO/$d/run/monitors/front_wall.csv" "$HO/$d/run/monitors/roof.csv" |
-    awk -F, -v d="$d" 'NR > 1 { printf "%s,%s,%s,%s\n", d, $1, $2, $8 }' >> "$HO/fig10.csv"
+    awk -F, -v d="$d" -v t0="$T0" 'NR > 1 { printf "%s,%.6f,%s,%s\n", d, $1 + t0, $2, $8 }' >> "$HO/fig10.csv"
 done
 
 # peaks: front wall horizontal (Fx), roof uplift (Fz), whole house (Fx). The monitors sample the
@@ -18,8 +23,8 @@ done
 # wall) are not a load a structure feels, so peak_N is the peak of a 0.02 s moving average
 # (peaks_raw.csv has the unsmoothed maxima).
 SMOOTH=0.02
-peak_of() {  # file column -> "peak time" of the moving average, the raw maximum, the noise, the rise time
-  awk -F, -v c="$2" -v w="$SMOOTH" -f "$here/force_peak.awk" "$1"
+peak_of() {  # file column [window] -> "peak time" of the moving average, the raw maximum, the noise, the rise time
+  awk -F, -v c="$2" -v w="${3:-$SMOOTH}" -f "$here/force_peak.awk" "$1" | awk -v t0="$T0" '{ printf "%s %.6f %s %.6f %s %.6f\n", $1, $2 + t0, $3, $4 + t0, $5, $6 + t0 }'
 }
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks.csv"
 echo "design,part,peak_N,time_s,ratio_to_traditional" > "$HO/peaks_raw.csv"
@@ -36,12 +41,26 @@ for part in front_wall:2 roof:4 house:2; do
   done
 done
 
+# the other load measures: the peak of a 0.1 s moving average and the impulse over the record
+echo "design,part,peak_avg0.1_N,ratio_to_traditional,impulse_Ns,ratio_to_traditional" > "$HO/loads.csv"
+for part in front_wall:2 roof:4 house:2; do
+  name=${part%%:*}; col=${part##*:}
+  ref=""; iref=""
+  for d in $DESIGNS; do
+    read -r p10 _ < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col" 0.1)
+    imp=$(awk -F, -v c="$col" -f "$here/impulse.awk" "$HO/$d/run/monitors/$name.csv")
+    [ -z "$ref" ] && ref=$p10 && iref=$imp
+    awk -v d="$d" -v n="$name" -v p="$p10" -v r="$ref" -v i="$imp" -v ir="$iref" \
+      'BEGIN { printf "%s,%s,%.3f,%.3f,%.4f,%.3f\n", d, n, p, (r > 0 ? p / r : 0), i, (ir > 0 ? i / ir : 0) }' >> "$HO/loads.csv"
+  done
+done
+
 gnuplot -e "in='$HO/fig10.csv'; out='$HO/fig10.png'" "$here/fig10.gp"
 
 # Fig. 9-style side views: particles in the middle slab of the house (y = 0.15-0.25 m)
 for d in $DESIGNS; do
   for t in 1.2 1.4 1.6 1.8; do
-    f=$(awk -v t="$t" 'BEGIN { printf "%06d", t / 0.05 + 0.5 }')
+    f=$(awk -v t="$t" -v t0="$T0" 'BEGIN { printf "%06d", (t - t0) / 0.05 + 0.5 }')
     fr="$HO/$d/run/frames/frame_$f.h5"
     [ -f "$fr" ] || continue
     "$BIN/sphpost" csv "$fr" -o "$HO/$d/side_t$t.csv"
@@ -54,10 +73,15 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
 {
   echo "# Solitary-wave impact on three house designs (Liang et al. 2010, Section 6)"
   echo
-  first=${DESIGNS%% *}
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
   echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
   sym=$(grep -o "symmetry plane [a-z] = [0-9.]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 || true)
+  nest=$(grep -o "fluid from a 2D run's frame (t = [^)]*)" "$HO/$first/sphgeom.txt" 2>/dev/null | head -1 | grep -o "(.*)" || true)
+  if [ -n "$nest" ]; then
+    echo "Wave: made by the falling block in 2D (pipelines/houses/house2d.toml, the flume's x-z plane) and carried into the 3D scene at t = ${T0} s, the 2D run ${nest}; the block follows the 2D block's path (houses.mk WAVE=2d). Times are from the block's release."
+  else
+    echo "Wave: made by the falling block in 3D (the paper's setup)."
+  fi
   if [ -n "$sym" ]; then
     echo "Domain: half the flume, ${sym} (mirror ghosts; the forces are those of the whole house, each part with its mirror image)."
   else
@@ -74,6 +98,13 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "| design | part | peak (N) | at t (s) | / traditional | prototype (kN) |"
   echo "|---|---|---|---|---|---|"
   awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f | %.0f |\n", $1, $2, $3, $4, $5, $3 * 15625 / 1000 }' "$HO/peaks.csv"
+  echo
+  echo "Other load measures: the peak of a 0.1 s moving average, and the impulse (the force integrated"
+  echo "over the record, which a structure slower than the impact feels; loads.csv):"
+  echo
+  echo "| design | part | peak, 0.1 s average (N) | / traditional | impulse (N s) | / traditional |"
+  echo "|---|---|---|---|---|---|"
+  awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5, $6 }' "$HO/loads.csv"
   echo
   echo "Paper (Section 6): traditional front-wall peak about 32 N; modified/traditional about 1/3 for"
   echo "front wall and roof; the original design has the smallest roof uplift; about 0.1 s between the"
