@@ -216,6 +216,14 @@ struct Builder {
       b.stop_gap = e.real("stop_gap") > 0 ? e.real("stop_gap") : two_h;
       body_tables.push_back(body_motion_table(e));  // a prescribed motion (body/motion_from_case.hpp)
       b.motion = motion_from_case<D>(e, body_tables.back(), g);
+      if (b.motion && b.motion->hinge()) {  // its moment comes from eq. (6) on its own particles only
+        const char* why = e.str("representation") == "analytic" ? "representation = \"analytic\" (allowed: \"particles\")"
+                          : dummy ? "boundary = \"dummy\" (allowed: \"repulsive\")"
+                          : mirror.on() ? "a symmetry plane (allowed: symmetry_axis = \"none\")" : nullptr;
+        if (why)
+          throw InputError(fmt::format("{}: motion = \"{}\" turns the body about its hinge, which is not done with {}",
+                                       e.where("motion"), e.str("motion"), why));
+      }
       if (!b.motion && lo[up_axis<D>()] - b.floor < b.stop_gap)
         throw InputError(fmt::format("{}: the body's bottom is already within stop_gap = {:g} m of the floor",
                                      e.where("min"), b.stop_gap));

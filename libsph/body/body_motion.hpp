@@ -2,9 +2,11 @@
 // The body-motion family: how a rigid body moves in the leapfrog (solver/leapfrog.cpp). Two
 // kinds: free under eq. (7) (free_motion.hpp, the paper's falling block) and prescribed as a
 // function of time (prescribed_motion.hpp: a wave maker's paddle), which declares the work it
-// does on the fluid, so that the stability guard does not take it for energy created.
+// does on the fluid, so that the stability guard does not take it for energy created. A motion
+// may also turn the body about a hinge (body/hinged_motion.hpp: a flap).
 #include <memory>
 
+#include "body/hinge.hpp"
 #include "body/rigid_body.hpp"
 
 namespace sph {
@@ -22,6 +24,9 @@ class BodyMotion {
   virtual void end_step(RigidBody<D>&) const {}
   // True when the motion is imposed: it may put energy into the case (RigidBody::work_in).
   virtual bool prescribed() const { return false; }
+  // A turning body's hinge (null: the body translates only) and its angle over [t, t + dt].
+  virtual const Hinge<D>* hinge() const { return nullptr; }
+  virtual double turn(const RigidBody<D>&, double, double) const { return 0.0; }
 };
 
 }  // namespace sph

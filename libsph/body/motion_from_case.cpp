@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "body/flap_regular_motion.hpp"
 #include "body/piston_solitary_motion.hpp"
 #include "body/prescribed_motion.hpp"
 #include "body/regular_wave_motion.hpp"
@@ -30,10 +31,28 @@ int axis_of(const ParamSet& e) {
   return k;
 }
 
+// a flap's hinge: given, on the paddle along its axis, the axis horizontal
+template <int D>
+Hinge<D> hinge_of(const ParamSet& e, int axis) {
+  const char* names[] = {"x", "y", "z"};
+  if (axis == up_axis<D>())
+    throw InputError(fmt::format("{} = \"{}\": a flap turns about a horizontal line normal to 'axis', which must be "
+                                 "horizontal; allowed: {}", e.where("axis"), e.str("axis"), D == 2 ? "x" : "x, y"));
+  if (!e.has("hinge"))
+    throw InputError(fmt::format("{}: motion = \"flap_regular\" needs hinge = [{}] (m), the point on the bed the "
+                                 "flap turns about", e.where("hinge"), D == 2 ? "x, y" : "x, y, z"));
+  Hinge<D> h{e.vec<D>("hinge"), axis};
+  const double lo = e.vec<D>("min")[axis], hi = e.vec<D>("max")[axis];
+  if (h.point[axis] < lo || h.point[axis] > hi)
+    throw InputError(fmt::format("{}: the hinge's {} = {:g} m is off the paddle; allowed: {} from {:g} to {:g} m (the "
+                                 "box's min and max)", e.where("hinge"), names[axis], h.point[axis], names[axis], lo, hi));
+  return h;
+}
+
 }  // namespace
 
 bool prescribed_motion_name(const std::string& m) {
-  return m == "sine" || m == "table" || m == "piston_solitary" || m == "piston_regular";
+  return m == "sine" || m == "table" || m == "piston_solitary" || m == "piston_regular" || m == "flap_regular";
 }
 
 MotionTable body_motion_table(const ParamSet& e) {
@@ -73,6 +92,8 @@ std::shared_ptr<const BodyMotion<D>> motion_from_case(const ParamSet& e, const M
                                    "trajectory; the highest solitary wave is H/d = 0.78)", e.where("wave_height"), H / d));
     return std::make_shared<PistonSolitaryMotion<D>>(axis, H, d, g);
   }
+  if (m == "flap_regular") return std::make_shared<FlapRegularMotion<D>>(hinge_of<D>(e, axis), H, needed(e, "period", "s"), d, g,
+                                                                        e.real("ramp_periods") * e.real("period"));
   return std::make_shared<PistonRegularMotion<D>>(axis, H, needed(e, "period", "s"), d, g,
                                                    e.real("ramp_periods") * e.real("period"));
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A [[body]] entry's motion (case_schema.cpp, section "body"): "vertical", "translation" and
 // "fixed" are free under eq. (7) along those axes (a null motion); "sine", "table",
-// "piston_solitary" and "piston_regular" are prescribed (prescribed_motion.hpp). sphgeom builds
+// "piston_solitary", "piston_regular" and "flap_regular" (a turn about a hinge, hinged_motion.hpp)
+// are prescribed (prescribed_motion.hpp). sphgeom builds
 // them to check the entry (and keeps a table in the case file); sphrun builds them again.
 #include <memory>
 #include <string>

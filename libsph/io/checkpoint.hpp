@@ -5,7 +5,8 @@
 //       current order, each in the element type the solver keeps it in
 //   /rates/{acc,xsph} (fluid particles x dim), /rates/drho (fluid particles): the rates of the last evaluation, which the
 //       next step starts from; /rates/tag_force (groups x dim)
-//   /bodies/{pos,vel,force} (bodies x dim), /bodies/{held,stopped,work_in}; /walls/active (gates)
+//   /bodies/{pos,vel,force} (bodies x dim), /bodies/{held,stopped,work_in,angle,omega,moment};
+//       /walls/active (gates)
 //   /monitors/{name,next}: each monitor's next sample time
 //   /series/{file,bytes,lines}: the mark of every CSV series (truncated to it on a restart)
 //   root attributes: format, dim, kernel, time, steps, alpha, pair_count, the run state
@@ -233,9 +234,12 @@ void write_checkpoint(const std::string& path, const SolverState<D>& s, const Ch
     put(f, "/rates/tag_force", s.tag_force);
     std::vector<Vec<D>> pos, vel, force;
     std::vector<std::uint8_t> held, stopped, active;
-    std::vector<double> work_in;
+    std::vector<double> work_in, angle, omega, moment;
     for (const auto& b : s.bodies) {
       work_in.push_back(b.work_in);
+      angle.push_back(b.angle);
+      omega.push_back(b.omega);
+      moment.push_back(b.moment);
       pos.push_back(b.pos);
       vel.push_back(b.vel);
       force.push_back(b.force);
@@ -249,6 +253,9 @@ void write_checkpoint(const std::string& path, const SolverState<D>& s, const Ch
     put(f, "/bodies/held", held);
     put(f, "/bodies/stopped", stopped);
     put(f, "/bodies/work_in", work_in);
+    put(f, "/bodies/angle", angle);
+    put(f, "/bodies/omega", omega);
+    put(f, "/bodies/moment", moment);
     for (const auto& w : s.walls) active.push_back(w.active ? 1 : 0);
     f.group("/walls");
     put(f, "/walls/active", active);
@@ -306,6 +313,12 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   const auto stopped = get<std::uint8_t>(f, "/bodies/stopped", nbod);
   // the work of prescribed motions (absent from checkpoints written before they existed: none)
   const auto work_in = f.exists("/bodies/work_in") ? get<double>(f, "/bodies/work_in", nbod) : std::vector<double>(nbod, 0.0);
+  // a hinged body's turn (absent from checkpoints written before hinged motions: none)
+  auto turn_state = [&](const char* name) {
+    return f.exists(name) ? get<double>(f, name, nbod) : std::vector<double>(nbod, 0.0);
+  };
+  const auto angle = turn_state("/bodies/angle"), omega = turn_state("/bodies/omega"),
+             moment = turn_state("/bodies/moment");
   get_into(f, "/rates/tag_force", s.tag_names.size(), tag_force);
   auto acc = s.acc;  // the solver's own types: get_into refuses a file of other element types
   auto xsph = s.xsph;
@@ -320,6 +333,9 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   check_finite(path, "/bodies/vel", vel);
   check_finite(path, "/bodies/force", force);
   check_finite(path, "/bodies/work_in", work_in);
+  check_finite(path, "/bodies/angle", angle);
+  check_finite(path, "/bodies/omega", omega);
+  check_finite(path, "/bodies/moment", moment);
   check_finite(path, "/rates/tag_force", tag_force);
   check_finite(path, "/rates/acc", acc);
   check_finite(path, "/rates/xsph", xsph);
@@ -341,6 +357,8 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
     b.held = held[k] != 0;
     b.stopped = stopped[k] != 0;
     b.work_in = work_in[k];
+    b.angle = angle[k];
+    b.omega = omega[k];
   }
   // Rebuild what the solver derives from the particles (the neighbour grid, work arrays) with
   // an evaluation of the rates, then put back the saved rates: those of the last step, which
@@ -352,7 +370,10 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   st.drho = std::move(drho);
   st.tag_force = tag_force;
   st.pair_count = pairs;
-  for (std::size_t k = 0; k < nbod; ++k) st.bodies[k].force = force[k];
+  for (std::size_t k = 0; k < nbod; ++k) {
+    st.bodies[k].force = force[k];
+    st.bodies[k].moment = moment[k];
+  }
   return m;
 }
 

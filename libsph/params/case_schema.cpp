@@ -201,28 +201,37 @@ Schema build() {
       real_pos(Geometry, "width", "m", 1.0, 1e3,
                "2D only: the tank width W the mass is spread over; the 2D body has mass/width per metre"),
       choice(Geometry, "motion", "vertical",
-             {"vertical", "translation", "fixed", "sine", "table", "piston_solitary", "piston_regular"},
+             {"vertical", "translation", "fixed", "sine", "table", "piston_solitary", "piston_regular",
+              "flap_regular"},
              "free motion under eq. (7): vertical only (the paper's guide rails), any translation, or none; or "
              "prescribed from the release at t = 0 along 'axis' (the fluid force is logged, its work declared to the "
              "stability guard): sine = amplitude sin(2 pi t / period); table = the offsets of a CSV file; "
              "piston_solitary = Goring's (1978) piston trajectory for a solitary wave of wave_height in depth; "
              "piston_regular = a piston for regular waves of wave_height and period in depth (first-order Biesel "
-             "stroke)"),
-      choice(Geometry, "axis", "x", {"x", "y", "z"}, "prescribed motions: the axis the body moves along"),
+             "stroke); flap_regular = a flap turning about 'hinge' (on the bed) for the same waves, its face crossing "
+             "the still-water level (depth above the hinge) at the flap's first-order Biesel stroke"),
+      choice(Geometry, "axis", "x", {"x", "y", "z"},
+             "prescribed motions: the axis the body moves along (flap_regular: the horizontal axis its top moves along)"),
+      vec(Geometry, "hinge", "m",
+          "motion = \"flap_regular\" (required there): the point on the bed the flap turns about, on the paddle along "
+          "'axis'; the hinge line is horizontal, normal to 'axis'", false, ""),
       real(Geometry, "amplitude", "m", 0.0, 0.0, 1e3, "motion = \"sine\": the amplitude (required there)"),
-      real(Geometry, "period", "s", 0.0, 0.0, 1e4, "motion = \"sine\" and \"piston_regular\": the period (required there)"),
+      real(Geometry, "period", "s", 0.0, 0.0, 1e4, "motion = \"sine\", \"piston_regular\" and \"flap_regular\": the period (required there)"),
       text(Geometry, "table", "",
            "motion = \"table\": CSV file of rows t, s (time from the release in s, offset along 'axis' in m, "
            "linear between rows, held after the last; times increasing; a header row of names and # comments "
            "allowed; taken relative to the first row); relative to the case file's folder; kept in the case file"),
       real(Geometry, "wave_height", "m", 0.0, 0.0, 1e3,
-           "motion = \"piston_solitary\" and \"piston_regular\": the wave height H (crest to trough; a solitary "
+           "motion = \"piston_solitary\", \"piston_regular\" and \"flap_regular\": the wave height H (crest to "
+           "trough; a solitary "
            "wave's crest above still water), required there"),
       real(Geometry, "depth", "m", 0.0, 0.0, 1e4,
-           "motion = \"piston_solitary\" and \"piston_regular\": the still-water depth d in front of the paddle, "
+           "motion = \"piston_solitary\", \"piston_regular\" and \"flap_regular\": the still-water depth d in "
+           "front of the paddle (of the still-water level above the flap's hinge), "
            "required there"),
       real(Geometry, "ramp_periods", "-", 2.0, 0.0, 100.0,
-           "motion = \"piston_regular\": the stroke grows smoothly from 0 over this many periods"),
+           "motion = \"piston_regular\" and \"flap_regular\": the stroke grows smoothly from 0 over this many "
+           "periods"),
       real(Geometry, "floor", "m", 0.0, -1e6, 1e6, "height of the tank bottom under the body"),
       real(Geometry, "stop_gap", "m", 0.0, 0.0, 1e3,
            "the body stops when its bottom comes this close to the floor; 0 = 2h (the paper)"),

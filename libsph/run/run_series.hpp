@@ -2,6 +2,7 @@
 // The CSV series a run writes as it goes: RUN/energy.csv (a row per frame), RUN/bodies.csv (a row
 // per body and step), RUN/monitors/NAME.csv (monitor/monitors.hpp); their hooks for the runner,
 // and their marks and clocks for a checkpoint (and restored from one).
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "io/checkpoint.hpp"
+#include "body/body_motion.hpp"
 #include "io/csv_series.hpp"
 #include "monitor/monitors.hpp"
 #include "params/input_error.hpp"
@@ -36,7 +38,10 @@ class RunSeries {
       const char* ax[] = {"x", "y", "z"};
       for (const char* q : {"pos", "vel", "force"})
         for (int d = 0; d < D; ++d) header += fmt::format(",{}_{}", q, ax[d]);
-      bodies_ = CsvSeries((out / "bodies.csv").string(), header + ",stopped", append);
+      // a hinged body's turn, when a case has one: angle, rate and the fluid moment about its hinge
+      turning_ = std::any_of(sim.bodies.begin(), sim.bodies.end(), [](const auto& b) { return b.motion && b.motion->hinge(); });
+      bodies_ = CsvSeries((out / "bodies.csv").string(),
+                          header + ",stopped" + (turning_ ? ",angle_rad,omega_rad_s,moment" : ""), append);
     }
     if (!in.list("monitor").empty()) fs::create_directories(out / "monitors");
     monitors_ = make_monitors<D>(in, sim, (out / "monitors").string(), out_interval, append);
@@ -54,7 +59,9 @@ class RunSeries {
         std::string row = fmt::format("{:.6f},{}", s.time, b.name);
         for (const auto* v : {&b.pos, &b.vel, &b.force})
           for (int d = 0; d < D; ++d) row += fmt::format(",{:.8e}", (*v)[d]);
-        bodies_.row(row + (b.stopped ? ",1" : ",0"));
+        row += b.stopped ? ",1" : ",0";
+        if (turning_) row += fmt::format(",{:.10e},{:.8e},{:.8e}", b.angle, b.omega, b.moment);
+        bodies_.row(row);
       }
       for (auto& m : monitors_) m->sample(s);
     };
@@ -93,6 +100,7 @@ class RunSeries {
 
   std::string run_dir_;
   CsvSeries energy_, bodies_;
+  bool turning_ = false;  // a body turns about a hinge: bodies.csv has its columns
   std::vector<std::unique_ptr<Monitor<D>>> monitors_;
 };
 

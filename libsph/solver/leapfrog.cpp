@@ -135,11 +135,22 @@ bool Simulation<D>::move_bodies(double dt) {
   for (auto& b : this->bodies) {
     if (!b.moving()) continue;
     moved = true;
-    const Vec<D> dxb = motion_of(b).displacement(b, this->time, dt);
+    const BodyMotion<D>& m = motion_of(b);
+    const Vec<D> dxb = m.displacement(b, this->time, dt);
     b.pos += dxb;
     for (std::size_t i = this->nstatic; i < P.size(); ++i)
       if (P.tag[i] == b.tag)
         for (int d = 0; d < D; ++d) P.x[d][i] += dxb[d];
+    if (const Hinge<D>* hinge = m.hinge()) {  // then turned about the hinge (body/hinged_motion.hpp)
+      const double da = m.turn(b, this->time, dt), c = std::cos(da), s = std::sin(da);
+      b.angle += da;
+      b.pos = hinge->turn(b.pos, c, s);
+      for (std::size_t i = this->nstatic; i < P.size(); ++i)
+        if (P.tag[i] == b.tag) {
+          const Vec<D> x = hinge->turn(P.pos(i), c, s);
+          for (int d = 0; d < D; ++d) P.x[d][i] = x[d];
+        }
+    }
   }
   if (moved) sync_body_walls();  // their analytic faces, if any
   return moved;
@@ -150,8 +161,11 @@ void Simulation<D>::set_body_particle_velocities() {
   auto& P = this->P;
   for (std::size_t i = this->nstatic; i < P.size(); ++i)
     for (const auto& b : this->bodies)
-      if (P.tag[i] == b.tag)
-        for (int d = 0; d < D; ++d) P.v[d][i] = b.vel[d];
+      if (P.tag[i] == b.tag) {
+        const Hinge<D>* hinge = b.motion ? b.motion->hinge() : nullptr;
+        const Vec<D> v = hinge ? Vec<D>(b.vel + hinge->velocity(P.pos(i), b.omega)) : b.vel;  // omega x r
+        for (int d = 0; d < D; ++d) P.v[d][i] = v[d];
+      }
 }
 
 // A fluid particle beyond the symmetry plane is its ghost's place: the particle takes it (position

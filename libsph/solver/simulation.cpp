@@ -7,6 +7,9 @@
 
 #include <omp.h>
 
+#include "body/body_motion.hpp"
+#include "boundary/repulsive_force.hpp"
+
 namespace sph {
 
 template <int D>
@@ -109,6 +112,41 @@ void Simulation<D>::momentum_pass() {
   RateInputs<D> in = rate_inputs();
   passes_.momentum(in);
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
+  body_moments();
+}
+
+// The moment about its hinge of the fluid force on each hinged body: eq. (6) between each of its
+// particles and the fluid within r0 (found on the fluid grid), the reaction taken about the hinge
+// (the repulsive particles only: the case builder allows a hinged body no other boundary).
+template <int D>
+void Simulation<D>::body_moments() {
+  std::vector<int> body_of(this->tag_names.size(), -1);
+  bool any = false;
+  for (std::size_t k = 0; k < this->bodies.size(); ++k) {
+    auto& b = this->bodies[k];
+    if (!b.motion || !b.motion->hinge() || b.tag < 0) continue;
+    b.moment = 0.0;
+    body_of[b.tag] = static_cast<int>(k);
+    any = true;
+  }
+  if (!any) return;
+  const auto& P = this->P;
+  const RepulsiveForce rep{this->prm.D_rep, this->prm.r0};
+  const double r02 = rep.r0 * rep.r0;
+  for (std::size_t j = this->nstatic; j < P.size(); ++j) {
+    const int k = P.tag[j] >= 0 ? body_of[P.tag[j]] : -1;
+    if (k < 0) continue;
+    auto& b = this->bodies[k];
+    const Vec<D> xj = P.pos(j);
+    for (const auto& r : loop_.grid().rows_near(xj.data()))
+      for (std::uint32_t i = r.begin; i < r.end; ++i) {
+        const Vec<D> rij = P.pos(i) - xj;
+        const double r2 = rij.squaredNorm();
+        if (r2 >= r02) continue;
+        const double d = std::sqrt(r2);
+        b.moment += b.motion->hinge()->moment(xj, Vec<D>(-P.m[i] * (rep.magnitude(d) / d) * rij));  // the reaction on j
+      }
+  }
 }
 
 template <int D>

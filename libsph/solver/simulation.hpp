@@ -113,6 +113,7 @@ class Simulation : public SolverState<D> {
   void drift(double dt);
   bool move_bodies(double dt);
   void set_body_particle_velocities();
+  void body_moments();  // RigidBody::moment of the hinged bodies, after the momentum pass
   void reflect_crossing();  // fluid that crossed the symmetry plane, back as its mirror image
 };
 

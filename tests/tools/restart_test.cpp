@@ -369,3 +369,23 @@ TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
 TEST_F(Restart, AnalyticBodyFromMainPhaseCheckpointIsBitForBit) {
   expect_variant_restarts_bit_for_bit(dir_ / "analytic", dir_ / "case.toml", "body[0].representation=\"analytic\"");
 }
+
+// With the block replaced by a flap (motion = "flap_regular") turning about its hinge: its angle,
+// rate and the fluid moment about the hinge come back from the checkpoint (bodies.csv has them).
+TEST_F(Restart, FlapFromMainPhaseCheckpointIsBitForBit) {
+  std::string flap = kCase;
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = flap.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    flap.replace(at, from.size(), to);
+  };
+  swap("min = [0.0, 0.2]\nmax = [0.2, 0.4]\nmass = 20.0\nwidth = 0.4\nmotion = \"vertical\"\n",
+       "min = [0.0, 0.0]\nmax = [0.04, 0.4]\nmotion = \"flap_regular\"\nhinge = [0.04, 0]\nwave_height = 0.02\n"
+       "period = 0.5\ndepth = 0.2\nramp_periods = 0.5\n");
+  swap("[[fluid]]\nmin = [0, 0]", "[[fluid]]\nmin = [0.06, 0]");
+  swap("point = [0, 0]\nnormal = [1, 0]", "point = [-0.05, 0]\nnormal = [1, 0]");  // clear of the flap's back
+  fs::create_directories(dir_ / "flap");
+  std::ofstream(dir_ / "flap" / "flap.toml") << flap;
+  expect_variant_restarts_bit_for_bit(dir_ / "flap", dir_ / "flap" / "flap.toml", "time.end=0.3");
+  EXPECT_NE(slurp(dir_ / "flap" / "ref" / "bodies.csv").find(",angle_rad,omega_rad_s,moment"), std::string::npos);
+}
