@@ -35,9 +35,17 @@ wavemaker: wavemaker-solitary wavemaker-regular wavemaker-initial
 # `make wavemaker-regular` writes results/wavemaker/regular.md (two-gauge incident height and
 # reflection coefficient) and regular.png (a gauge's record in both runs). About 8 min of one
 # core per run at h = d/20.
-WM_REG = $(WM)/reg_absorber/done $(WM)/reg_wall/done
+# results/wavemaker/reg_flap/: the same flume and waves from a flap hinged at the bed (flap_regular.toml).
+WM_REG = $(WM)/reg_absorber/done $(WM)/reg_wall/done $(WM)/reg_flap/done
 .PHONY: wavemaker-regular
 .PRECIOUS: $(WM)/reg_%/done
+
+$(WM)/reg_flap/done: pipelines/wavemaker/flap_regular.toml | build
+	@mkdir -p $(@D)
+	cp $< $(@D)/case.toml
+	$(BIN)/sphgeom $(@D)/case.toml -o $(@D)/case.h5 > $(@D)/sphgeom.txt
+	rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
+	@touch $@
 
 $(WM)/reg_%/done: pipelines/wavemaker/piston_regular.toml | build
 	@mkdir -p $(@D)
@@ -47,11 +55,12 @@ $(WM)/reg_%/done: pipelines/wavemaker/piston_regular.toml | build
 	@touch $@
 
 wavemaker-regular: $(WM_REG)
-	bash pipelines/wavemaker/regular_summary.sh $(WM) 0.02 1.0 $(WM_D) 10 15 absorber wall > $(WM)/regular.md
+	bash pipelines/wavemaker/regular_summary.sh $(WM) 0.02 1.0 $(WM_D) 10 15 absorber wall flap > $(WM)/regular.md
 	gnuplot -e "set terminal pngcairo size 1000,400; set output '$(WM)/regular.png'; set datafile separator ','; \
 	  set xlabel 't (s)'; set ylabel 'eta at x = 1.5 m (m)'; set title 'piston regular waves, H = 0.02 m, T = 1 s, h = d/20'; \
 	  plot '$(WM)/reg_wall/run/monitors/g150.csv' u 1:2 w l t 'wall at the far end', \
-	       '$(WM)/reg_absorber/run/monitors/g150.csv' u 1:2 w l t 'absorbing zone before the wall'"
+	       '$(WM)/reg_absorber/run/monitors/g150.csv' u 1:2 w l t 'absorbing zone before the wall', \
+	       '$(WM)/reg_flap/run/monitors/g150.csv' u 1:2 w l t 'flap, absorbing zone'"
 	@cat $(WM)/regular.md
 
 # --- a solitary wave from its theory, no paddle ([[fluid]] wave = "solitary") --------------------

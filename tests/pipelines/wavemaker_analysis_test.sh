@@ -25,4 +25,18 @@ awk -v a="$A" 'BEGIN { exit !(a > 0.0598 && a < 0.0601) }' || fail "height $A, e
 awk -v a="$tc" 'BEGIN { exit !(a > 1.495 && a < 1.505) }' || fail "crest time $tc, expected 1.5"
 awk -v a="$fw" -v b="$fwt" 'BEGIN { exit !(a / b > 0.97 && a / b < 1.03) }' || fail "width $fw, eq. 9 $fwt"
 awk -v a="$rh" 'BEGIN { exit !(a < 0.01) }' || fail "shape RMS / H $rh, expected about 0"
-echo "wavemaker analyses: two-gauge H_I $HI K_r $Kr; gauge A $A t_c $tc width $fw / $fwt shape $rh"
+# paddle_power.awk: a piston pushing with F = -10 cos(wt) N/m at V = 0.05 cos(wt) m/s puts in 0.25 W/m on
+# average; a flap with M = -20 cos(wt) N m/m at omega = 0.1 cos(wt) rad/s 1 W/m (the mean of -F.V, -M omega)
+awk -v f1="$tmp/piston.csv" -v f2="$tmp/flap.csv" 'BEGIN { w = 2 * atan2(0, -1);
+  print "time_s,body,pos_x,pos_y,vel_x,vel_y,force_x,force_y,stopped" > f1
+  print "time_s,body,pos_x,pos_y,vel_x,vel_y,force_x,force_y,stopped,angle_rad,omega_rad_s,moment" > f2
+  for (i = 0; i <= 20000; i++) { t = i * 0.001; c = cos(w * t);
+    printf "%.3f,paddle,0,0,%.9f,0,%.9f,0,0\n", t, 0.05 * c, -10 * c >> f1;
+    printf "%.3f,paddle,0,0,0,0,-150,0,0,0,%.9f,%.9f\n", t, 0.1 * c, -20 * c >> f2 } }'
+read -r Pp rp < <(awk -v t1=5 -v t2=15 -v H=0.02 -v k=5.186 -v d=0.2 -v T=1 -f "$wm/paddle_power.awk" "$tmp/piston.csv")
+read -r Pf rf < <(awk -v t1=5 -v t2=15 -v H=0.02 -v k=5.186 -v d=0.2 -v T=1 -f "$wm/paddle_power.awk" "$tmp/flap.csv")
+awk -v a="$Pp" 'BEGIN { exit !(a > 0.2495 && a < 0.2505) }' || fail "piston power $Pp, expected 0.25"
+awk -v a="$Pf" 'BEGIN { exit !(a > 0.998 && a < 1.002) }' || fail "flap power $Pf, expected 1"
+# E c_g of H = 0.02 m, T = 1 s, d = 0.2 m: 0.49 J/m^2 * 0.927 m/s = 0.454 W/m
+awk -v a="$Pp" -v r="$rp" 'BEGIN { exit !(a / r > 0.452 && a / r < 0.456) }' || fail "energy flux $Pp / $rp, expected 0.454"
+echo "wavemaker analyses: two-gauge H_I $HI K_r $Kr; gauge A $A t_c $tc width $fw / $fwt shape $rh; paddle power $Pp, $Pf W/m"
