@@ -150,3 +150,34 @@ TEST(FlapMotion, BadKeysRefusedNamingThem) {
   const std::string h = refusal(flap_flume("motion = \"flap_regular\"\nhinge = [0, 0]\nperiod = 1.0\ndepth = 0.2\n"));
   EXPECT_NE(h.find("[body] wave_height: motion = \"flap_regular\" needs wave_height > 0 (m)"), std::string::npos) << h;
 }
+
+// In 3D the flap turns in the x-z plane about the line y through the hinge: y stays, x and z turn.
+TEST(FlapMotion, TurnsAboutTheHorizontalLineNormalToItsAxisIn3D) {
+  sph::test::CaseRun<3> c(
+      "[case]\nname = \"flume3d\"\ndim = 3\n[resolution]\nh = 0.04\n[time]\nend = 0.4\n[damping]\nenabled = false\n"
+      "[domain]\nmin = [-0.3, -0.1, -0.1]\nmax = [1.3, 0.3, 0.8]\n"
+      "[[wall]]\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n[[wall]]\npoint = [1.2, 0, 0]\nnormal = [-1, 0, 0]\n"
+      "[[wall]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n[[wall]]\npoint = [0, 0.2, 0]\nnormal = [0, -1, 0]\n"
+      "[[fluid]]\nmin = [0, 0, 0]\nmax = [1.2, 0.2, 0.2]\n"
+      "[[body]]\ntag = \"paddle\"\nmin = [-0.04, 0, 0]\nmax = [0, 0.2, 0.4]\nmotion = \"flap_regular\"\n"
+      "hinge = [0, 0, 0]\nwave_height = 0.02\nperiod = 0.5\ndepth = 0.2\nramp_periods = 0.5\n");
+  c.opt.out_dir.clear();
+  const auto& m = dynamic_cast<const sph::FlapRegularMotion<3>&>(*c.sim->bodies.at(0).motion);
+  std::map<std::int64_t, sph::Vec<3>> x0;
+  for (std::size_t i = c.sim->static_end(); i < c.sim->P.size(); ++i) x0[c.sim->P.id[i]] = c.sim->P.pos(i);
+  double worst = 0, largest_turn = 0;
+  sph::RunHooks<3> hooks;
+  hooks.on_step = [&](const sph::SolverState<3>& s) {
+    const double th = m.angle(s.time);
+    largest_turn = std::max(largest_turn, std::abs(th));
+    for (std::size_t i = s.static_end(); i < s.P.size(); ++i) {
+      const sph::Vec<3> r = x0.at(s.P.id[i]);  // the hinge at the origin
+      const sph::Vec<3> want(r[0] * std::cos(th) + r[2] * std::sin(th), r[1], -r[0] * std::sin(th) + r[2] * std::cos(th));
+      worst = std::max(worst, (s.P.pos(i) - want).norm());
+    }
+  };
+  const auto r = sph::run_case(*c.sim, c.opt, hooks);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_GT(largest_turn, 0.01);  // it did turn (rad)
+  EXPECT_LT(worst, 1e-12);
+}
