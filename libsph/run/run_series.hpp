@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "io/checkpoint.hpp"
 #include "body/body_motion.hpp"
+#include "io/checkpoint.hpp"
 #include "io/csv_series.hpp"
 #include "monitor/monitors.hpp"
 #include "params/input_error.hpp"
@@ -39,7 +39,8 @@ class RunSeries {
       for (const char* q : {"pos", "vel", "force"})
         for (int d = 0; d < D; ++d) header += fmt::format(",{}_{}", q, ax[d]);
       // a hinged body's turn, when a case has one: angle, rate and the fluid moment about its hinge
-      turning_ = std::any_of(sim.bodies.begin(), sim.bodies.end(), [](const auto& b) { return b.motion && b.motion->hinge(); });
+      turning_ = std::any_of(sim.bodies.begin(), sim.bodies.end(),
+                             [](const auto& b) { return b.motion && b.motion->hinge(); });
       bodies_ = CsvSeries((out / "bodies.csv").string(),
                           header + ",stopped" + (turning_ ? ",angle_rad,omega_rad_s,moment" : ""), append);
     }
