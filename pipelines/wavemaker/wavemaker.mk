@@ -28,7 +28,7 @@ wavemaker-solitary: $(WM_SOL)
 	bash pipelines/wavemaker/solitary_summary.sh $(WM) $(WM_D) $(patsubst $(WM)/sol_%/done,%,$(WM_SOL)) > $(WM)/solitary.md
 	@cat $(WM)/solitary.md
 
-wavemaker: wavemaker-solitary wavemaker-regular wavemaker-initial
+wavemaker: wavemaker-solitary wavemaker-regular wavemaker-initial wavemaker-slosh
 
 # --- regular waves from a piston, with and without the absorbing zone ----------------------------
 # results/wavemaker/reg_absorber/ (the case as it is) and reg_wall/ (its [[absorber]] removed);
@@ -62,6 +62,27 @@ wavemaker-regular: $(WM_REG)
 	       '$(WM)/reg_absorber/run/monitors/g150.csv' u 1:2 w l t 'absorbing zone before the wall', \
 	       '$(WM)/reg_flap/run/monitors/g150.csv' u 1:2 w l t 'flap, absorbing zone'"
 	@cat $(WM)/regular.md
+
+# --- free sloshing in a closed tank: the SPH waves' dispersion apart from a wave maker ----------
+# results/wavemaker/slosh_<small|large>_<20|40>/ (a 0.01 or 0.03 m pulse of the paddle, h = d/20 or
+# d/40); `make wavemaker-slosh` writes results/wavemaker/slosh.md. About 1 min of one core per d/20
+# run, 6 min for d/40.
+WM_SLOSH = $(WM)/slosh_small_20/done $(WM)/slosh_large_20/done $(WM)/slosh_small_40/done
+.PHONY: wavemaker-slosh
+.PRECIOUS: $(WM)/slosh_%/done
+
+$(WM)/slosh_%/done: pipelines/wavemaker/slosh.toml pipelines/wavemaker/slosh_pulse.csv pipelines/wavemaker/slosh_pulse3.csv | build
+	@mkdir -p $(@D)
+	s='$*'; size=$${s%_*}; n=$${s#*_}; \
+	  table=slosh_pulse.csv; [ $$size = large ] && table=slosh_pulse3.csv; \
+	  h=$$(awk -v n=$$n 'BEGIN{print $(WM_D) / n}'); \
+	  $(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$$h --set "body[0].table=\"$$table\"" > $(@D)/sphgeom.txt && \
+	  rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
+	@touch $@
+
+wavemaker-slosh: $(WM_SLOSH)
+	bash pipelines/wavemaker/slosh_summary.sh $(WM) $(patsubst $(WM)/slosh_%/done,%,$(WM_SLOSH)) > $(WM)/slosh.md
+	@cat $(WM)/slosh.md
 
 # --- a solitary wave from its theory, no paddle ([[fluid]] wave = "solitary") --------------------
 # results/wavemaker/init_<H/d>_<d/h>/; `make wavemaker-initial` writes results/wavemaker/initial.md

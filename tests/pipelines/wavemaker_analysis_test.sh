@@ -39,4 +39,11 @@ awk -v a="$Pp" 'BEGIN { exit !(a > 0.2495 && a < 0.2505) }' || fail "piston powe
 awk -v a="$Pf" 'BEGIN { exit !(a > 0.998 && a < 1.002) }' || fail "flap power $Pf, expected 1"
 # E c_g of H = 0.02 m, T = 1 s, d = 0.2 m: 0.49 J/m^2 * 0.927 m/s = 0.454 W/m
 awk -v a="$Pp" -v r="$rp" 'BEGIN { exit !(a / r > 0.452 && a / r < 0.456) }' || fail "energy flux $Pp / $rp, expected 0.454"
-echo "wavemaker analyses: two-gauge H_I $HI K_r $Kr; gauge A $A t_c $tc width $fw / $fwt shape $rh; paddle power $Pp, $Pf W/m"
+# slosh_peak.awk: a decaying 1.1 Hz oscillation with a weaker 1.75 Hz one about 0.203 m
+awk -v f="$tmp/slosh.csv" 'BEGIN { pi = atan2(0, -1); print "time_s,eta_m" > f;
+  for (i = 0; i < 2400; i++) { t = i * 0.005;
+    printf "%.3f,%.7f\n", t, 0.203 + 0.006 * exp(-0.05 * t) * cos(2 * pi * 1.1 * t) + 0.002 * sin(2 * pi * 1.75 * t) >> f } }'
+read -r fs level_s < <(awk -v t1=1 -v t2=12 -v f1=0.5 -v f2=2 -v df=0.001 -f "$wm/slosh_peak.awk" "$tmp/slosh.csv")
+awk -v a="$fs" 'BEGIN { exit !(a > 1.095 && a < 1.105) }' || fail "sloshing frequency $fs, expected 1.1 (0.5 %)"
+awk -v a="$level_s" 'BEGIN { exit !(a > 0.2029 && a < 0.2031) }' || fail "sloshing level $level_s, expected 0.203"
+echo "wavemaker analyses: two-gauge H_I $HI K_r $Kr; gauge A $A t_c $tc width $fw / $fwt shape $rh; paddle power $Pp, $Pf W/m; sloshing $fs Hz"
