@@ -1,20 +1,22 @@
 # Section 6: solitary-wave impact on the three house designs (the main job).
-#   make -f Makefile.cases houses            quick resolution (h = 0.02 m)
-#   make -f Makefile.cases houses RES=paper  the paper's h = 0.01 m and whole flume
-#   make -f Makefile.cases houses SYM=full   the whole flume at the quick h (default: half, SYM=half)
+#   make -f Makefile.cases houses            quick: the wave in 2D (h = 0.0035 m), the houses in 3D at
+#                                            h = 0.015 m on half the flume (pipelines/houses/README.md)
+#   make -f Makefile.cases houses RES=fine   the same with the houses at h = 0.01 m, where the original
+#                                            design's 0.02 m gap under its floor opens
+#   make -f Makefile.cases houses RES=paper  the paper's setup: 3D falling block, whole flume, h = 0.01 m
+#   WAVE=block, SYM=full, HOUSE_H=...        the 3D block, the whole flume, another h at any RES
 # The three designs are independent targets (houses-traditional, houses-original,
-# houses-modified): `make -j3` runs them side by side.
-# Measured on 2 shared cores: quick resolution, all three designs with -j2, 3 min (about 90 s of
-# sphrun per design: 24.9 k particles, 4020 damping + 9800 steps); with the half flume (SYM=half,
-# 12.8 k particles), `make -j3 houses` 1 min 46 s after the build (session 11, load about 3).
+# houses-modified): `make -j3` runs them side by side, after the 2D wave (WAVE=2d).
 HO        = $(RESULTS)/houses
 RES      ?= quick
-HOUSE_H_quick = 0.02
+HOUSE_H_quick = 0.015
+HOUSE_H_fine  = 0.01
 HOUSE_H_paper = 0.01
-HOUSE_H   = $(HOUSE_H_$(RES))
+HOUSE_H  ?= $(HOUSE_H_$(RES))
 # SYM=half: half the flume about its centreline y = 0.2, with mirror ghosts ([domain] symmetry_axis;
 # the scene is symmetric); SYM=full: the whole flume, as the paper (the default of RES=paper).
 SYM_quick = half
+SYM_fine  = half
 SYM_paper = full
 SYM      ?= $(SYM_$(RES))
 SYM_SET_half = --set domain.symmetry_axis=\"y\" --set domain.symmetry_at=0.2
@@ -25,6 +27,7 @@ SYM_SET_full =
 # block following the 2D block's path); WAVE=block (the default of RES=paper): the paper's 3D falling
 # block. pipelines/houses/README.md has the measurements behind the choice.
 WAVE_quick = 2d
+WAVE_fine  = 2d
 WAVE_paper = block
 WAVE     ?= $(WAVE_$(RES))
 WAVE2D_H ?= 0.0035
@@ -40,15 +43,18 @@ ENSEMBLE_N ?= 4
 .PHONY: houses houses-ensemble $(addprefix houses-,$(DESIGNS))
 .PRECIOUS: $(HO)/%/done
 
-# the 2D wave (WAVE=2d): run to when the block has stopped (its path after NEST_T goes to the 3D block)
+# the 2D wave (WAVE=2d), to NEST_T: past it the 2D block moves on from z = 0.018 m, but the 3D block
+# is held at 2h = 0.02 m or more for every HOUSE_H >= 0.01 (nest_sets.sh), so its path is not needed;
+# the designs wait for it, so it takes the threads sphrun chooses (both cores when they are free)
+WAVE2D_END ?= $(NEST_T)
 $(HO)/wave2d/done: pipelines/houses/house2d.toml | build
 	@mkdir -p $(@D)
-	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$(WAVE2D_H) --set time.end=1.1 > $(@D)/sphgeom.txt
-	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
+	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$(WAVE2D_H) --set time.end=$(WAVE2D_END) > $(@D)/sphgeom.txt
+	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run
 	@touch $@
 
 $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)) | build
-	@test -n "$(HOUSE_H)" || { echo "RES must be quick or paper"; exit 2; }
+	@test -n "$(HOUSE_H)" || { echo "RES must be quick, fine or paper"; exit 2; }
 	@case "$(SYM)" in half|full) ;; *) echo "SYM must be half or full"; exit 2;; esac
 	@case "$(WAVE)" in 2d|block) ;; *) echo "WAVE must be 2d or block"; exit 2;; esac
 	@mkdir -p $(@D)

@@ -91,6 +91,14 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
     [ -f "$HO/$d/sphgeom.err" ] || continue
     { grep -o "warning: mesh .*" "$HO/$d/sphgeom.err" || true; } | sed "s|^warning: |**$d**: |" | while read -r w; do echo; echo "$w"; echo; done
   done
+  # Table 2: the original design's floor stands 0.02 m above the ground; the fluid keeps r0 = h from
+  # both, so the gap carries flow only for h <= 0.01 (measured: its ratios change most there)
+  case " $DESIGNS " in *" original "*)
+    if awk -v h="$H" 'BEGIN { exit !(2 * h > 0.02 + 1e-9) }'; then
+      echo "**original**: its 0.02 m gap under the floor is narrower than the 2 r0 = $(awk -v h="$H" 'BEGIN { print 2 * h }') m the fluid needs at h = $H m: closed to the flow here; at h = 0.01 (RES=fine) it opens, and its ratios to the traditional design fall (pipelines/houses/README.md)."
+      echo
+    fi ;;
+  esac
   echo "Resolution h = $H m. Forces at model scale (1/25), from the force monitors (eq. 8); peaks of a"
   echo "${SMOOTH} s moving average (unsmoothed maxima in peaks_raw.csv)."
   echo "Prototype (Froude scaling, 1/25): velocities x 5, pressures x 25, forces x 15625."
@@ -130,6 +138,7 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
       "$HO/traditional/run/monitors/probe_upstream.csv")
     depth=$(awk -F, -v t="$ts" 'NR > 1 && $1 <= t + 1e-9 && $2 != "" && $2 != "nan" { e = $2 } END { print e - 0.23 }' \
       "$HO/traditional/run/monitors/gauge_upstream.csv")
+    ts=$(awk -v t="$ts" -v t0="$T0" 'BEGIN { printf "%.3f", t + t0 }')
     dmax=$(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0 } END { print m - 0.23 }' \
       "$HO/traditional/run/monitors/gauge_upstream.csv")
     echo "Upstream probe/gauge (x = 4.0 m, centreline): largest speed ${speed} m/s at t = ${ts} s, depth then ${depth} m (largest depth there ${dmax} m, with the reflection)."
@@ -149,15 +158,20 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "|---|---|---|---|---|"
   awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5 }' "$HO/peaks_raw.csv"
   echo
-  echo "Scatter: the solitary wave comes from the falling block, moved by the fluid force on it, so"
-  echo "round-off-level differences grow into different peaks. The peaks above are one sample:"
+  if [ -n "$nest" ]; then
+    echo "Scatter: the wave comes from a 2D run and the 3D block is held still, so the 3D run's own"
+    echo "round-off grows only through the impact; the peaks above are still one sample:"
+  else
+    echo "Scatter: the solitary wave comes from the falling block, moved by the fluid force on it, so"
+    echo "round-off-level differences grow into different peaks. The peaks above are one sample:"
+  fi
   if [ -f "$HO/ensemble/ensemble.md" ]; then
     echo "from \`make houses-ensemble\` (ensemble/ensemble.md):"
     echo
     tail -n +3 "$HO/ensemble/ensemble.md"
   else
     echo "\`make -f Makefile.cases houses-ensemble\` reruns each design with round-off-level perturbations"
-    echo "and reports mean, spread and ratios (quick resolution: about 8 min on 2 cores)."
+    echo "and reports mean, spread and ratios (4 runs per design, each as long as the run above)."
   fi
   echo
   echo "Files: fig10.png / fig10.csv (front-wall Fx and roof Fz, three designs), peaks.csv, <design>/side_t*.png"

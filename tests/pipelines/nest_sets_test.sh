@@ -2,8 +2,8 @@
 # pipelines/houses/nest_sets.sh (houses.mk WAVE=2d): the --set arguments that nest a 2D run's frame
 # into the 3D house scene. On a made-up 2D run: the frame of t = 0.55 s is named, the block starts
 # where the 2D block is at 0.55 s but never below 2 h (where the 3D free block would stop), its
-# table follows the 2D path from there with the same clamp, the 3D end is 2.2 - 0.55 s; a run that
-# has not reached 0.55 s is refused.
+# table follows the 2D path from there with the same clamp (a block held there the whole time is
+# fixed), the 3D end is 2.2 - 0.55 s; a run that has not reached 0.55 s is refused.
 set -euo pipefail
 src=$1
 work=$2/test_scratch/pipelines/nest_sets
@@ -28,6 +28,9 @@ args=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.55 2.2 "$work/pat
 # coarser: held at 2 h = 0.06
 args=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.55 2.2 "$work/path.csv" 0.03 | tr '\n' ' ')
 [[ "$args" == *"body[0].min=[2.0,0.0,0.06]"* ]] || fail "h = 0.03: block not held at 0.06: $args"
+[[ "$args" == *'body[0].motion="fixed"'* && "$args" != *"table="* ]] || fail "h = 0.03: a held block is not fixed: $args"
+[[ "$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.55 2.2 "$work/path.csv" 0.02 | tr '\n' ' ')" == *'motion="table"'* ]] ||
+  fail "h = 0.02: a moving block has no table"
 if out=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.6 2.2 "$work/path.csv" 0.02 2>&1); then fail "t0 = 0.6 accepted"; fi
 [[ "$out" == *"frame_000012.h5 missing"* ]] || fail "wrong message: $out"
 echo "ok"
