@@ -55,7 +55,9 @@ TEST(AnalyticBody, FallsLikeTheBlockOfParticles) {
   // the faces went with the block: the bottom face (normal -y) at its reference point's height
   const auto& s = *ana->sim;
   for (const auto& w : s.walls)
-    if (w.tag == s.bodies[0].tag && w.normal[1] < -0.5) EXPECT_DOUBLE_EQ(w.point[1], s.bodies[0].pos[1]);
+    if (w.tag == s.bodies[0].tag && w.normal[1] < -0.5) {
+      EXPECT_DOUBLE_EQ(w.point[1], s.bodies[0].pos[1]);
+    }
   // it penetrated the water and the water held it: the same depth within a fifth of the fall
   const double fall_p = 0.2 - lowest_p, fall_a = 0.2 - lowest_a;
   EXPECT_GT(fall_p, 0.05);

@@ -29,14 +29,7 @@ std::string flap_flume(const std::string& keys, double end = 1.0) {
 const char* kFlap = "motion = \"flap_regular\"\nhinge = [0, 0]\nwave_height = 0.02\nperiod = 1.0\ndepth = 0.2\n"
                     "ramp_periods = 1\n";
 
-std::string refusal(const std::string& toml) {
-  try {
-    sph::test::CaseRun<2> c(toml);
-  } catch (const sph::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string refusal(const std::string& toml) { return sph::test::case_refusal<2>(toml); }
 
 // kd of the linear dispersion relation w^2 = g k tanh(kd), by bisection (independent of the library's Newton)
 double dispersion_kd(double T, double d, double g) {

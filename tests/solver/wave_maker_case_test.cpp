@@ -22,14 +22,7 @@ std::string flume(const std::string& motion_keys) {
          "[[body]]\ntag = \"paddle\"\nmin = [-0.04, 0]\nmax = [0, 0.5]\n" + motion_keys;
 }
 
-std::string refusal(const std::string& toml) {
-  try {
-    sph::test::CaseRun<2> c(toml);
-  } catch (const sph::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string refusal(const std::string& toml) { return sph::test::case_refusal<2>(toml); }
 
 }  // namespace
 

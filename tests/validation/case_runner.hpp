@@ -6,6 +6,7 @@
 
 #include "case_builder.hpp"
 #include "params/case_schema.hpp"
+#include "params/input_error.hpp"
 #include "solver/runner.hpp"
 #include "solver/setup.hpp"
 
@@ -44,5 +45,16 @@ struct CaseRun {
     opt.progress = false;
   }
 };
+
+// The message with which building and setting up a case refuses it ("" when it does not).
+template <int D>
+std::string case_refusal(const std::string& toml) {
+  try {
+    CaseRun<D> c(toml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace sph::test
