@@ -481,12 +481,12 @@ struct Builder {
     struct FluidBox {
       Vec<D> lo, hi, vel;
       InitialSolitaryWave<D> wave;  // wave = "solitary" (initial_solitary_wave.hpp)
+      bool nested = false;          // wave = "from_frame": its points' state is in fsample
     };
     std::vector<FluidBox> boxes;
     std::vector<Vec<D>> fpts;
     std::vector<std::uint32_t> fsrc;  // the fluid box of each point
     std::vector<FrameSample> fsample;  // wave = "from_frame": the 2D frame's state at each point (fluid_from_frame.hpp)
-    std::vector<bool> fnested;
     double max_height = 0;
     for (const ParamSet& f : in.list("fluid")) {
       const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
@@ -522,7 +522,6 @@ struct Builder {
         fpts.push_back(p);
         fsrc.push_back(static_cast<std::uint32_t>(boxes.size()));
         fsample.push_back(sample);
-        fnested.push_back(from != nullptr);
         ++kept;
       }
       if (from) nesting_note(f, *from, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()));
@@ -530,7 +529,7 @@ struct Builder {
         throw InputError(fmt::format("{}: this fluid box holds no particle once those within {:g} m of a "
                                      "boundary are removed", f.where("min"), dummy ? 0.5 * dx : r0));
       check_wall_gaps(f, lo, hi, std::vector<Vec<D>>(fpts.end() - kept, fpts.end()), kind);
-      boxes.push_back({lo, hi, vel, wave});
+      boxes.push_back({lo, hi, vel, wave, from != nullptr});
     }
     // overlapping fluid boxes: keep the first particle at a site
     const auto fkeep = unique_points<D>(fpts, 0.25 * dx);
@@ -560,7 +559,7 @@ struct Builder {
       const double surf = b.wave.surface(fpts[k], b.hi[up_axis<D>()]);
       double rho = hydro ? rho0 + rho0 * g * (surf - fpts[k][up_axis<D>()]) / (c * c) : rho0;
       Vec<D> vel = b.vel + b.wave.velocity(fpts[k]);
-      if (fnested[k]) {  // the 2D frame's state (fluid_from_frame.hpp)
+      if (b.nested) {  // the 2D frame's state (fluid_from_frame.hpp)
         rho = fsample[k].rho;
         vel[0] += fsample[k].u;
         vel[up_axis<D>()] += fsample[k].w;

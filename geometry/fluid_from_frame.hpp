@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "kernel/cubic_spline.hpp"
+#include "neighbour/cell_list.hpp"
+
 namespace sph {
 
 struct FrameSample {
@@ -29,16 +32,17 @@ class FluidFromFrame {
   double h() const { return h_; }
   double dx() const { return dx_; }
   double top() const { return top_; }              // highest fluid particle of the frame
-  std::size_t count() const { return x_.size(); }  // its fluid particles
+  std::size_t count() const { return u_.size(); }  // its fluid particles
   // The frame's fluid area (sum of m / rho) of the particles with lo <= x < hi: what a box of that
   // x-range should hold, per unit width.
   double area(double lo, double hi) const;
 
  private:
-  std::vector<double> x_, z_, u_, w_, m_, rho_;
-  std::vector<std::size_t> start_, order_;  // particles by cell of edge 2h
-  double x0_ = 0, z0_ = 0, cell_ = 1, h_ = 0, dx_ = 0, time_ = 0, top_ = 0;
-  long nx_ = 0, nz_ = 0;
+  std::array<std::vector<double>, 2> x_;  // positions (x, z)
+  std::vector<double> u_, w_, m_, rho_;
+  CellList<2> cells_;                      // cells of the kernel's support 2h
+  double h_ = 0, dx_ = 0, time_ = 0, top_ = 0;
+  CubicSpline<2> W_{1.0};
 };
 
 }  // namespace sph

@@ -120,6 +120,8 @@ void Simulation<D>::momentum_pass() {
 // (the repulsive particles only: the case builder allows a hinged body no other boundary).
 template <int D>
 void Simulation<D>::body_moments() {
+  const auto hinged = [](const auto& b) { return b.motion && b.motion->hinge() && b.tag >= 0; };
+  if (std::none_of(this->bodies.begin(), this->bodies.end(), hinged)) return;  // every step: no allocation
   std::vector<int> body_of(this->tag_names.size(), -1);
   bool any = false;
   for (std::size_t k = 0; k < this->bodies.size(); ++k) {
