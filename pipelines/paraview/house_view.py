@@ -156,18 +156,26 @@ def main(argv):
     scene = pv.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
 
+    shown_sources = [speed] + [pv.FindSource(n) for _, n in parts]
+
     def shot(t, path):
         scene.AnimationTime = t
+        view.ViewTime = t
+        for s in shown_sources:  # every source brought to t before the render, not on demand
+            s.UpdatePipeline(t)
+        pv.Render(view)
         pv.Render(view)
         pv.SaveScreenshot(path, view, ImageResolution=args.size)
         written.append(path)
 
     # ParaView 5.11 under Xvfb (Mesa) drew the first screenshot of a session without the fluid
-    # (tests/pipelines/png_check.py saw it): one thrown away first
+    # (tests/pipelines/png_check.py saw it, also on a fresh CI machine after one warm-up at the
+    # same time): warm-up shots at the last and at the first chosen time are thrown away
     warm = os.path.join(out, ".warm-up.png")
-    shot(chosen[0], warm)
-    written.pop()
-    os.remove(warm)
+    for t in (times[-1], chosen[0]):
+        shot(t, warm)
+        written.pop()
+        os.remove(warm)
     for t in chosen:
         shot(t, os.path.join(out, "view_t%.3f.png" % t))
     if args.movie:
