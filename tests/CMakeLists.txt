@@ -69,6 +69,9 @@ add_test(NAME pipelines.wavemaker_analysis
 # pipelines/houses/nest_sets.sh (the 2D wave nested into the 3D house scene) on a made-up 2D run
 add_test(NAME pipelines.house_nest_sets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/nest_sets_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# pipelines/houses/study_summary.sh (the loads' convergence bands) on a made-up study with a known limit
+add_test(NAME pipelines.house_study_summary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/study_summary_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view pipelines.wavemaker_analysis
-                     pipelines.house_nest_sets PROPERTIES LABELS pipelines)
+                     pipelines.house_nest_sets pipelines.house_study_summary PROPERTIES LABELS pipelines)
 set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -31,7 +31,12 @@ WAVE_fine  = 2d
 WAVE_paper = block
 WAVE     ?= $(WAVE_$(RES))
 WAVE2D_H ?= 0.0035
-NEST_T    = 0.55
+# the 2D state nested at NEST_T = 1.0 s (0.15 s before the water reaches the house) with the 3D flume
+# cut at CUT_X = 2.85 m, where the 2D flow is then at rest (mean speed 0.005 m/s): the water behind
+# the wave and the block are left out (pipelines/houses/README.md, "The cut"); CUT_X= keeps the
+# whole flume and the block, nested at NEST_T
+NEST_T   ?= 1.0
+CUT_X    ?= 2.85
 HOUSE_END = 2.2
 WAVE_DEP_2d    = $(HO)/wave2d/done
 WAVE_DEP_block =
@@ -43,9 +48,9 @@ ENSEMBLE_N ?= 4
 .PHONY: houses houses-ensemble $(addprefix houses-,$(DESIGNS))
 .PRECIOUS: $(HO)/%/done
 
-# the 2D wave (WAVE=2d), to NEST_T: past it the 2D block moves on from z = 0.018 m, but the 3D block
-# is held at 2h = 0.02 m or more for every HOUSE_H >= 0.01 (nest_sets.sh), so its path is not needed;
-# the designs wait for it, so it takes the threads sphrun chooses (both cores when they are free)
+# the 2D wave (WAVE=2d), to NEST_T (with CUT_X= the 3D block is held at 2h or more and follows the
+# 2D block's path from NEST_T: nest_sets.sh); the designs wait for it, so it takes the threads sphrun
+# chooses (both cores when they are free)
 WAVE2D_END ?= $(NEST_T)
 $(HO)/wave2d/done: pipelines/houses/house2d.toml | build
 	@mkdir -p $(@D)
@@ -58,7 +63,7 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)
 	@case "$(SYM)" in half|full) ;; *) echo "SYM must be half or full"; exit 2;; esac
 	@case "$(WAVE)" in 2d|block) ;; *) echo "WAVE must be 2d or block"; exit 2;; esac
 	@mkdir -p $(@D)
-	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H); fi) || exit 2; \
+	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H) $(CUT_X); fi) || exit 2; \
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
 	  $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
@@ -76,3 +81,17 @@ houses: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 houses-ensemble: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 	bash pipelines/houses/ensemble.sh $(HO) $(BIN) "$(DESIGNS)" $(ENSEMBLE_N) 2
 	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)
+
+# The convergence study of the loads (issue 21; pipelines/houses/study.sh, study_summary.sh): the
+# three designs at each h of HOUSE_STUDY_H (an entry h:M gives that h M members instead of
+# HOUSE_STUDY_M), nested from the default 2D wave, half flume, one thread per run, two side by side;
+# results/houses/study/study.csv and study.md (converged values, bands, the h for 10 % and 5 %).
+# The measured study.csv is kept in pipelines/houses/ (report.md's bands come from it). Cost of the
+# default list on the 2-core machine here: pipelines/houses/README.md (about 4 hours).
+HOUSE_STUDY_H ?= 0.015 0.01 0.0075 0.005:1
+HOUSE_STUDY_M ?= 3
+.PHONY: houses-study
+houses-study: $(HO)/wave2d/done
+	@command -v /usr/bin/time > /dev/null || bash scripts/install-deps.sh
+	sets=$$(bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(HO)/study_block_path.csv 0.01 $(CUT_X)) || exit 2; \
+	bash pipelines/houses/study.sh $(HO)/study $(BIN) "$(DESIGNS)" "$(HOUSE_STUDY_H)" $(HOUSE_STUDY_M) 2 -- $(SYM_SET_half) $$sets

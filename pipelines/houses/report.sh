@@ -11,6 +11,11 @@ first=${DESIGNS%% *}
 T0=$(grep -o "this run's t = 0 is the frame's t = [0-9.eE+-]* s" "$HO/$first/sphgeom.txt" 2>/dev/null | awk '{ print $(NF - 1) }' | head -1 || true)
 T0=${T0:-0}
 
+nest=$(grep -o "fluid from a 2D run's frame (t = [^)]*)" "$HO/$first/sphgeom.txt" 2>/dev/null | head -1 | grep -o "(.*)" || true)
+# a nested run whose fluid box starts past the block (houses.mk CUT_X): where its x-range begins
+cut=$(grep -o "of water over x = \[[0-9.]*" "$HO/$first/sphgeom.txt" 2>/dev/null | head -1 | grep -o "[0-9.]*$" || true)
+awk -v c="${cut:-0}" 'BEGIN { exit !(c > 2.3) }' || cut=""
+
 # Fig. 10 data: time, design, front-wall Fx, roof Fz (N, model scale)
 echo "design,time_s,front_wall_Fx_N,roof_Fz_N" > "$HO/fig10.csv"
 for d in $DESIGNS; do
@@ -76,8 +81,9 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
   echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
   sym=$(grep -o "symmetry plane [a-z] = [0-9.]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 || true)
-  nest=$(grep -o "fluid from a 2D run's frame (t = [^)]*)" "$HO/$first/sphgeom.txt" 2>/dev/null | head -1 | grep -o "(.*)" || true)
-  if [ -n "$nest" ]; then
+  if [ -n "$nest" ] && [ -n "$cut" ]; then
+    echo "Wave: made by the falling block in 2D (pipelines/houses/house2d.toml, the flume's x-z plane) and carried into the 3D scene at t = ${T0} s, the 2D run ${nest}; the 3D flume starts at x = $cut m, where the 2D flow was then at rest: the water behind the wave and the block are left out (houses.mk WAVE=2d, CUT_X). Times are from the block's release."
+  elif [ -n "$nest" ]; then
     echo "Wave: made by the falling block in 2D (pipelines/houses/house2d.toml, the flume's x-z plane) and carried into the 3D scene at t = ${T0} s, the 2D run ${nest}; the block follows the 2D block's path (houses.mk WAVE=2d). Times are from the block's release."
   else
     echo "Wave: made by the falling block in 3D (the paper's setup)."
@@ -114,6 +120,42 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "|---|---|---|---|---|---|"
   awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5, $6 }' "$HO/loads.csv"
   echo
+  # the bands: this run against the measured convergence study of its configuration (study.csv,
+  # from `make houses-study`; study_summary.sh)
+  study="$here/study.csv"
+  if [ -n "$cut" ] && [ -f "$study" ] && awk -F, -v h="$H" 'NR > 1 && $1 + 0 == h + 0 { f = 1 } END { exit !f }' "$study"; then
+    bands=$(bash "$here/study_summary.sh" "$study" --bands)
+    finest=$(awk -F, 'NR > 1 && (m == "" || $1 + 0 < m) { m = $1 + 0 } END { print m }' "$study")
+    echo "How converged (the measured study of this configuration, pipelines/houses/study.csv and README.md:"
+    echo "the three designs at 3D h = $(awk -F, 'NR > 1 { h[$1] = 1 } END { for (k in h) printf "%s ", k }' "$study" | tr ' ' '\n' | sort -gr | tr '\n' ' ')m with"
+    echo "round-off-level ensembles): the converged value is the finest h's ($finest m) mean, its band from the"
+    echo "grid-convergence index of the three finest h where monotone, with twice the ensemble scatter; \"within"
+    echo "10 % from h\": the coarsest h from which the study's means (+- 2 std) lie within 10 % of it (- where the"
+    echo "band itself is wider)."
+    echo
+    echo "| design | part | measure | this run | study at h = $H: mean +- std (members) | converged +- band | this run vs converged | within 10 % from h | within 5 % from h | band from |"
+    echo "|---|---|---|---|---|---|---|---|---|---|"
+    awk -F, -v H="$H" -v bands="$bands" 'BEGIN { n = split(bands, L, "\n")
+        for (i = 2; i <= n; i++) { split(L[i], c, ","); k = c[1]; if (c[2] + 0 == H + 0) { m[k] = c[3]; s[k] = c[4]; nm[k] = c[5] }
+          cv[k] = c[6]; b[k] = c[7]; me[k] = c[8]; t10[k] = c[10]; t5[k] = c[11] } }
+      function line(d, part, meas, v, k, unit) {
+        if (!(k in cv)) return
+        printf "| %s | %s | %s | %.3g | %s | %.3g +- %.2g%s | %+.0f %% | %s | %s | %s |\n", d, part, meas, v,
+          (k in m) ? sprintf("%.3g +- %.2g (%d)", m[k], s[k], nm[k]) : "-", cv[k], b[k], unit, cv[k] ? 100 * (v - cv[k]) / cv[k] : 0,
+          t10[k], t5[k], me[k] }
+      NR > 1 && ($2 == "front_wall" || $2 == "roof") {
+        line($1, $2, "peak 0.1 s (N)", $3, $1 ":" $2 ":p10", " N")
+        line($1, $2, "impulse (N s)", $5, $1 ":" $2 ":impulse", " N s")
+        if ($1 != "traditional") {
+          line($1, $2, "peak 0.1 s / traditional", $4, "ratio:" $1 ":" $2 ":p10", "")
+          line($1, $2, "impulse / traditional", $6, "ratio:" $1 ":" $2 ":impulse", "")
+        } }' "$HO/loads.csv"
+    echo
+  else
+    echo "How converged: no measured study of this configuration (WAVE=2d with the cut at the h of this run:"
+    echo "pipelines/houses/study.csv), so no band; \`make houses-study\` measures one (pipelines/houses/README.md)."
+    echo
+  fi
   echo "Paper (Section 6): traditional front-wall peak about 32 N; modified/traditional about 1/3 for"
   echo "front wall and roof; the original design has the smallest roof uplift; about 0.1 s between the"
   echo "rise of the horizontal and of the lift force."

@@ -3,7 +3,9 @@
 # into the 3D house scene. On a made-up 2D run: the frame of t = 0.55 s is named, the block starts
 # where the 2D block is at 0.55 s but never below 2 h (where the 3D free block would stop), its
 # table follows the 2D path from there with the same clamp (a block held there the whole time is
-# fixed), the 3D end is 2.2 - 0.55 s; a run that has not reached 0.55 s is refused.
+# fixed), the 3D end is 2.2 - 0.55 s; a run that has not reached 0.55 s is refused. With a cut
+# (CUT_X), the fluid box and the end wall start there and the block is fixed, without particles;
+# a cut outside the flume's deep part and slope is refused.
 set -euo pipefail
 src=$1
 work=$2/test_scratch/pipelines/nest_sets
@@ -33,4 +35,14 @@ args=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.55 2.2 "$work/pat
   fail "h = 0.02: a moving block has no table"
 if out=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 0.6 2.2 "$work/path.csv" 0.02 2>&1); then fail "t0 = 0.6 accepted"; fi
 [[ "$out" == *"frame_000012.h5 missing"* ]] || fail "wrong message: $out"
+# CUT_X: the flume from the cut on, its end wall a patch there, the block fixed and analytic upstream
+: > "$work/run/frames/frame_000020.h5"
+args=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 1.0 2.2 "$work/path.csv" 0.01 2.85 | tr '\n' ' ')
+for want in 'fluid[0].min=[2.85,0,0]' 'fluid[0].max=[4.8,0.4,0.21]' 'wall[1].point=[2.85,0,0]' 'wall[1].type="patch"' \
+    'body[0].motion="fixed"' 'body[0].representation="analytic"' 'time.end=1.2' "frame_000020.h5"; do
+  [[ "$args" == *"$want"* ]] || fail "cut: $want missing: $args"
+done
+[[ "$args" != *"table="* && "$args" != *"body[0].min"* ]] || fail "cut: the block still moved or placed: $args"
+if out=$(bash "$src/pipelines/houses/nest_sets.sh" "$work/run" 1.0 2.2 "$work/path.csv" 0.01 2.2 2>&1); then fail "CUT_X = 2.2 accepted"; fi
+[[ "$out" == *"CUT_X = 2.2: must lie between"* ]] || fail "wrong message for CUT_X = 2.2: $out"
 echo "ok"

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The converged house loads and their bands from a study.csv of study.sh (issue 21, point 3).
+# Usage: study_summary.sh STUDY_CSV [--bands]
+# Per design, part and measure (the 0.1 s-average peak, the impulse): the mean and standard
+# deviation over the members at each h; from the three finest h the observed order p and the
+# grid-convergence index of the finest (Celik et al. 2008, safety factor 1.25, for unequal
+# refinement ratios) where the three are monotone; the band of the converged value is
+# sqrt(GCI^2 + (2 std)^2) (std of the finest h), or, not monotone, the largest distance between the
+# finest h's mean and the next two plus 2 std. The same for the ratios to the traditional design
+# (ratio of the means at each h). Then, per quantity, the coarsest h whose mean lies within 10 % and
+# within 5 % of the converged value, its own 2 std included, and every finer h too ("-" where the
+# converged value's band is itself wider than the tolerance).
+# With --bands: one CSV row per quantity and h instead (what report.sh reads):
+#   quantity,h3_m,mean,std,members,converged,band,method,dev_pct
+# quantity = design:part:measure (measure p10 or impulse) or ratio:design:part:measure.
+set -euo pipefail
+csv=$1; mode=${2:-}
+awk -F, -v mode="$mode" '
+function sq(x) { return x * x }
+function abs(x) { return x < 0 ? -x : x }
+NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+{
+  h = $col["h3_m"] + 0; d = $col["design"]
+  if (!(h in seenh)) { seenh[h] = 1; H[++nh] = h }
+  if (!(d in seend)) { seend[d] = 1; DS[++nd] = d }
+  split("front_wall:front roof:roof", parts, " ")
+  for (p = 1; p <= 2; p++) {
+    split(parts[p], pp, ":")
+    v["p10"] = $col[pp[2] "_p10_N"] + 0; v["impulse"] = $col[pp[2] "_impulse_Ns"] + 0
+    for (mi = 1; mi <= 2; mi++) { m = mi == 1 ? "p10" : "impulse"; q = d ":" pp[1] ":" m
+      if (!(q in seenq)) { seenq[q] = 1; Q[++nq] = q }
+      k = q SUBSEP h; n[k]++; s[k] += v[m]; s2[k] += v[m] * v[m] }
+  }
+  cpu[h] += $col["cpu_s"]; runs[h]++
+}
+END {
+  # h from fine to coarse
+  for (i = 1; i <= nh; i++) for (j = i + 1; j <= nh; j++) if (H[j] < H[i]) { t = H[i]; H[i] = H[j]; H[j] = t }
+  for (qi = 1; qi <= nq; qi++) { q = Q[qi]
+    for (i = 1; i <= nh; i++) { k = q SUBSEP H[i]; if (!(k in n)) continue
+      mean[k] = s[k] / n[k]; var = n[k] > 1 ? (s2[k] - n[k] * sq(mean[k])) / (n[k] - 1) : 0; sd[k] = var > 0 ? sqrt(var) : 0 } }
+  # the ratios to the traditional design: ratio of the means, std by first-order propagation
+  nr = 0
+  for (qi = 1; qi <= nq; qi++) { q = Q[qi]; split(q, a, ":"); if (a[1] == "traditional") continue
+    r = "ratio:" q; R[++nr] = r; ref = "traditional:" a[2] ":" a[3]
+    for (i = 1; i <= nh; i++) { k = q SUBSEP H[i]; kr = ref SUBSEP H[i]; if (!(k in mean) || !(kr in mean) || mean[kr] == 0) continue
+      kk = r SUBSEP H[i]; mean[kk] = mean[k] / mean[kr]; n[kk] = n[k] < n[kr] ? n[k] : n[kr]
+      sd[kk] = mean[kk] * sqrt(sq(mean[k] ? sd[k] / mean[k] : 0) + sq(sd[kr] / mean[kr])) } }
+  for (ri = 1; ri <= nr; ri++) Q[nq + ri] = R[ri]
+  nall = nq + nr
+  for (qi = 1; qi <= nall; qi++) { q = Q[qi]
+    # the finest three h this quantity has
+    c = 0; for (i = 1; i <= nh && c < 3; i++) if ((q SUBSEP H[i]) in mean) { f[++c] = mean[q SUBSEP H[i]]; hh[c] = H[i] }
+    conv[q] = f[1]; sdf = sd[q SUBSEP hh[1]]; method[q] = "finest h only"; band[q] = 2 * sdf
+    if (c == 3) {
+      e21 = f[2] - f[1]; e32 = f[3] - f[2]; r21 = hh[2] / hh[1]; r32 = hh[3] / hh[2]
+      p = 0
+      if (e21 * e32 > 0) {  # monotone: the observed order by fixed-point iteration (Celik et al. 2008)
+        p = log(abs(e32 / e21)) / log(r21); if (p < 0.1) p = 0.1
+        for (it = 0; it < 100 && p > 0.05 && p < 20; it++) p = abs(log(abs(e32 / e21)) + log((r21 ^ p - 1) / (r32 ^ p - 1))) / log(r21)
+      }
+      if (p >= 0.5 && p <= 8) {  # converging at a credible order: GCI of the finest h
+        gci = 1.25 * abs(e21) / (r21 ^ p - 1)
+        band[q] = sqrt(sq(gci) + sq(2 * sdf)); method[q] = sprintf("GCI (observed order %.2f)", p)
+      } else {
+        dmax = abs(e21) > abs(f[3] - f[1]) ? abs(e21) : abs(f[3] - f[1])
+        band[q] = dmax + 2 * sdf; method[q] = "not monotone: largest difference to the next two h"
+      }
+    } else if (c == 2) { band[q] = abs(f[2] - f[1]) + 2 * sdf; method[q] = "difference to the next h" }
+  }
+  # per quantity, the coarsest h from which every finer h lies within the tolerance
+  for (qi = 1; qi <= nall; qi++) { q = Q[qi]
+    for (tol = 10; tol >= 5; tol -= 5) { best = "-"
+      for (i = 1; i <= nh && band[q] <= tol / 100 * abs(conv[q]); i++) { k = q SUBSEP H[i]; if (!(k in mean)) continue
+        if (abs(mean[k] - conv[q]) + 2 * sd[k] <= tol / 100 * abs(conv[q])) best = H[i]; else break }
+      if (tol == 10) h10[q] = best; else h5[q] = best } }
+  if (mode == "--bands") {
+    print "quantity,h3_m,mean,std,members,converged,band,method,dev_pct,within10_from_h,within5_from_h"
+    for (qi = 1; qi <= nall; qi++) { q = Q[qi]
+      for (i = 1; i <= nh; i++) { k = q SUBSEP H[i]; if (!(k in mean)) continue
+        printf "%s,%g,%.5g,%.3g,%d,%.5g,%.3g,%s,%.1f,%s,%s\n", q, H[i], mean[k], sd[k], n[k], conv[q], band[q], method[q],
+          conv[q] ? 100 * (mean[k] - conv[q]) / conv[q] : 0, h10[q], h5[q] } }
+    exit
+  }
+  print "# House loads: convergence study (pipelines/houses/study.sh)\n"
+  printf "3D h:"; for (i = nh; i >= 1; i--) printf " %g (%d runs, %.0f s of CPU)", H[i], runs[H[i]], cpu[H[i]]; print ".\n"
+  print "Mean +- standard deviation over the members (round-off-level perturbations) at each h; the converged"
+  print "value is the finest h'"'"'s mean, its band from the grid-convergence index (GCI) of the three finest h"
+  print "where they are monotone, with twice the finest h'"'"'s scatter.\n"
+  printf "| quantity |"; for (i = nh; i >= 1; i--) printf " h = %g |", H[i]; print " converged +- band | method | within 10 % from h | within 5 % from h |"
+  printf "|---|"; for (i = nh; i >= 1; i--) printf "---|"; print "---|---|---|---|"
+  for (qi = 1; qi <= nall; qi++) { q = Q[qi]; label = q; sub(/:p10$/, ": peak 0.1 s (N)", label); sub(/:impulse$/, ": impulse (N s)", label)
+    if (q ~ /^ratio:/) sub(/ \(N( s)?\)$/, "", label)
+    printf "| %s |", label
+    for (i = nh; i >= 1; i--) { k = q SUBSEP H[i]
+      if (!(k in mean)) { printf " |"; continue }
+      if (n[k] > 1) printf " %.3g +- %.2g |", mean[k], sd[k]; else printf " %.3g |", mean[k] }
+    printf " %.3g +- %.2g | %s | %s | %s |\n", conv[q], band[q], method[q], h10[q], h5[q]
+  }
+}' "$csv"
