@@ -1,16 +1,16 @@
 # Section 6: solitary-wave impact on the three house designs (the main job).
-#   make -f Makefile.cases houses            quick: the wave in 2D (h = 0.0035 m), the houses in 3D at
-#                                            h = 0.015 m on half the flume (pipelines/houses/README.md)
-#   make -f Makefile.cases houses RES=fine   the same with the houses at h = 0.01 m, where the original
-#                                            design's 0.02 m gap under its floor opens
+#   make -f Makefile.cases -j3 houses        quick: the wave in 2D (h = 0.0035 m), the houses in 3D at
+#                                            h = 0.01 m on half the flume, cut at x = 2.85 m (about 8 min
+#                                            on 2 cores; pipelines/houses/README.md)
+#   make -f Makefile.cases -j3 houses RES=fine   the same with the houses at h = 0.0075 m (about 20 min)
 #   make -f Makefile.cases houses RES=paper  the paper's setup: 3D falling block, whole flume, h = 0.01 m
 #   WAVE=block, SYM=full, HOUSE_H=...        the 3D block, the whole flume, another h at any RES
 # The three designs are independent targets (houses-traditional, houses-original,
 # houses-modified): `make -j3` runs them side by side, after the 2D wave (WAVE=2d).
 HO        = $(RESULTS)/houses
 RES      ?= quick
-HOUSE_H_quick = 0.015
-HOUSE_H_fine  = 0.01
+HOUSE_H_quick = 0.01
+HOUSE_H_fine  = 0.0075
 HOUSE_H_paper = 0.01
 HOUSE_H  ?= $(HOUSE_H_$(RES))
 # SYM=half: half the flume about its centreline y = 0.2, with mirror ghosts ([domain] symmetry_axis;

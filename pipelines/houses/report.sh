@@ -101,7 +101,7 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   # both, so the gap carries flow only for h <= 0.01 (measured: its ratios change most there)
   case " $DESIGNS " in *" original "*)
     if awk -v h="$H" 'BEGIN { exit !(2 * h > 0.02 + 1e-9) }'; then
-      echo "**original**: its 0.02 m gap under the floor is narrower than the 2 r0 = $(awk -v h="$H" 'BEGIN { print 2 * h }') m the fluid needs at h = $H m: closed to the flow here; at h = 0.01 (RES=fine) it opens, and its ratios to the traditional design fall (pipelines/houses/README.md)."
+      echo "**original**: its 0.02 m gap under the floor is narrower than the 2 r0 = $(awk -v h="$H" 'BEGIN { print 2 * h }') m the fluid needs at h = $H m: closed to the flow here; at h <= 0.01 (the default, RES=quick) it opens, and its ratios to the traditional design fall (pipelines/houses/README.md)."
       echo
     fi ;;
   esac
@@ -128,7 +128,7 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
     finest=$(awk -F, 'NR > 1 && (m == "" || $1 + 0 < m) { m = $1 + 0 } END { print m }' "$study")
     echo "How converged (the measured study of this configuration, pipelines/houses/study.csv and README.md:"
     echo "the three designs at 3D h = $(awk -F, 'NR > 1 { h[$1] = 1 } END { for (k in h) printf "%s ", k }' "$study" | tr ' ' '\n' | sort -gr | tr '\n' ' ')m with"
-    echo "round-off-level ensembles): the converged value is the finest h's ($finest m) mean, its band from the"
+    echo "ensembles of perturbed time steps): the converged value is the finest h's ($finest m) mean, its band from the"
     echo "grid-convergence index of the three finest h where monotone, with twice the ensemble scatter; \"within"
     echo "10 % from h\": the coarsest h from which the study's means (+- 2 std) lie within 10 % of it (- where the"
     echo "band itself is wider)."
@@ -176,8 +176,10 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   if [ -f "$HO/traditional/run/monitors/gauge_upstream.csv" ] && [ -f "$HO/traditional/run/monitors/probe_upstream.csv" ]; then
     # the incoming front just upstream of the house: its largest speed at the probe, and the
     # depth at the gauge at that moment (before the reflection off the wall piles water up)
-    read -r speed ts < <(awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $2 + 0 > m { m = $2 + 0; t = $1 } END { print m, t }' \
-      "$HO/traditional/run/monitors/probe_upstream.csv")
+    # (the probe and the gauge sample the same times: only where the gauge sees water, since the
+    # probe's first value can be a run-up tip thinner than the gauge resolves)
+    read -r speed ts < <(paste -d, "$HO/traditional/run/monitors/probe_upstream.csv" "$HO/traditional/run/monitors/gauge_upstream.csv" |
+      awk -F, 'NR > 1 && $2 != "" && $2 != "nan" && $6 != "" && $6 != "nan" && $2 + 0 > m { m = $2 + 0; t = $1 } END { print m, t }')
     depth=$(awk -F, -v t="$ts" 'NR > 1 && $1 <= t + 1e-9 && $2 != "" && $2 != "nan" { e = $2 } END { print e - 0.23 }' \
       "$HO/traditional/run/monitors/gauge_upstream.csv")
     ts=$(awk -v t="$ts" -v t0="$T0" 'BEGIN { printf "%.3f", t + t0 }')
@@ -201,8 +203,9 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   awk -F, 'NR > 1 { printf "| %s | %s | %.2f | %.3f | %.2f |\n", $1, $2, $3, $4, $5 }' "$HO/peaks_raw.csv"
   echo
   if [ -n "$nest" ]; then
-    echo "Scatter: the wave comes from a 2D run and the 3D block is held still, so the 3D run's own"
-    echo "round-off grows only through the impact; the peaks above are still one sample:"
+    echo "Scatter: the wave comes from a 2D run and the 3D block is held still or left out, so the 3D"
+    echo "run's own perturbations grow only through the impact (the study's members above measure it); the"
+    echo "peaks above are still one sample:"
   else
     echo "Scatter: the solitary wave comes from the falling block, moved by the fluid force on it, so"
     echo "round-off-level differences grow into different peaks. The peaks above are one sample:"

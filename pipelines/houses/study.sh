@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The convergence study of the house loads (issue 21; houses.mk `houses-study`): each design at each
 # 3D h of the list, nested from one 2D wave (houses.mk WAVE=2d), with MEMBERS runs per (h, design)
-# perturbed at round-off level (time.cfl = 0.25 (1 + k 1e-8), as ensemble.sh). One thread per run,
+# whose time steps differ by a relative 1e-3 (time.cfl = 0.25 (1 + k 1e-3)): the 1e-8 of ensemble.sh
+# has no time to grow in a run that meets the house 0.15 s after it starts (two such members agreed
+# to 4 digits at h = 0.015 where another step sequence moved the front wall's peak 6 %). One thread per run,
 # JOBS side by side; a run whose run.log ends with "done:" is kept, so the study resumes.
 # Usage: study.sh OUT_DIR BIN_DIR "designs" "h list" MEMBERS JOBS -- SPHGEOM_SETS...
 #   h list: 3D h values, each optionally with its own number of members (0.005:1)
@@ -35,7 +37,7 @@ run_one='out=$0; bin=$1; h=$2; d=$3; k=$4
   r="$out/h$h/$d/run_$k"
   grep -qs "^done:" "$r/run.log" && exit 0
   rm -rf "$r"
-  cfl=$(awk -v k="$k" "BEGIN { printf \"%.12f\", 0.25 * (1 + k * 1e-8) }")
+  cfl=$(awk -v k="$k" "BEGIN { printf \"%.12f\", 0.25 * (1 + k * 1e-3) }")
   /usr/bin/time -f "%U" -o "$out/h$h/$d/cpu_$k.txt" "$bin/sphrun" "$out/h$h/$d/case.h5" -o "$r" -q -t 1 \
     --set time.cfl="$cfl" --set output.interval=1 > /dev/null 2>&1 || { echo "study.sh: run h = $h $d $k failed ($r/run.log)" >&2; exit 255; }
   rm -rf "$r/checkpoints"

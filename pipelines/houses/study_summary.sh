@@ -9,7 +9,8 @@
 # finest h's mean and the next two plus 2 std. The same for the ratios to the traditional design
 # (ratio of the means at each h). Then, per quantity, the coarsest h whose mean lies within 10 % and
 # within 5 % of the converged value, its own 2 std included, and every finer h too ("-" where the
-# converged value's band is itself wider than the tolerance).
+# converged value's band is itself wider than the tolerance); last, per h, the CPU per run against
+# the ratios' largest deviation and whether they all lie within their converged bands.
 # With --bands: one CSV row per quantity and h instead (what report.sh reads):
 #   quantity,h3_m,mean,std,members,converged,band,method,dev_pct
 # quantity = design:part:measure (measure p10 or impulse) or ratio:design:part:measure.
@@ -64,7 +65,8 @@ END {
         band[q] = sqrt(sq(gci) + sq(2 * sdf)); method[q] = sprintf("GCI (observed order %.2f)", p)
       } else {
         dmax = abs(e21) > abs(f[3] - f[1]) ? abs(e21) : abs(f[3] - f[1])
-        band[q] = dmax + 2 * sdf; method[q] = "not monotone: largest difference to the next two h"
+        band[q] = dmax + 2 * sdf
+        method[q] = (e21 * e32 > 0 ? sprintf("monotone (order %.2f outside [0.5 8])", p) : "not monotone") ": largest difference to the next two h"
       }
     } else if (c == 2) { band[q] = abs(f[2] - f[1]) + 2 * sdf; method[q] = "difference to the next h" }
   }
@@ -84,7 +86,7 @@ END {
   }
   print "# House loads: convergence study (pipelines/houses/study.sh)\n"
   printf "3D h:"; for (i = nh; i >= 1; i--) printf " %g (%d runs, %.0f s of CPU)", H[i], runs[H[i]], cpu[H[i]]; print ".\n"
-  print "Mean +- standard deviation over the members (round-off-level perturbations) at each h; the converged"
+  print "Mean +- standard deviation over the members (time steps perturbed by 1e-3) at each h; the converged"
   print "value is the finest h'"'"'s mean, its band from the grid-convergence index (GCI) of the three finest h"
   print "where they are monotone, with twice the finest h'"'"'s scatter.\n"
   printf "| quantity |"; for (i = nh; i >= 1; i--) printf " h = %g |", H[i]; print " converged +- band | method | within 10 % from h | within 5 % from h |"
@@ -97,4 +99,16 @@ END {
       if (n[k] > 1) printf " %.3g +- %.2g |", mean[k], sd[k]; else printf " %.3g |", mean[k] }
     printf " %.3g +- %.2g | %s | %s | %s |\n", conv[q], band[q], method[q], h10[q], h5[q]
   }
+  # cost against accuracy per h: what a user picks from
+  print "\nCost against accuracy (the ratios to the traditional design: their largest distance from the"
+  print "converged value, and whether every ratio lies within the converged band):\n"
+  print "| 3D h | CPU per run (s) | largest ratio deviation | ratios within the band |"
+  print "|---|---|---|---|"
+  for (i = nh; i >= 1; i--) { worst = 0; inb = 1; any = 0; gci = 1
+    for (ri = 1; ri <= nr; ri++) { q = R[ri]; k = q SUBSEP H[i]; if (!(k in mean) || !conv[q]) continue
+      any = 1; dev = abs(mean[k] - conv[q]) / abs(conv[q]); if (dev > worst) worst = dev
+      if (abs(mean[k] - conv[q]) > band[q]) inb = 0; if (method[q] !~ /^GCI/) gci = 0 }
+    # a band taken from the differences between the h themselves holds the next h by construction
+    verdict = (!gci && i > 1) ? "- (not every band from a GCI)" : (inb ? "yes" : "no")
+    if (any) printf "| %g | %.0f | %.0f %% | %s |\n", H[i], cpu[H[i]] / runs[H[i]], 100 * worst, verdict }
 }' "$csv"
