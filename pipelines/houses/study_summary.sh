@@ -5,7 +5,7 @@
 # deviation over the members at each h; from the three finest h the observed order p and the
 # grid-convergence index of the finest (Celik et al. 2008, safety factor 1.25, for unequal
 # refinement ratios) where the three are monotone; the band of the converged value is
-# sqrt(GCI^2 + (2 std)^2) (std of the finest h), or, not monotone, the largest distance between the
+# sqrt(GCI^2 + (2 std)^2) (std of the finest h with more than one member), or, not monotone, the largest distance between the
 # finest h's mean and the next two plus 2 std. The same for the ratios to the traditional design
 # (ratio of the means at each h). Then, per quantity, the coarsest h whose mean lies within 10 % and
 # within 5 % of the converged value, its own 2 std included, and every finer h too ("-" where the
@@ -52,7 +52,9 @@ END {
   for (qi = 1; qi <= nall; qi++) { q = Q[qi]
     # the finest three h this quantity has
     c = 0; for (i = 1; i <= nh && c < 3; i++) if ((q SUBSEP H[i]) in mean) { f[++c] = mean[q SUBSEP H[i]]; hh[c] = H[i] }
-    conv[q] = f[1]; sdf = sd[q SUBSEP hh[1]]; method[q] = "finest h only"; band[q] = 2 * sdf
+    # the scatter: that of the finest h with more than one member
+    sdf = 0; for (i = 1; i <= c; i++) if (n[q SUBSEP hh[i]] > 1) { sdf = sd[q SUBSEP hh[i]]; break }
+    conv[q] = f[1]; method[q] = "finest h only"; band[q] = 2 * sdf
     if (c == 3) {
       e21 = f[2] - f[1]; e32 = f[3] - f[2]; r21 = hh[2] / hh[1]; r32 = hh[3] / hh[2]
       p = 0
