@@ -87,7 +87,8 @@ houses-ensemble: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 # HOUSE_STUDY_M), nested from the default 2D wave, half flume, one thread per run, two side by side;
 # results/houses/study/study.csv and study.md (converged values, bands, the h for 10 % and 5 %).
 # The measured study.csv is kept in pipelines/houses/ (report.md's bands come from it). Cost of the
-# default list on the 2-core machine here: pipelines/houses/README.md (about 4 hours).
+# default list on the 2-core machine here: about 3 hours (21,000 s of CPU, from the CPU per run of
+# pipelines/houses/study.md, 0.0075 interpolated).
 HOUSE_STUDY_H ?= 0.015 0.01 0.0075 0.005:1
 HOUSE_STUDY_M ?= 3
 .PHONY: houses-study
