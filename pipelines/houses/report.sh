@@ -52,8 +52,7 @@ for part in front_wall:2 roof:4 house:2; do
   name=${part%%:*}; col=${part##*:}
   ref=""; iref=""
   for d in $DESIGNS; do
-    read -r p10 _ < <(peak_of "$HO/$d/run/monitors/$name.csv" "$col" 0.1)
-    imp=$(awk -F, -v c="$col" -f "$here/impulse.awk" "$HO/$d/run/monitors/$name.csv")
+    read -r p10 imp _ < <(bash "$here/part_loads.sh" "$HO/$d/run/monitors/$name.csv" "$col")
     [ -z "$ref" ] && ref=$p10 && iref=$imp
     awk -v d="$d" -v n="$name" -v p="$p10" -v r="$ref" -v i="$imp" -v ir="$iref" \
       'BEGIN { printf "%s,%s,%.3f,%.3f,%.4f,%.3f\n", d, n, p, (r > 0 ? p / r : 0), i, (ir > 0 ? i / ir : 0) }' >> "$HO/loads.csv"

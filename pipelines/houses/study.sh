@@ -55,11 +55,7 @@ for hm in $HS; do
       m="$OUT/h$h/$d/run_$k/monitors"
       row="$h,$d,$k,$(tail -1 "$OUT/h$h/$d/cpu_$k.txt"),$n"
       for part in front_wall:2 roof:4; do
-        f="$m/${part%%:*}.csv"; c=${part##*:}
-        p10=$(awk -F, -v c="$c" -v w=0.1 -f "$here/force_peak.awk" "$f" | cut -d' ' -f1)
-        imp=$(awk -F, -v c="$c" -f "$here/impulse.awk" "$f")
-        p02=$(awk -F, -v c="$c" -v w=0.02 -f "$here/force_peak.awk" "$f" | cut -d' ' -f1)
-        row="$row,$p10,$imp,$p02"
+        row="$row,$(bash "$here/part_loads.sh" "$m/${part%%:*}.csv" "${part##*:}" | tr ' ' ',')"
       done
       echo "$row" >> "$OUT/study.csv"
     done

@@ -23,7 +23,6 @@ NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
   h = $col["h3_m"] + 0; d = $col["design"]
   if (!(h in seenh)) { seenh[h] = 1; H[++nh] = h }
-  if (!(d in seend)) { seend[d] = 1; DS[++nd] = d }
   split("front_wall:front roof:roof", parts, " ")
   for (p = 1; p <= 2; p++) {
     split(parts[p], pp, ":")
