@@ -50,6 +50,7 @@ struct Builder {
   std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
   std::vector<AnalyticWall<D>> ground;            // patches with solid ground behind them
   std::vector<std::unique_ptr<SolidProvider>> meshes;  // [[mesh]] solids (3D; fluid is kept out of them)
+  std::vector<double> mesh_inset;                      // m: each one's [mesh] inset times dx
   std::vector<const ParamSet*> wall_decl;              // the [[wall]] entry of each analytic wall
   // Each declared part's boundary particles: bpts[begin, end) (body_pts for a body); every part
   // must keep some inside the domain, or the case is refused naming it.
@@ -307,6 +308,11 @@ struct Builder {
         req.solid = m.str("fill") == "solid";
         req.allow_open = m.flag("allow_open");
         req.spacing = ds;
+        req.inset = m.real("inset") * dx;
+        if (dummy && req.inset > 0)
+          throw InputError(fmt::format("{} = {:g}: the dummy model already fills the solid and keeps the fluid dx/2 "
+                                       "from its surface (allowed: inset = 0 with boundary = \"dummy\")",
+                                       m.where("inset"), m.real("inset")));
         if (dummy) {
           req.dummy_depth = depth;
           for (int d = 0; d < 3; ++d) req.dummy_anchor[d] = anchor[d];
@@ -338,8 +344,9 @@ struct Builder {
           btag.push_back(part_tag.at(solid->point_part[k]));
         }
         parts.push_back({m.where("file"), fmt::format("the mesh '{}'", m.str("file")), begin, bpts.size(), false});
-        check_openings(m, *solid);
+        check_openings(m, *solid, req.inset);
         meshes.push_back(std::move(solid));
+        mesh_inset.push_back(req.inset);
       }
     }
   }
@@ -348,8 +355,8 @@ struct Builder {
   // narrower than one column of particles between the gaps it keeps from the walls (2 keep + dx);
   // said with the h that opens it (a geometric rule: how wide an opening must be to carry the
   // flow as at a fine h is for the convergence study, issue 21).
-  void check_openings(const ParamSet& m, const SolidProvider& solid) {
-    const double keep = dummy ? 0.5 * dx : r0, pass = keep + 0.5 * dx;
+  void check_openings(const ParamSet& m, const SolidProvider& solid, double inset) {
+    const double keep = dummy ? 0.5 * dx : r0 - inset, pass = keep + 0.5 * dx;
     for (const ClosedRegion& r : closed_regions(solid, pass, std::pow(3.0 * pass, 3))) {
       std::size_t near = 0;  // the part nearest the opening
       for (std::size_t k = 1; k < solid.points.size(); ++k)
@@ -361,7 +368,7 @@ struct Builder {
           "fluid keeps {:g} m ({}) from every surface, and one column of particles (dx = {:g} m) does not fit between, "
           "so at h = {:g} m the region stays dry or fills late. It opens below about h = {:.2g} m",
           m.where("file"), m.str("file"), r.volume, r.inside[0], r.inside[1], r.inside[2], 2 * pass,
-          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : "r0", dx, h,
+          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : inset > 0 ? "r0 - inset" : "r0", dx, h,
           h * r.half_width / pass));
     }
   }
@@ -682,19 +689,56 @@ struct Builder {
     const Vec<D> lo = dom.vec<D>("crop_min"), hi = dom.vec<D>("crop_max");
     for (int d = 0; d < D; ++d)
       if (!(hi[d] > lo[d])) throw InputError(dom.where("crop_max") + ": must exceed 'crop_min' in every coordinate");
+    // a body inside the box stays whole; a fixed one of particles wholly outside it is dropped (it
+    // cannot act on what is kept: the cut flume of pipelines/houses); any other is refused
+    std::vector<std::string> gone;
     for (const ParamSet& b : in.list("body")) {
       const Vec<D> bl = b.vec<D>("min"), bh = b.vec<D>("max");
-      for (int d = 0; d < D; ++d)
-        if (bl[d] < lo[d] || bh[d] > hi[d])
-          throw InputError(fmt::format("{}: the body '{}' [{}] - [{}] is not inside the crop box [{}] - [{}] "
-                                       "([domain] crop_min, crop_max); a body cannot be cut", b.where("min"),
-                                       b.str("tag"), str(bl), str(bh), str(lo), str(hi)));
+      bool inside = true, apart = false;
+      for (int d = 0; d < D; ++d) {
+        inside = inside && bl[d] >= lo[d] && bh[d] <= hi[d];
+        apart = apart || bh[d] <= lo[d] || bl[d] >= hi[d];
+      }
+      if (inside) continue;
+      if (apart && b.str("motion") == "fixed" && b.str("representation") == "particles") {
+        gone.push_back(b.str("tag"));
+        continue;
+      }
+      if (apart && b.str("motion") == "fixed") continue;  // analytic faces: no particles to cut
+      throw InputError(fmt::format("{}: the body '{}' [{}] - [{}] is not inside the crop box [{}] - [{}] "
+                                   "([domain] crop_min, crop_max); a body cannot be cut (allowed: a body inside "
+                                   "the box, or a fixed one wholly outside it, which is dropped)",
+                                   b.where("min"), b.str("tag"), str(bl), str(bh), str(lo), str(hi)));
     }
+    for (const std::string& name : gone) drop_body(cd, name);
     CropResult<D> r = crop_particles<D>(cd.particles, lo, hi);
+    r.bodies_dropped = gone;
     if (cd.particles.count(Kind::Fluid) == 0)
       throw InputError(fmt::format("{}: the crop box [{}] - [{}] holds no fluid particle", dom.where("crop_min"),
                                    str(lo), str(hi)));
     return r;
+  }
+
+  // Removes the body `name` with its particles and motion table.
+  static void drop_body(CaseData<D>& cd, const std::string& name) {
+    for (std::size_t k = 0; k < cd.bodies.size(); ++k) {
+      if (cd.bodies[k].name != name) continue;
+      auto& P = cd.particles;
+      std::vector<std::uint32_t> rest;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.tag[i] != cd.bodies[k].tag) rest.push_back(static_cast<std::uint32_t>(i));
+      P.permute(rest);
+      cd.bodies.erase(cd.bodies.begin() + static_cast<long>(k));
+      if (k < cd.body_tables.size()) cd.body_tables.erase(cd.body_tables.begin() + static_cast<long>(k));
+      return;
+    }
+  }
+
+  // The [[body]] entry of a built body (bodies a crop dropped have none left in cd.bodies).
+  const ParamSet& body_decl(const RigidBody<D>& b) const {
+    for (const ParamSet& e : in.list("body"))
+      if (e.str("tag") == b.name) return e;
+    throw std::logic_error("no [[body]] entry for the body '" + b.name + "'");
   }
 
   // [domain] symmetry_axis (symmetry_cut.hpp): the particles beyond the plane dropped, a body
@@ -711,21 +755,17 @@ struct Builder {
                                      m.where("point"), ax[a], mirror.at, ax[a], mirror.at, ax[a],
                                      mirror.reflect(m.vec<D>("point")[a])));
     std::string notes;
-    std::vector<RigidBody<D>> kept;
-    const auto& list = in.list("body");
+    std::vector<std::string> gone;
     for (std::size_t k = 0; k < cd.bodies.size(); ++k) {
       RigidBody<D> b = cd.bodies[k];
-      const double lo = list[k].vec<D>("min")[a], hi = list[k].vec<D>("max")[a];
+      const ParamSet& decl = body_decl(b);
+      const double lo = decl.vec<D>("min")[a], hi = decl.vec<D>("max")[a];
       if (lo >= mirror.at - tol) {
-        if (list[k].str("representation") == "analytic")
+        if (decl.str("representation") == "analytic")
           throw InputError(fmt::format("{}: the analytic body '{}' lies beyond the symmetry plane {} = {:g}; allowed: "
-                                       "bodies across the plane or on the kept side {} < {:g}", list[k].where("min"),
+                                       "bodies across the plane or on the kept side {} < {:g}", decl.where("min"),
                                        b.name, ax[a], mirror.at, ax[a], mirror.at));
-        auto& P = cd.particles;
-        std::vector<std::uint32_t> rest;
-        for (std::size_t i = 0; i < P.size(); ++i)
-          if (P.tag[i] != b.tag) rest.push_back(static_cast<std::uint32_t>(i));
-        P.permute(rest);
+        gone.push_back(b.name);
         notes += fmt::format("  the body '{}' lies beyond the plane: dropped (its mirror twin stands for it)\n", b.name);
         continue;
       }
@@ -736,9 +776,9 @@ struct Builder {
         b.mass *= f;
         b.free[a] = false;
       }
-      kept.push_back(b);
+      cd.bodies[k] = b;
     }
-    cd.bodies = kept;
+    for (const std::string& name : gone) drop_body(cd, name);
     const SymmetryCut c = cut_at_plane<D>(cd.particles, mirror, !dummy, ds);
     return c.text(ax[a], mirror.at) + notes;
   }
@@ -792,8 +832,8 @@ struct Builder {
       if (inside) return false;
     }
     if constexpr (D == 3)
-      for (const auto& m : meshes)
-        if (m->blocks(p, keep_dist)) return false;
+      for (std::size_t k = 0; k < meshes.size(); ++k)  // within r0 of its particles, set inset deep
+        if (meshes[k]->blocks(p, keep_dist - mesh_inset[k])) return false;
     bool near = false;
     bcells.for_each_near(p, [&](std::uint32_t j) {
       if (!near && (bp[j] - p).norm() < keep_dist) near = true;

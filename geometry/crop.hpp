@@ -3,12 +3,14 @@
 // shortens its tank (Section 6 starts it at x = 2 m): the fluid and boundary particles outside
 // the box are dropped after the case is built, so that what stays is exactly what the full case
 // has there (fluid chopped by every boundary, the cropped ones included). Analytic walls stay.
-// A rigid body must lie inside the box (a body cannot be cut).
+// A rigid body must lie inside the box (a body cannot be cut), or, fixed, wholly outside it: then
+// it is dropped with its particles.
 #include <array>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/particles.hpp"
 
@@ -20,6 +22,7 @@ struct CropResult {
   Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();
   std::size_t fluid_before = 0, boundary_before = 0, fluid_dropped = 0, boundary_dropped = 0;
   std::array<std::size_t, 2 * D> fluid_by_face{};  // dropped fluid by face: 2d = below lo[d], 2d+1 = above hi[d]
+  std::vector<std::string> bodies_dropped;          // fixed bodies wholly outside the box
 
   std::string text() const {
     if (!active) return "";
@@ -33,7 +36,10 @@ struct CropResult {
                        "({:.1f} %); kept {} particles\n",
                        lo_s, hi_s, fluid_dropped, fluid_before, pct(fluid_dropped, fluid_before), boundary_dropped,
                        boundary_before, pct(boundary_dropped, boundary_before),
-                       fluid_before + boundary_before - fluid_dropped - boundary_dropped);
+                       fluid_before + boundary_before - fluid_dropped - boundary_dropped) +
+           (bodies_dropped.empty() ? std::string()
+                                   : fmt::format("crop: dropped the fixed bodies outside the box: {}\n",
+                                                 fmt::join(bodies_dropped, ", ")));
   }
 };
 

@@ -27,6 +27,7 @@ struct MeshRequest {
   bool solid = false;      // fill = "solid": boundary particles inside as well as on the surface
   bool allow_open = false;
   double spacing = 0.0;    // boundary particle spacing ds
+  double inset = 0.0;      // m: surface samples moved this deep into the solid (at most to its middle)
   // > 0: dummy wall particles instead (physics.boundary = "dummy"): the sites anchor + spacing k
   // inside the solid within this depth of its surface, no surface samples
   double dummy_depth = 0.0;

@@ -52,28 +52,32 @@ std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
     const TriMesh m = load_mesh(pl);
     bounding_box(m, s->lo, s->hi);
     s->part_names = m.part_names;
+    SurfaceSamples ss;
     if (req.dummy_depth <= 0) {
       progress.stage(fmt::format("sampling the surface of {} triangles", m.triangles.size()));
-      const SurfaceSamples ss = sample_surface(m, req.spacing);
+      ss = sample_surface(m, req.spacing);
       s->points = ss.points;
       s->point_part = ss.part;
     }
     progress.stage("building the inside test");
     if (m.closed) s->query.emplace(m);
-    if (req.dummy_depth > 0) {
+    if (req.inset > 0 && req.dummy_depth <= 0) {
       if (!s->query)
-        throw InputError(fmt::format("{}: boundary = \"dummy\" fills the solid, so it needs a closed mesh, and this "
-                                     "one is open (allowed: a closed mesh, or boundary = \"repulsive\")", req.file));
-      progress.stage("filling the solid with dummy particles");
-      const int np = s->query->num_parts();
-      const Eigen::Vector3d origin(req.dummy_anchor[0], req.dummy_anchor[1], req.dummy_anchor[2]);
-      for (const auto& p : solid_fill(m, req.spacing, origin)) {
-        if (s->query->distance(p) > req.dummy_depth) continue;
-        int part = 0;
-        for (int k = 0; k < np; ++k)
-          if (s->query->inside_part(p, k)) { part = k; break; }
-        s->points.push_back(p);
-        s->point_part.push_back(part);
+        throw InputError(fmt::format("{}: inset moves the boundary particles into the solid, so it needs a closed "
+                                     "mesh, and this one is open (allowed: a closed mesh, or inset = 0)", req.where));
+      progress.stage("setting the boundary particles into the solid");
+      for (std::size_t k = 0; k < s->points.size(); ++k) {
+        // the deepest of eight depths up to inset along the inward normal: a slab thinner than twice
+        // the inset gets its middle, a wedge (the roof's eaves) a point that stays inside
+        double best = 0.0;
+        for (int j = 1; j <= 8; ++j) {
+          const Eigen::Vector3d p = ss.points[k] - (req.inset * j / 8.0) * ss.normals[k];
+          const double d = s->query->inside(p) ? s->query->distance(p) : -1.0;
+          if (d >= best * (1.0 - 1e-9) && d > 0) {
+            best = d;
+            s->points[k] = p;
+          }
+        }
       }
     }
     if (req.solid) {

@@ -113,7 +113,8 @@ Schema build() {
       vec(Geometry, "max", "m", "upper corner"),
       vec(Geometry, "crop_min", "m",
           "lower corner of the crop box: sphgeom drops the fluid and boundary particles outside [crop_min, "
-          "crop_max] (analytic walls stay; rigid bodies must lie inside); empty = no crop",
+          "crop_max] (analytic walls stay; a rigid body must lie inside, or, fixed, wholly outside, when it is dropped); "
+          "empty = no crop",
           false, ""),
       vec(Geometry, "crop_max", "m", "upper corner of the crop box (with crop_min)", false, ""),
       choice(Geometry, "symmetry_axis", "none", {"none", "x", "y"},
@@ -271,6 +272,11 @@ Schema build() {
              "boundary particles on the surface only, or also on a lattice filling the inside"),
       boolean(Geometry, "allow_open", false,
               "accept an open (not watertight) surface: surface particles only, no inside test"),
+      real(Geometry, "inset", "-", 0.0, 0.0, 1.0,
+           "repulsive model: depth of the boundary particles below the surface, as a fraction of dx (a part "
+           "thinner than twice it gets one sheet in its middle); 0 = on the surface (the paper); 0.5 = the fluid, "
+           "held r0 = dx from them, fills up to the surface with the dx/2 each particle stands for, so an "
+           "opening keeps its width instead of losing 2 r0 - dx"),
   }, 3});
 
   s.sections.push_back({"fluid", true,

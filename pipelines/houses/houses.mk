@@ -13,6 +13,14 @@ HOUSE_H_quick = 0.01
 HOUSE_H_fine  = 0.0075
 HOUSE_H_paper = 0.01
 HOUSE_H  ?= $(HOUSE_H_$(RES))
+# HOUSE_INSET: the house's boundary particles set that fraction of dx into its solid ([mesh] inset),
+# so that the fluid, held r0 = dx from them, fills up to the surface and the doors and gaps keep
+# their width (pipelines/houses/README.md, "The inset"); RES=paper keeps the paper's particles on
+# the surface (0)
+HOUSE_INSET_quick = 0.5
+HOUSE_INSET_fine  = 0.5
+HOUSE_INSET_paper = 0
+HOUSE_INSET ?= $(HOUSE_INSET_$(RES))
 # SYM=half: half the flume about its centreline y = 0.2, with mirror ghosts ([domain] symmetry_axis;
 # the scene is symmetric); SYM=full: the whole flume, as the paper (the default of RES=paper).
 SYM_quick = half
@@ -65,14 +73,14 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)
 	@mkdir -p $(@D)
 	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H) $(CUT_X); fi) || exit 2; \
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
-	  $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
+	  --set mesh.inset=$(HOUSE_INSET) $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
 	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
 	@touch $@
 
 $(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done
 
 houses: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
-	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)
+	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H) $(HOUSE_INSET)
 	@cat $(HO)/report.md
 
 # The scatter of the peaks under round-off-level perturbations (pipelines/houses/ensemble.sh):
@@ -80,19 +88,26 @@ houses: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 # Quick resolution: 4 runs x 3 designs x about 80 s of one core, so about 8 min with -j2's 2 cores.
 houses-ensemble: $(foreach d,$(DESIGNS),$(HO)/$(d)/done)
 	bash pipelines/houses/ensemble.sh $(HO) $(BIN) "$(DESIGNS)" $(ENSEMBLE_N) 2
-	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H)
+	bash pipelines/houses/report.sh $(HO) $(BIN) "$(DESIGNS)" $(HOUSE_H) $(HOUSE_INSET)
 
 # The convergence study of the loads (issue 21; pipelines/houses/study.sh, study_summary.sh): the
 # three designs at each h of HOUSE_STUDY_H (an entry h:M gives that h M members instead of
-# HOUSE_STUDY_M), nested from the default 2D wave, half flume, one thread per run, two side by side;
-# results/houses/study/study.csv and study.md (converged values, bands, the h for 10 % and 5 %).
-# The measured study.csv is kept in pipelines/houses/ (report.md's bands come from it). Cost of the
-# default list on the 2-core machine here: about 3 hours (21,000 s of CPU, from the CPU per run of
-# pipelines/houses/study.md, 0.0075 interpolated).
+# HOUSE_STUDY_M) for each house inset of HOUSE_STUDY_INSET (0, the reference: the paper's particles
+# on the surface), nested from the default 2D wave, half flume, one thread per run, two side by side;
+# results/houses/study/study.csv and study.md (converged values, bands, the h for 10 % and 5 %, and
+# every configuration against them). The measured study.csv is kept in pipelines/houses/ (report.md's
+# bands come from it). Cost of the default lists on the 2-core machine here: about 5 hours (inset 0:
+# 21,000 s of CPU; inset 0.5 about as much, from the CPU per run of pipelines/houses/study.md).
 HOUSE_STUDY_H ?= 0.015 0.01 0.0075 0.005:1
 HOUSE_STUDY_M ?= 3
+HOUSE_STUDY_INSET ?= 0 0.5
 .PHONY: houses-study
 houses-study: $(HO)/wave2d/done
 	@command -v /usr/bin/time > /dev/null || bash scripts/install-deps.sh
 	sets=$$(bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(HO)/study_block_path.csv 0.01 $(CUT_X)) || exit 2; \
-	bash pipelines/houses/study.sh $(HO)/study $(BIN) "$(DESIGNS)" "$(HOUSE_STUDY_H)" $(HOUSE_STUDY_M) 2 -- $(SYM_SET_half) $$sets
+	for i in $(HOUSE_STUDY_INSET); do \
+	  bash pipelines/houses/study.sh $(HO)/study/inset_$$i $(BIN) "$(DESIGNS)" "$(HOUSE_STUDY_H)" $(HOUSE_STUDY_M) 2 -- \
+	    $(SYM_SET_half) $$sets --set mesh.inset=$$i > /dev/null || exit 2; done; \
+	awk 'FNR > 1 || NR == 1' $(foreach i,$(HOUSE_STUDY_INSET),$(HO)/study/inset_$(i)/study.csv) > $(HO)/study/study.csv
+	bash pipelines/houses/study_summary.sh $(HO)/study/study.csv > $(HO)/study/study.md
+	@cat $(HO)/study/study.md

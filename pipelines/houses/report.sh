@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Ties the three house runs together: Fig. 10 (forces on front wall and roof), peaks.csv,
 # the momentum estimate of Section 6, Froude scaling, Fig. 9-style side views, report.md.
-# Usage: report.sh RESULTS_DIR BIN_DIR "traditional original modified" H
+# Usage: report.sh RESULTS_DIR BIN_DIR "traditional original modified" H [INSET]
+#   INSET: the house's [mesh] inset of the runs (houses.mk HOUSE_INSET; default 0)
 set -euo pipefail
-HO=$1; BIN=$2; DESIGNS=$3; H=$4
+HO=$1; BIN=$2; DESIGNS=$3; H=$4; INSET=${5:-0}
 here=$(dirname "$0")
 first=${DESIGNS%% *}
 # a run nested from a 2D wave (houses.mk WAVE=2d) starts at the 2D run's t = T0: every time below is
@@ -78,7 +79,7 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo "# Solitary-wave impact on three house designs (Liang et al. 2010, Section 6)"
   echo
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
-  echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)."
+  echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)$(awk -v i="$INSET" -v h="$H" 'BEGIN { if (i > 0) printf "; the house'"'"'s particles set %g dx = %g m into its solid ([mesh] inset = %g: the fluid fills up to its surface, pipelines/houses/README.md, \"The inset\")", i, i * h, i }')."
   sym=$(grep -o "symmetry plane [a-z] = [0-9.]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 || true)
   if [ -n "$nest" ] && [ -n "$cut" ]; then
     echo "Wave: made by the falling block in 2D (pipelines/houses/house2d.toml, the flume's x-z plane) and carried into the 3D scene at t = ${T0} s, the 2D run ${nest}; the 3D flume starts at x = $cut m, where the 2D flow was then at rest: the water behind the wave and the block are left out (houses.mk WAVE=2d, CUT_X). Times are from the block's release."
@@ -99,7 +100,7 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   # Table 2: the original design's floor stands 0.02 m above the ground; the fluid keeps r0 = h from
   # both, so the gap carries flow only for h <= 0.01 (measured: its ratios change most there)
   case " $DESIGNS " in *" original "*)
-    if awk -v h="$H" 'BEGIN { exit !(2 * h > 0.02 + 1e-9) }'; then
+    if awk -v h="$H" -v i="$INSET" 'BEGIN { exit !(2 * h * (1 - i) > 0.02 + 1e-9) }'; then
       echo "**original**: its 0.02 m gap under the floor is narrower than the 2 r0 = $(awk -v h="$H" 'BEGIN { print 2 * h }') m the fluid needs at h = $H m: closed to the flow here; at h <= 0.01 (the default, RES=quick) it opens, and its ratios to the traditional design fall (pipelines/houses/README.md)."
       echo
     fi ;;
@@ -122,21 +123,26 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   # the bands: this run against the measured convergence study of its configuration (study.csv,
   # from `make houses-study`; study_summary.sh)
   study="$here/study.csv"
-  if [ -n "$cut" ] && [ -f "$study" ] && awk -F, -v h="$H" 'NR > 1 && $1 + 0 == h + 0 { f = 1 } END { exit !f }' "$study"; then
+  if [ -n "$cut" ] && [ -f "$study" ] && awk -F, -v h="$H" -v i="$INSET" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "inset") c = k; next }
+      $1 + 0 == h + 0 && (c ? $c : 0) + 0 == i + 0 { f = 1 } END { exit !f }' "$study"; then
     bands=$(bash "$here/study_summary.sh" "$study" --bands)
-    finest=$(awk -F, 'NR > 1 && (m == "" || $1 + 0 < m) { m = $1 + 0 } END { print m }' "$study")
-    echo "How converged (the measured study of this configuration, pipelines/houses/study.csv and README.md:"
-    echo "the three designs at 3D h = $(awk -F, 'NR > 1 { h[$1] = 1 } END { for (k in h) printf "%s ", k }' "$study" | tr ' ' '\n' | sort -gr | tr '\n' ' ')m with"
-    echo "ensembles of perturbed time steps): the converged value is the finest h's ($finest m) mean, its band from the"
-    echo "grid-convergence index of the three finest h where monotone, with twice the ensemble scatter; \"within"
-    echo "10 % from h\": the coarsest h from which the study's means (+- 2 std) lie within 10 % of it (- where the"
-    echo "band itself is wider)."
+    means=$(bash "$here/study_summary.sh" "$study" --means "$INSET")
+    ref_h=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "inset") c = k; next } (c ? $c : 0) + 0 == 0 { print $1 }' "$study" | sort -gu)
+    finest=$(echo "$ref_h" | head -1)
+    echo "How converged (the measured study, pipelines/houses/study.csv, study.md and README.md): the converged"
+    echo "value is the mean of the reference configuration (the house's particles on its surface, inset 0) at its"
+    echo "finest h ($finest m; it ran at 3D h = $(echo "$ref_h" | sort -gr | tr '\n' ' ')m, with ensembles of perturbed time"
+    echo "steps), its band from the grid-convergence index of the three finest h where monotone, with twice the"
+    echo "ensemble scatter; \"study at h\": the study's runs of this run's configuration (inset $INSET) at its h; \"within"
+    echo "10 % from h\": the coarsest h from which the reference's means (+- 2 std) lie within 10 % of the converged"
+    echo "value (- where the band itself is wider). Every configuration against the bands: study.md's last table."
     echo
     echo "| design | part | measure | this run | study at h = $H: mean +- std (members) | converged +- band | this run vs converged | within 10 % from h | within 5 % from h | band from |"
     echo "|---|---|---|---|---|---|---|---|---|---|"
-    awk -F, -v H="$H" -v bands="$bands" 'BEGIN { n = split(bands, L, "\n")
-        for (i = 2; i <= n; i++) { split(L[i], c, ","); k = c[1]; if (c[2] + 0 == H + 0) { m[k] = c[3]; s[k] = c[4]; nm[k] = c[5] }
-          cv[k] = c[6]; b[k] = c[7]; me[k] = c[8]; t10[k] = c[10]; t5[k] = c[11] } }
+    awk -F, -v H="$H" -v bands="$bands" -v means="$means" 'BEGIN { n = split(bands, L, "\n")
+        for (i = 2; i <= n; i++) { split(L[i], c, ","); k = c[1]; cv[k] = c[6]; b[k] = c[7]; me[k] = c[8]; t10[k] = c[10]; t5[k] = c[11] }
+        n = split(means, L, "\n")
+        for (i = 2; i <= n; i++) { split(L[i], c, ","); k = c[1]; if (c[2] + 0 == H + 0) { m[k] = c[3]; s[k] = c[4]; nm[k] = c[5] } } }
       function line(d, part, meas, v, k, unit) {
         if (!(k in cv)) return
         printf "| %s | %s | %s | %.3g | %s | %.3g +- %.2g%s | %+.0f %% | %s | %s | %s |\n", d, part, meas, v,

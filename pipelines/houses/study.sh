@@ -9,7 +9,8 @@
 #   h list: 3D h values, each optionally with its own number of members (0.005:1)
 #   SPHGEOM_SETS: the --set arguments of the nesting and the domain (houses.mk passes them), without
 #   resolution.h and mesh.file, which this script adds per run.
-# Writes OUT_DIR/study.csv: one row per run, h3_m, design, member, cpu_s, particles and per part
+# Writes OUT_DIR/study.csv: one row per run, h3_m, design, member, cpu_s, particles, inset (the
+# house's [mesh] inset among the sets, 0 without one) and per part
 # (front_wall Fx, roof Fz) the peak of a 0.1 s moving average, the impulse over the record and the
 # 0.02 s peak; then study_summary.sh OUT_DIR/study.csv > OUT_DIR/study.md.
 set -euo pipefail
@@ -20,6 +21,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 mkdir -p "$OUT"
 printf '%s\n' "$@" > "$OUT/sets.txt"
+inset=$(sed -n 's/^mesh\(\[0\]\)\{0,1\}\.inset=//p' "$OUT/sets.txt" | tail -1)
+inset=${inset:-0}
 # the cases, one per (h, design), built here one after the other (sphgeom is quick)
 members() { case $1 in *:*) echo "${1#*:}" ;; *) echo "$M" ;; esac; }
 for hm in $HS; do
@@ -46,14 +49,14 @@ for hm in $(printf '%s\n' $HS | sort -g); do
   h=${hm%%:*}
   for k in $(seq 0 $(($(members "$hm") - 1))); do for d in $DESIGNS; do echo "$h $d $k"; done; done
 done | xargs -P "$JOBS" -n 3 sh -c "$run_one" "$OUT" "$BIN"
-echo "h3_m,design,member,cpu_s,particles,front_p10_N,front_impulse_Ns,front_p02_N,roof_p10_N,roof_impulse_Ns,roof_p02_N" > "$OUT/study.csv"
+echo "h3_m,design,member,cpu_s,particles,inset,front_p10_N,front_impulse_Ns,front_p02_N,roof_p10_N,roof_impulse_Ns,roof_p02_N" > "$OUT/study.csv"
 for hm in $HS; do
   h=${hm%%:*}
   for d in $DESIGNS; do
     n=$(awk '/^estimate:/ { print $3 }' "$OUT/h$h/$d/sphgeom.txt")
     for k in $(seq 0 $(($(members "$hm") - 1))); do
       m="$OUT/h$h/$d/run_$k/monitors"
-      row="$h,$d,$k,$(tail -1 "$OUT/h$h/$d/cpu_$k.txt"),$n"
+      row="$h,$d,$k,$(tail -1 "$OUT/h$h/$d/cpu_$k.txt"),$n,$inset"
       for part in front_wall:2 roof:4; do
         row="$row,$(bash "$here/part_loads.sh" "$m/${part%%:*}.csv" "${part##*:}" | tr ' ' ',')"
       done

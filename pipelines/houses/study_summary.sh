@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # The converged house loads and their bands from a study.csv of study.sh (issue 21, point 3).
-# Usage: study_summary.sh STUDY_CSV [--bands]
+# Usage: study_summary.sh STUDY_CSV [--bands | --means] [INSET]
+# The study may hold several configurations (column inset: the house's boundary particles set that
+# fraction of dx into the solid, houses.mk HOUSE_INSET; a study.csv without the column is inset 0).
+# The converged values and bands come from the reference configuration, inset 0 (the paper's
+# particles on the surface); INSET selects the rows of one configuration for --bands and --means
+# (default 0). Without a mode: the reference's tables, then every configuration's h against the
+# reference's converged values (the cost-accuracy front a user picks from).
 # Per design, part and measure (the 0.1 s-average peak, the impulse): the mean and standard
 # deviation over the members at each h; from the three finest h the observed order p and the
 # grid-convergence index of the finest (Celik et al. 2008, safety factor 1.25, for unequal
@@ -14,13 +20,16 @@
 # With --bands: one CSV row per quantity and h instead (what report.sh reads):
 #   quantity,h3_m,mean,std,members,converged,band,method,dev_pct
 # quantity = design:part:measure (measure p10 or impulse) or ratio:design:part:measure.
+# With --means: quantity,h3_m,mean,std,members,cpu_per_run_s of the configuration INSET.
 set -euo pipefail
-csv=$1; mode=${2:-}
-awk -F, -v mode="$mode" '
+csv=$1; mode=${2:-}; cfg=${3:-0}
+summary() {
+awk -F, -v mode="$1" -v cfg="$2" '
 function sq(x) { return x * x }
 function abs(x) { return x < 0 ? -x : x }
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
+  if ((("inset" in col) ? $col["inset"] + 0 : 0) != cfg + 0) next
   h = $col["h3_m"] + 0; d = $col["design"]
   if (!(h in seenh)) { seenh[h] = 1; H[++nh] = h }
   split("front_wall:front roof:roof", parts, " ")
@@ -77,6 +86,13 @@ END {
       for (i = 1; i <= nh && band[q] <= tol / 100 * abs(conv[q]); i++) { k = q SUBSEP H[i]; if (!(k in mean)) continue
         if (abs(mean[k] - conv[q]) + 2 * sd[k] <= tol / 100 * abs(conv[q])) best = H[i]; else break }
       if (tol == 10) h10[q] = best; else h5[q] = best } }
+  if (mode == "--means") {
+    print "quantity,h3_m,mean,std,members,cpu_per_run_s"
+    for (qi = 1; qi <= nall; qi++) { q = Q[qi]
+      for (i = 1; i <= nh; i++) { k = q SUBSEP H[i]; if (!(k in mean)) continue
+        printf "%s,%g,%.5g,%.3g,%d,%.0f\n", q, H[i], mean[k], sd[k], n[k], cpu[H[i]] / runs[H[i]] } }
+    exit
+  }
   if (mode == "--bands") {
     print "quantity,h3_m,mean,std,members,converged,band,method,dev_pct,within10_from_h,within5_from_h"
     for (qi = 1; qi <= nall; qi++) { q = Q[qi]
@@ -113,3 +129,30 @@ END {
     verdict = (!gci && i > 1) ? "- (not every band from a GCI)" : (inb ? "yes" : "no")
     if (any) printf "| %g | %.0f | %.0f %% | %s |\n", H[i], cpu[H[i]] / runs[H[i]], 100 * worst, verdict }
 }' "$csv"
+}
+if [ -n "$mode" ]; then summary "$mode" "$cfg"; exit; fi
+summary "" 0
+# the other configurations of the study against the reference's converged values and bands
+others=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "inset") c = i; next } c && $c + 0 != 0 { print $c + 0 }' "$csv" | sort -gu)
+[ -n "$others" ] || exit 0
+echo
+echo "Every configuration against the converged values above (inset: the house's boundary particles set"
+echo "that fraction of dx into the solid; the ratios to the traditional design: their largest distance from"
+echo "the converged value, and whether every one lies within its band; the front wall's alone too):"
+echo
+echo "| inset | 3D h | CPU per run (s) | largest ratio deviation | ratios within the band | front-wall ratios within the band | traditional front wall vs converged |"
+echo "|---|---|---|---|---|---|---|"
+bands=$(summary --bands 0)
+for c in 0 $others; do summary --means "$c"; done | awk -F, -v bands="$bands" -v list="0 $others" '
+  function abs(x) { return x < 0 ? -x : x }
+  BEGIN { n = split(bands, L, "\n"); for (i = 2; i <= n; i++) { split(L[i], b, ","); cv[b[1]] = b[6]; bd[b[1]] = b[7] } }
+  $1 == "quantity" { cfg = substr(list, 1, index(list " ", " ") - 1); list = substr(list, index(list " ", " ") + 1); next }
+  { k = cfg SUBSEP $2; if (!(k in seen)) { seen[k] = 1; K[++nk] = k; cpu[k] = $6 }
+    if ($1 == "traditional:front_wall:p10" && cv[$1]) tf[k] = 100 * ($3 - cv[$1]) / cv[$1]
+    if ($1 !~ /^ratio:/ || !($1 in cv) || !cv[$1]) next
+    dev = abs($3 - cv[$1]) / abs(cv[$1]); if (dev > worst[k]) worst[k] = dev
+    if (abs($3 - cv[$1]) > bd[$1]) { out[k] = 1; if ($1 ~ /front_wall/) fout[k] = 1 } }
+  END { for (i = 1; i <= nk; i++) { k = K[i]; split(k, a, SUBSEP)
+    printf "| %g | %g | %.0f | %.0f %% | %s | %s | %s |\n", a[1], a[2], cpu[k], 100 * worst[k], out[k] ? "no" : "yes",
+      fout[k] ? "no" : "yes", (k in tf) ? sprintf("%+.0f %%", tf[k]) : "-" } }'
+

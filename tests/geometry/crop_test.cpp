@@ -84,3 +84,23 @@ TEST(Crop, RefusesACutBodyAndAHalfBox) {
     EXPECT_NE(std::string(e.what()).find("give both crop_min and crop_max"), std::string::npos) << e.what();
   }
 }
+
+// A fixed body of particles wholly outside the box is dropped with its particles (it cannot act on
+// what is kept); a moving one there is refused, naming the allowed cases.
+TEST(Crop, DropsAFixedBodyOutsideTheBox) {
+  sph::BuildSummary sum;
+  const auto c = sph::build_case<2>(solitary({"resolution.h=0.04", "body[0].motion=\"fixed\"",
+                                              "domain.crop_min=[0.35, -0.1]", "domain.crop_max=[3.1, 1.5]"}),
+                                    &sum);
+  EXPECT_TRUE(c.bodies.empty());
+  EXPECT_EQ(c.particles.count(sph::Kind::Body), 0u);
+  EXPECT_GT(c.particles.count(sph::Kind::Fluid), 0u);
+  for (std::size_t i = 0; i < c.particles.size(); ++i) EXPECT_EQ(c.particles.id[i], static_cast<long>(i));
+  EXPECT_NE(sum.crop.find("dropped the fixed bodies outside the box: block"), std::string::npos) << sum.crop;
+  try {
+    sph::build_case<2>(solitary({"resolution.h=0.04", "domain.crop_min=[0.35, -0.1]", "domain.crop_max=[3.1, 1.5]"}));
+    FAIL() << "a moving body outside the crop box was accepted";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("or a fixed one wholly outside it"), std::string::npos) << e.what();
+  }
+}

@@ -116,6 +116,53 @@ TEST(MeshCase, HouseInFlume) {
     for (int d = 0; d < 3; ++d) ASSERT_EQ(again.particles.x[d][i], P.x[d][i]);
 }
 
+// [mesh] inset = 0.5: the boundary particles sit inside the solid, in the middle of a wall thinner
+// than twice the inset, and the fluid comes r0 - inset = dx/2 from the surface instead of r0 (the
+// opening of a door keeps its width); the dummy model refuses it.
+TEST(MeshCase, InsetSetsTheParticlesIntoTheSolid) {
+  const auto plain = sph::build_case<3>(parse(flume_case(kHouse)));
+  const auto cd = sph::build_case<3>(parse(flume_case(kHouse, "inset = 0.5\n")));
+  sph::mesh::MeshPlacement pl;
+  pl.file = kHouse;
+  pl.translate = Eigen::Vector3d(0.02, 0, 0);
+  const sph::mesh::SolidQuery q(sph::mesh::load_mesh(pl));
+  const double dx = 0.02, inset = 0.5 * dx;
+  auto closest_fluid = [&](const sph::CaseData<3>& c) {
+    double m = 1e9;
+    for (std::size_t i = 0; i < c.particles.size(); ++i)
+      if (c.particles.kind[i] == static_cast<int>(sph::Kind::Fluid))
+        m = std::min(m, q.distance({c.particles.x[0][i], c.particles.x[1][i], c.particles.x[2][i]}));
+    return m;
+  };
+  std::size_t house = 0, on_surface = 0, outside = 0, mid_front = 0;
+  const auto& P = cd.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == static_cast<int>(sph::Kind::Fluid) || cd.tags.at(P.tag[i]) == "bottom") continue;
+    const Eigen::Vector3d p(P.x[0][i], P.x[1][i], P.x[2][i]);
+    if (p.x() < 0.0 || p.x() > 0.4) continue;  // the house: x = 0.02 ... 0.38
+    ++house;
+    if (!q.inside(p)) ++outside;
+    if (q.distance(p) < 1e-9) ++on_surface;
+    // the front wall (x = 0.05 ... 0.06): its faces' particles meet in its middle
+    if (cd.tags.at(P.tag[i]) == "front_wall" && std::abs(p.x() - 0.055) < 1e-9) ++mid_front;
+  }
+  EXPECT_GT(house, 100u);
+  EXPECT_EQ(outside, 0u);
+  EXPECT_EQ(on_surface, 0u);
+  EXPECT_GT(mid_front, 20u);
+  EXPECT_GE(closest_fluid(cd), (cd.r0 - inset) * (1 - 1e-6));
+  EXPECT_LT(closest_fluid(cd), cd.r0 * (1 - 1e-3));
+  EXPECT_GE(closest_fluid(plain), cd.r0 * (1 - 1e-6));
+  EXPECT_GT(cd.particles.count(sph::Kind::Fluid), plain.particles.count(sph::Kind::Fluid));
+  try {
+    sph::build_case<3>(parse(flume_case(kHouse, "inset = 0.5\n") + "[physics]\nboundary = \"dummy\"\n"));
+    FAIL() << "inset with the dummy model was accepted";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("[mesh] inset"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("allowed: inset = 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshCase, OneTagAndSolidFill) {
   const auto surf = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\n")));
   const auto solid = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\nfill = \"solid\"\n")));

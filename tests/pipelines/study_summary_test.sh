@@ -30,4 +30,19 @@ echo "$(row ratio:modified:front_wall:p10 0.01)" | awk -F, '{ exit !(($3 - 10.4 
 echo "$out" | grep -q '^| traditional:front_wall: peak 0.1 s (N) |.*| 0.01 | 0.0075 |$' || fail "tolerance columns of the front wall"
 # the roof goes 8.5, 7.5, 8.5, 8.5: not monotone
 [[ "$(row traditional:roof:p10 0.005)" == *"not monotone"* ]] || fail "roof not reported as not monotone: $(row traditional:roof:p10 0.005)"
+# a second configuration (column inset) against the reference's (inset 0) converged values
+awk -F, 'BEGIN { OFS = "," } NR == 1 { $5 = $5 ",inset"; print; next } { $5 = $5 ",0"; print }' "$work/study.csv" > "$work/study2.csv"
+awk 'BEGIN { for (k = 0; k < 2; k++) { e = (k ? 0.001 : -0.001)
+    printf "0.01,traditional,%d,10,1000,0.5,%.6f,6.425,40,8.5,1.0,15\n", k, 24.5 + e
+    printf "0.01,modified,%d,10,1000,0.5,%.6f,2.9,20,4,0.8,8\n", k, 10.1 + e
+    printf "0.015,traditional,%d,10,1000,0.5,%.6f,6.425,40,8.5,1.0,15\n", k, 24.5 + e
+    printf "0.015,modified,%d,10,1000,0.5,%.6f,2.9,20,4,0.8,8\n", k, 13 + e } }' >> "$work/study2.csv"
+out2=$(bash "$src/pipelines/houses/study_summary.sh" "$work/study2.csv")
+echo "$out2" | tail -6
+[ "$(bash "$src/pipelines/houses/study_summary.sh" "$work/study2.csv" --bands)" = "$bands" ] || fail "the reference's bands changed with a second configuration"
+bash "$src/pipelines/houses/study_summary.sh" "$work/study2.csv" --means 0.5 |
+  awk -F, '$1 == "ratio:modified:front_wall:p10" && $2 == 0.01 { f = ($3 - 10.1 / 24.5) ^ 2 < 1e-8 } END { exit !f }' ||
+  fail "inset 0.5: ratio at h = 0.01"
+echo "$out2" | grep -q '^| 0.5 | 0.01 | 10 | [0-9]* % | yes | yes | +0 % |$' || fail "inset 0.5 at h = 0.01 not within the bands"
+echo "$out2" | grep -q '^| 0.5 | 0.015 | 10 | [0-9]* % | no | no | +0 % |$' || fail "inset 0.5 at h = 0.015 not outside the bands"
 echo "ok"
