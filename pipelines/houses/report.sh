@@ -145,6 +145,8 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
         for (i = 2; i <= n; i++) { split(L[i], c, ","); k = c[1]; if (c[2] + 0 == H + 0) { m[k] = c[3]; s[k] = c[4]; nm[k] = c[5] } } }
       function line(d, part, meas, v, k, unit) {
         if (!(k in cv)) return
+        if (k ~ /^ratio:/) { nr++; dv = v - cv[k]; if (dv < 0) dv = -dv; if (dv <= b[k]) nin++
+          if (cv[k] && dv / cv[k] > worst) { worst = dv / cv[k]; wk = d " " part " " meas } }
         printf "| %s | %s | %s | %.3g | %s | %.3g +- %.2g%s | %+.0f %% | %s | %s | %s |\n", d, part, meas, v,
           (k in m) ? sprintf("%.3g +- %.2g (%d)", m[k], s[k], nm[k]) : "-", cv[k], b[k], unit, cv[k] ? 100 * (v - cv[k]) / cv[k] : 0,
           t10[k], t5[k], me[k] }
@@ -154,7 +156,8 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
         if ($1 != "traditional") {
           line($1, $2, "peak 0.1 s / traditional", $4, "ratio:" $1 ":" $2 ":p10", "")
           line($1, $2, "impulse / traditional", $6, "ratio:" $1 ":" $2 ":impulse", "")
-        } }' "$HO/loads.csv"
+        } }
+      END { if (nr) printf "\nThis run'"'"'s ratios to the traditional design: %d of %d within their converged bands (largest distance %.0f %%, %s).\n", nin, nr, 100 * worst, wk }' "$HO/loads.csv"
     echo
   else
     echo "How converged: no measured study of this configuration (WAVE=2d with the cut at the h of this run:"
