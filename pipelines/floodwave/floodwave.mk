@@ -9,16 +9,23 @@ FW      = $(RESULTS)/floodwave
 FW_H   ?= 0.02
 FW_END ?= 2.0
 REF    ?= ../shared/reference/yeh-petroff
-FW_DIR  = $(FW)/h_$(FW_H)
+# FW_BOUNDARY: repulsive (eq. 6, the paper) or dummy (Adami et al.; its rows of wall particles
+# cropped to the flume up to z = 0.8 m, above the highest water, instead of filling the domain)
+FW_BOUNDARY ?= repulsive
+FW_SET_repulsive =
+FW_SET_dummy = --set physics.boundary=\"dummy\" --set 'domain.crop_min=[-0.03, -0.03, -0.03]' \
+  --set 'domain.crop_max=[1.63, 0.64, 0.8]'
+FW_DIR  = $(FW)/h_$(FW_H)$(if $(filter dummy,$(FW_BOUNDARY)),_dummy)
 FW_BED_COARSE = --set 'fluid[1].max=[1.6, 0.61, 0.02]'
 FW_BED  = $(if $(filter 0.02,$(FW_H)),$(FW_BED_COARSE))
 FW_SNAP = 0.3 0.6 0.9 1.2
 .PHONY: floodwave
 
 floodwave: build
+	@case "$(FW_BOUNDARY)" in repulsive|dummy) ;; *) echo "FW_BOUNDARY must be repulsive or dummy"; exit 2;; esac
 	@mkdir -p $(FW_DIR)
 	$(BIN)/sphgeom pipelines/floodwave/floodwave.toml -o $(FW_DIR)/case.h5 --set resolution.h=$(FW_H) $(FW_BED) \
-	  > $(FW_DIR)/sphgeom.txt
+	  $(FW_SET_$(FW_BOUNDARY)) > $(FW_DIR)/sphgeom.txt
 	$(BIN)/sphrun $(FW_DIR)/case.h5 -o $(FW_DIR)/run -q $(SPHRUN_T) --set time.end=$(FW_END)
 	$(BIN)/sphpost monitors $(FW_DIR)/run
 	bash pipelines/floodwave/compare.sh $(FW_DIR)/run $(REF) $(FW_DIR)

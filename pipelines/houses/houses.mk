@@ -1,7 +1,8 @@
 # Section 6: solitary-wave impact on the three house designs (the main job).
 #   make -f Makefile.cases -j3 houses        quick: the wave in 2D (h = 0.0035 m), the houses in 3D at
-#                                            h = 0.01 m on half the flume, cut at x = 2.85 m (about 8 min
-#                                            on 2 cores; pipelines/houses/README.md)
+#                                            h = 0.01 m on half the flume, cut at x = 2.85 m, the house's
+#                                            particles set dx/2 into it (8 min 19 s on 2 cores;
+#                                            pipelines/houses/README.md)
 #   make -f Makefile.cases -j3 houses RES=fine   the same with the houses at h = 0.0075 m (about 20 min)
 #   make -f Makefile.cases houses RES=paper  the paper's setup: 3D falling block, whole flume, h = 0.01 m
 #   WAVE=block, SYM=full, HOUSE_H=...        the 3D block, the whole flume, another h at any RES

@@ -4,7 +4,8 @@
 # The study may hold several configurations (column inset: the house's boundary particles set that
 # fraction of dx into the solid, houses.mk HOUSE_INSET; a study.csv without the column is inset 0).
 # The converged values and bands come from the reference configuration, inset 0 (the paper's
-# particles on the surface); INSET selects the rows of one configuration for --bands and --means
+# particles on the surface), each band widened by the distance of another configuration's mean at
+# the reference's finest h, sqrt(band^2 + d^2) (the model's share of the uncertainty); INSET selects the rows of one configuration for --bands and --means
 # (default 0). Without a mode: the reference's tables, then every configuration's h against the
 # reference's converged values (the cost-accuracy front a user picks from).
 # Per design, part and measure (the 0.1 s-average peak, the impulse): the mean and standard
@@ -23,10 +24,11 @@
 # With --means: quantity,h3_m,mean,std,members,cpu_per_run_s of the configuration INSET.
 set -euo pipefail
 csv=$1; mode=${2:-}; cfg=${3:-0}
-summary() {
-awk -F, -v mode="$1" -v cfg="$2" '
+summary() {  # MODE CONFIG [OTHER_MEANS: --means rows of the other configurations, for the model term]
+awk -F, -v mode="$1" -v cfg="$2" -v others="${3:-}" '
 function sq(x) { return x * x }
 function abs(x) { return x < 0 ? -x : x }
+BEGIN { no = split(others, OL, "\n"); for (i = 1; i <= no; i++) { split(OL[i], oc, ","); if (oc[1] != "quantity" && oc[1] != "") other[oc[1] SUBSEP (oc[2] + 0)] = oc[3] } }
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
   if ((("inset" in col) ? $col["inset"] + 0 : 0) != cfg + 0) next
@@ -79,6 +81,9 @@ END {
         method[q] = (e21 * e32 > 0 ? sprintf("monotone (order %.2f outside [0.5 8])", p) : "not monotone") ": largest difference to the next two h"
       }
     } else if (c == 2) { band[q] = abs(f[2] - f[1]) + 2 * sdf; method[q] = "difference to the next h" }
+    # the model: another configuration at the same finest h widens the band by its distance
+    if ((q SUBSEP hh[1]) in other) { dm = abs(other[q SUBSEP hh[1]] - f[1])
+      band[q] = sqrt(sq(band[q]) + sq(dm)); method[q] = method[q] sprintf("; + the other configuration at h = %g (%.3g)", hh[1], other[q SUBSEP hh[1]]) }
   }
   # per quantity, the coarsest h from which every finer h lies within the tolerance
   for (qi = 1; qi <= nall; qi++) { q = Q[qi]
@@ -130,10 +135,12 @@ END {
     if (any) printf "| %g | %.0f | %.0f %% | %s |\n", H[i], cpu[H[i]] / runs[H[i]], 100 * worst, verdict }
 }' "$csv"
 }
-if [ -n "$mode" ]; then summary "$mode" "$cfg"; exit; fi
-summary "" 0
-# the other configurations of the study against the reference's converged values and bands
+# the other configurations (inset != 0): their means at the reference's finest h widen its bands
 others=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "inset") c = i; next } c && $c + 0 != 0 { print $c + 0 }' "$csv" | sort -gu)
+om=$(for c in $others; do summary --means "$c"; done)
+if [ "$mode" = --means ]; then summary "$mode" "$cfg"; exit; fi
+if [ -n "$mode" ]; then summary "$mode" "$cfg" "$om"; exit; fi
+summary "" 0 "$om"
 [ -n "$others" ] || exit 0
 echo
 echo "Every configuration against the converged values above (inset: the house's boundary particles set"
@@ -142,7 +149,7 @@ echo "the converged value, and whether every one lies within its band; the front
 echo
 echo "| inset | 3D h | CPU per run (s) | largest ratio deviation | ratios within the band | front-wall ratios within the band | traditional front wall vs converged |"
 echo "|---|---|---|---|---|---|---|"
-bands=$(summary --bands 0)
+bands=$(summary --bands 0 "$om")
 for c in 0 $others; do summary --means "$c"; done | awk -F, -v bands="$bands" -v list="0 $others" '
   function abs(x) { return x < 0 ? -x : x }
   BEGIN { n = split(bands, L, "\n"); for (i = 2; i <= n; i++) { split(L[i], b, ","); cv[b[1]] = b[6]; bd[b[1]] = b[7] } }

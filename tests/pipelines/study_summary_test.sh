@@ -45,4 +45,10 @@ bash "$src/pipelines/houses/study_summary.sh" "$work/study2.csv" --means 0.5 |
   fail "inset 0.5: ratio at h = 0.01"
 echo "$out2" | grep -q '^| 0.5 | 0.01 | 10 | [0-9]* % | yes | yes | +0 % |$' || fail "inset 0.5 at h = 0.01 not within the bands"
 echo "$out2" | grep -q '^| 0.5 | 0.015 | 10 | [0-9]* % | no | no | +0 % |$' || fail "inset 0.5 at h = 0.015 not outside the bands"
+# the other configuration at the reference's finest h widens the band by its distance (1.5 N here):
+# sqrt(band^2 + 1.5^2) with the band below 1 N (checked above)
+{ cat "$work/study2.csv"; printf '0.005,traditional,0,10,1000,0.5,26,6.425,40,8.5,1.0,15\n0.005,modified,0,10,1000,0.5,10.1,2.9,20,4,0.8,8\n'; } > "$work/study3.csv"
+r3=$(bash "$src/pipelines/houses/study_summary.sh" "$work/study3.csv" --bands | awk -F, '$1 == "traditional:front_wall:p10" && $2 == 0.005')
+echo "$r3" | awk -F, '{ exit !($7 >= 1.5 && $7 < 1.81) }' || fail "the model term of the band: $r3"
+[[ "$r3" == *"+ the other configuration at h = 0.005 (26)"* ]] || fail "the model term not named: $r3"
 echo "ok"
