@@ -50,7 +50,6 @@ struct Builder {
   std::vector<std::pair<Vec<D>, Vec<D>>> solids;  // boxes (fluid is kept out of them)
   std::vector<AnalyticWall<D>> ground;            // patches with solid ground behind them
   std::vector<std::unique_ptr<SolidProvider>> meshes;  // [[mesh]] solids (3D; fluid is kept out of them)
-  std::vector<double> mesh_inset;                      // m: each one's [mesh] inset times dx
   std::vector<const ParamSet*> wall_decl;              // the [[wall]] entry of each analytic wall
   // Each declared part's boundary particles: bpts[begin, end) (body_pts for a body); every part
   // must keep some inside the domain, or the case is refused naming it.
@@ -344,9 +343,8 @@ struct Builder {
           btag.push_back(part_tag.at(solid->point_part[k]));
         }
         parts.push_back({m.where("file"), fmt::format("the mesh '{}'", m.str("file")), begin, bpts.size(), false});
-        check_openings(m, *solid, req.inset);
+        check_openings(m, *solid);
         meshes.push_back(std::move(solid));
-        mesh_inset.push_back(req.inset);
       }
     }
   }
@@ -355,8 +353,8 @@ struct Builder {
   // narrower than one column of particles between the gaps it keeps from the walls (2 keep + dx);
   // said with the h that opens it (a geometric rule: how wide an opening must be to carry the
   // flow as at a fine h is for the convergence study, issue 21).
-  void check_openings(const ParamSet& m, const SolidProvider& solid, double inset) {
-    const double keep = dummy ? 0.5 * dx : r0 - inset, pass = keep + 0.5 * dx;
+  void check_openings(const ParamSet& m, const SolidProvider& solid) {
+    const double keep = dummy ? 0.5 * dx : r0 - solid.inset, pass = keep + 0.5 * dx;
     for (const ClosedRegion& r : closed_regions(solid, pass, std::pow(3.0 * pass, 3))) {
       std::size_t near = 0;  // the part nearest the opening
       for (std::size_t k = 1; k < solid.points.size(); ++k)
@@ -368,7 +366,7 @@ struct Builder {
           "fluid keeps {:g} m ({}) from every surface, and one column of particles (dx = {:g} m) does not fit between, "
           "so at h = {:g} m the region stays dry or fills late. It opens below about h = {:.2g} m",
           m.where("file"), m.str("file"), r.volume, r.inside[0], r.inside[1], r.inside[2], 2 * pass,
-          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : inset > 0 ? "r0 - inset" : "r0", dx, h,
+          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : solid.inset > 0 ? "r0 - inset" : "r0", dx, h,
           h * r.half_width / pass));
     }
   }
@@ -832,8 +830,8 @@ struct Builder {
       if (inside) return false;
     }
     if constexpr (D == 3)
-      for (std::size_t k = 0; k < meshes.size(); ++k)  // within r0 of its particles, set inset deep
-        if (meshes[k]->blocks(p, keep_dist - mesh_inset[k])) return false;
+      for (const auto& m : meshes)
+        if (m->blocks(p, keep_dist)) return false;
     bool near = false;
     bcells.for_each_near(p, [&](std::uint32_t j) {
       if (!near && (bp[j] - p).norm() < keep_dist) near = true;

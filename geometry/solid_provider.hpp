@@ -40,8 +40,9 @@ struct SolidProvider {
   std::vector<Vec<3>> points;           // boundary particles, deterministic order
   std::vector<int> point_part;          // index into part_names, one per point
   std::vector<std::string> part_names;  // tags
+  double inset = 0.0;                   // m: how deep below the surface its surface particles sit
   // True when a fluid particle at p must be removed: inside the solid, or closer than
-  // keep_dist to its surface.
+  // keep_dist to its surface particles (keep_dist - inset to the surface).
   virtual bool blocks(const Vec<3>& p, double keep_dist) const = 0;
   // Distance from p to the surface where p is outside the solid, 0 inside; a negative value
   // where the solid has no inside test (an open mesh).

@@ -16,6 +16,30 @@ namespace sph::mesh {
 
 namespace {
 
+// The first part whose inside holds p (0 when none does).
+int part_of(const SolidQuery& q, const Eigen::Vector3d& p) {
+  for (int k = 0; k < q.num_parts(); ++k)
+    if (q.inside_part(p, k)) return k;
+  return 0;
+}
+
+// A surface sample moved up to `inset` along its inward normal: the deepest of eight depths that
+// stays inside, so a slab thinner than twice the inset gets its middle and a wedge (the roof's
+// eaves) a point inside it; the sample itself where none does.
+Eigen::Vector3d set_into_solid(const SolidQuery& q, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double inset) {
+  Eigen::Vector3d best_p = p;
+  double best = 0.0;
+  for (int j = 1; j <= 8; ++j) {
+    const Eigen::Vector3d c = p - (inset * j / 8.0) * n;
+    const double d = q.inside(c) ? q.distance(c) : -1.0;
+    if (d > 0 && d >= best * (1.0 - 1e-9)) {
+      best = d;
+      best_p = c;
+    }
+  }
+  return best_p;
+}
+
 struct MeshSolid final : SolidProvider {
   std::optional<SolidQuery> query;  // none for an open mesh
 
@@ -23,7 +47,7 @@ struct MeshSolid final : SolidProvider {
     if (!query) return false;
     for (int d = 0; d < 3; ++d)
       if (p[d] < lo[d] - keep_dist || p[d] > hi[d] + keep_dist) return false;
-    return query->inside(p) || query->distance(p) < keep_dist;
+    return query->inside(p) || query->distance(p) < keep_dist - inset;
   }
   double clearance(const Vec<3>& p) const override {
     if (!query) return -1.0;
@@ -61,38 +85,35 @@ std::unique_ptr<SolidProvider> load_mesh_solid(const MeshRequest& req) {
     }
     progress.stage("building the inside test");
     if (m.closed) s->query.emplace(m);
-    if (req.inset > 0 && req.dummy_depth <= 0) {
+    if (req.dummy_depth > 0) {
+      if (!s->query)
+        throw InputError(fmt::format("{}: boundary = \"dummy\" fills the solid, so it needs a closed mesh, and this "
+                                     "one is open (allowed: a closed mesh, or boundary = \"repulsive\")", req.file));
+      progress.stage("filling the solid with dummy particles");
+      const Eigen::Vector3d origin(req.dummy_anchor[0], req.dummy_anchor[1], req.dummy_anchor[2]);
+      for (const auto& p : solid_fill(m, req.spacing, origin)) {
+        if (s->query->distance(p) > req.dummy_depth) continue;
+        s->points.push_back(p);
+        s->point_part.push_back(part_of(*s->query, p));
+      }
+    } else if (req.inset > 0) {
       if (!s->query)
         throw InputError(fmt::format("{}: inset moves the boundary particles into the solid, so it needs a closed "
                                      "mesh, and this one is open (allowed: a closed mesh, or inset = 0)", req.where));
       progress.stage("setting the boundary particles into the solid");
-      for (std::size_t k = 0; k < s->points.size(); ++k) {
-        // the deepest of eight depths up to inset along the inward normal: a slab thinner than twice
-        // the inset gets its middle, a wedge (the roof's eaves) a point that stays inside
-        double best = 0.0;
-        for (int j = 1; j <= 8; ++j) {
-          const Eigen::Vector3d p = ss.points[k] - (req.inset * j / 8.0) * ss.normals[k];
-          const double d = s->query->inside(p) ? s->query->distance(p) : -1.0;
-          if (d >= best * (1.0 - 1e-9) && d > 0) {
-            best = d;
-            s->points[k] = p;
-          }
-        }
-      }
+      s->inset = req.inset;
+      for (std::size_t k = 0; k < ss.points.size(); ++k)
+        s->points[k] = set_into_solid(*s->query, ss.points[k], ss.normals[k], req.inset);
     }
     if (req.solid) {
       if (!s->query)
         throw InputError(fmt::format("{}: fill = \"solid\" needs a closed mesh, and this one is open", req.file));
       progress.stage("filling the inside");
-      const int np = s->query->num_parts();
       for (const auto& p : solid_fill(m, req.spacing)) {
         // leave out interior points that would crowd the surface particles
         if (s->query->distance(p) < 0.5 * req.spacing) continue;
-        int part = 0;
-        for (int k = 0; k < np; ++k)
-          if (s->query->inside_part(p, k)) { part = k; break; }
         s->points.push_back(p);
-        s->point_part.push_back(part);
+        s->point_part.push_back(part_of(*s->query, p));
       }
     }
   } catch (const InputError& e) {

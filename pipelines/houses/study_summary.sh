@@ -135,10 +135,10 @@ END {
     if (any) printf "| %g | %.0f | %.0f %% | %s |\n", H[i], cpu[H[i]] / runs[H[i]], 100 * worst, verdict }
 }' "$csv"
 }
+if [ "$mode" = --means ]; then summary "$mode" "$cfg"; exit; fi
 # the other configurations (inset != 0): their means at the reference's finest h widen its bands
 others=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "inset") c = i; next } c && $c + 0 != 0 { print $c + 0 }' "$csv" | sort -gu)
 om=$(for c in $others; do summary --means "$c"; done)
-if [ "$mode" = --means ]; then summary "$mode" "$cfg"; exit; fi
 if [ -n "$mode" ]; then summary "$mode" "$cfg" "$om"; exit; fi
 summary "" 0 "$om"
 [ -n "$others" ] || exit 0
@@ -150,7 +150,7 @@ echo
 echo "| inset | 3D h | CPU per run (s) | largest ratio deviation | ratios within the band | front-wall ratios within the band | traditional front wall vs converged |"
 echo "|---|---|---|---|---|---|---|"
 bands=$(summary --bands 0 "$om")
-for c in 0 $others; do summary --means "$c"; done | awk -F, -v bands="$bands" -v list="0 $others" '
+{ summary --means 0; echo "$om"; } | awk -F, -v bands="$bands" -v list="0 $others" '
   function abs(x) { return x < 0 ? -x : x }
   BEGIN { n = split(bands, L, "\n"); for (i = 2; i <= n; i++) { split(L[i], b, ","); cv[b[1]] = b[6]; bd[b[1]] = b[7] } }
   $1 == "quantity" { cfg = substr(list, 1, index(list " ", " ") - 1); list = substr(list, index(list " ", " ") + 1); next }

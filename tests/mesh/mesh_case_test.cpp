@@ -163,6 +163,31 @@ TEST(MeshCase, InsetSetsTheParticlesIntoTheSolid) {
   }
 }
 
+// boundary = "dummy": the loader fills each part of the house with particles on the lattice, inside
+// it and within the requested depth of its surface (at dx = 0.005 m every 0.01 m wall holds rows).
+TEST(MeshCase, DummyFillReachesEveryPart) {
+  sph::MeshRequest req;
+  req.file = kHouse;
+  req.where = "test";
+  req.spacing = 0.005;
+  req.dummy_depth = 0.01;
+  const auto solid = sph::mesh_loader()(req);
+  sph::mesh::MeshPlacement pl;
+  pl.file = kHouse;
+  const sph::mesh::SolidQuery q(sph::mesh::load_mesh(pl));
+  std::vector<std::size_t> per_part(solid->part_names.size(), 0);
+  std::size_t outside = 0, deep = 0;
+  for (std::size_t k = 0; k < solid->points.size(); ++k) {
+    ++per_part.at(static_cast<std::size_t>(solid->point_part[k]));
+    if (!q.inside(solid->points[k])) ++outside;
+    if (q.distance(solid->points[k]) > req.dummy_depth + 1e-9) ++deep;
+  }
+  for (std::size_t k = 0; k < per_part.size(); ++k) EXPECT_GT(per_part[k], 0u) << solid->part_names[k];
+  EXPECT_EQ(outside, 0u);
+  EXPECT_EQ(deep, 0u);
+  EXPECT_EQ(solid->inset, 0.0);
+}
+
 TEST(MeshCase, OneTagAndSolidFill) {
   const auto surf = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\n")));
   const auto solid = sph::build_case<3>(parse(flume_case(kHouse, "tag = \"house\"\nfill = \"solid\"\n")));
