@@ -59,8 +59,16 @@ Schema build() {
              "initial density: uniform rho0 (the paper) or hydrostatic from each fluid block's top"),
   }});
 
-  s.sections.push_back({"time", false, "Time stepping: leapfrog (kick-drift-kick).", {
+  s.sections.push_back({"time", false, "Time stepping: leapfrog (kick-drift-kick) or Verlet.", {
       real_req(Restart, "end", "s", 0.0, 1e6, "simulated time after the damping phase"),
+      choice(RunTime, "scheme", "leapfrog", {"leapfrog", "verlet"},
+             "time integrator: leapfrog = kick-drift-kick, symplectic for (v, rho), two pair passes per step (XSPH and "
+             "continuity at x(n), momentum at x(n+1)); verlet = the Verlet scheme of DualSPHysics (v(n+1) = v(n-1) + "
+             "2 dt a(n), the same for rho; every verlet_steps-th step from v(n)), all rates from one state in one pair "
+             "pass per step"),
+      integer(RunTime, "verlet_steps", 40, 1, 1000,
+              "with scheme = verlet: every verlet_steps-th step advances v and rho from step n instead of n-1, which "
+              "damps the scheme's odd-even mode (DualSPHysics's VerletSteps)"),
       real_pos(RunTime, "cfl", "-", 0.25, 2.0, "dt <= cfl * h / (c + max|v|)"),
       real_pos(RunTime, "force_factor", "-", 0.25, 2.0, "dt <= force_factor * sqrt(h / max|a|)"),
       real(RunTime, "dt", "s", 0.0, 0.0, 1.0, "fixed time step; 0 = adaptive from the two conditions above"),

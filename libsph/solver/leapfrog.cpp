@@ -14,6 +14,7 @@ namespace sph {
 
 template <int D>
 void Simulation<D>::step(double dt) {
+  if (this->scheme_ == TimeScheme::Verlet) return verlet_step(dt);
   auto& timing = this->timing;
   const double g = this->prm.g;
   double t0 = omp_get_wtime();
@@ -180,6 +181,7 @@ void Simulation<D>::reflect_crossing() {
       P.x[a][i] = m.reflect(P.x[a][i]);
       P.v[a][i] = -P.v[a][i];
       this->xsph[a][i] = -this->xsph[a][i];
+      if (!this->v_prev[a].empty()) this->v_prev[a][i] = -this->v_prev[a][i];
     }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The two pair passes of the solver, for the kernel of the run: chosen once (rate_passes()),
+// The pair passes of the solver, for the kernel of the run: chosen once (rate_passes()),
 // compiled once per dimension (rate_passes_2d.cpp, rate_passes_3d.cpp), so that nothing else is a
 // template of the kernel, and once per SIMD path (neighbour/simd_path.hpp), chosen at run time.
 #include <array>
@@ -40,6 +40,8 @@ struct RatePasses {
   // Momentum (eqs. 1, 5) and the boundary models (eqs. 6, 8; or the dummy walls' pressure,
   // terms and group forces) into s.acc and s.tag_force.
   void (*momentum)(RateInputs<D>&) = nullptr;
+  // Both from the current state (the Verlet scheme), in one neighbour walk where it can.
+  void (*all)(RateInputs<D>&) = nullptr;
 };
 
 // The passes on the SIMD path selected for this process (selected_simd_path()).

@@ -3,6 +3,7 @@
 // pair-loop engine, with the mass and density-diffusion members chosen for the case.
 #include "fluid/density_diffusion.hpp"
 #include "fluid/particle_mass.hpp"
+#include "solver/passes/all_rates_pass.hpp"
 #include "solver/passes/momentum_pass.hpp"
 #include "solver/passes/wall_continuity_pass.hpp"
 #include "solver/passes/wall_force_pass.hpp"
@@ -37,38 +38,55 @@ void with_mass(const RateInputs<D>& in, F&& f) {
     f(ParticleMass{in.s.P.m.data()});
 }
 
-template <int D, class K, SimdPath S>
-void xsph_continuity_rates(RateInputs<D>& in) {
+// The XSPH and continuity functor for a mass and density-diffusion member.
+template <int D, class K, class Mass, class Diffusion>
+XsphContinuityPass<D, K, Mass, Diffusion> xsph_continuity_functor(RateInputs<D>& in, Mass mass, Diffusion diffusion) {
   SolverState<D>& s = in.s;
   const auto& P = s.P;
-  const auto& prm = s.prm;
-  auto run = [&](auto mass, auto diffusion) {
-    XsphContinuityPass<D, K, decltype(mass), decltype(diffusion)> p{
-        P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
-        s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
-        P.rho.data(),
-        in.xsph_out[0].data(), in.xsph_out[1].data(), in.xsph_out[D - 1].data(),
-        s.drho.data(),
-        K(prm.h), mass, diffusion, XsphCorrection{prm.epsilon}};
-    const auto q = on_simd_path<S>(p);
-    const WithGhost<D, decltype(q)> g(q, in.ghosts);
-    in.loop.run(q, fluid_coordinates(P), 4.0 * prm.h * prm.h, 0, nullptr, g.ghost);
-  };
+  return {P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
+          s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
+          P.rho.data(),
+          in.xsph_out[0].data(), in.xsph_out[1].data(), in.xsph_out[D - 1].data(),
+          s.drho.data(),
+          K(s.prm.h), mass, diffusion, XsphCorrection{s.prm.epsilon}};
+}
+
+// f(mass, diffusion) with the case's mass and density-diffusion members.
+template <int D, class F>
+void with_mass_and_diffusion(const RateInputs<D>& in, F&& f) {
+  const auto& prm = in.s.prm;
   with_mass(in, [&](auto mass) {
     if (prm.delta > 0)
-      run(mass, DeltaSphDiffusion(prm.delta, prm.h, prm.c, prm.rho0, prm.g));
+      f(mass, DeltaSphDiffusion(prm.delta, prm.h, prm.c, prm.rho0, prm.g));
     else
-      run(mass, NoDensityDiffusion{});
+      f(mass, NoDensityDiffusion{});
   });
-  if (!in.dummy.on()) return;
-  // with the XSPH velocities of the last evaluation, as the fluid pass
+}
+
+// The dummy walls' terms in the continuity of the fluid, with the XSPH velocities of the last
+// evaluation, as the fluid pass.
+template <int D, class K, SimdPath S>
+void wall_continuity_rates(RateInputs<D>& in) {
+  SolverState<D>& s = in.s;
+  const auto& P = s.P;
   const WallContinuityPass<D, K> w{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(),
                                    s.xsph[0].data(), s.xsph[1].data(), s.xsph[D - 1].data(),
-                                   P.m.data(), s.drho.data(), K(prm.h)};
+                                   P.m.data(), s.drho.data(), K(s.prm.h)};
   const auto q = on_simd_path<S>(w);
   const WithGhost<D, decltype(q)> g(q, in.ghosts);
-  in.loop.run_near(q, fluid_coordinates(P), 4.0 * prm.h * prm.h, [&](const double* x) { return in.dummy.rows_near(x); },
+  in.loop.run_near(q, fluid_coordinates(P), 4.0 * s.prm.h * s.prm.h, [&](const double* x) { return in.dummy.rows_near(x); },
                    0, nullptr, g.ghost);
+}
+
+template <int D, class K, SimdPath S>
+void xsph_continuity_rates(RateInputs<D>& in) {
+  const auto& prm = in.s.prm;
+  with_mass_and_diffusion(in, [&](auto mass, auto diffusion) {
+    const auto q = on_simd_path<S>(xsph_continuity_functor<D, K>(in, mass, diffusion));
+    const WithGhost<D, decltype(q)> g(q, in.ghosts);
+    in.loop.run(q, fluid_coordinates(in.s.P), 4.0 * prm.h * prm.h, 0, nullptr, g.ghost);
+  });
+  if (in.dummy.on()) wall_continuity_rates<D, K, S>(in);
 }
 
 // The dummy walls around the fluid: their pressure from it, then their terms in its momentum,
@@ -105,26 +123,54 @@ void wall_momentum_rates(RateInputs<D>& in) {
   });
 }
 
-template <int D, class K, SimdPath S>
-void momentum_rates(RateInputs<D>& in) {
+// The momentum functor with the repulsive boundary models, for a mass member.
+template <int D, class K, class Mass>
+MomentumPass<D, K, Mass, RepulsiveParticles<D>, RepulsiveWalls<D>> momentum_functor(RateInputs<D>& in, Mass mass) {
   SolverState<D>& s = in.s;
   const auto& P = s.P;
   const auto& prm = s.prm;
+  return {{P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h), mass,
+           ArtificialViscosity{s.alpha, prm.c, prm.h}},
+          P.m.data(), &P,
+          s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data(),
+          prm.g,
+          {in.particles, in.walls},
+          in.ghosts ? &in.ghosts->plane : nullptr, prm.r0};
+}
+
+template <int D, class K, SimdPath S>
+void momentum_rates(RateInputs<D>& in) {
+  SolverState<D>& s = in.s;
+  const auto& prm = s.prm;
   with_mass(in, [&](auto mass) {
-    MomentumPass<D, K, decltype(mass), RepulsiveParticles<D>, RepulsiveWalls<D>> p{
-        {P.v[0].data(), P.v[1].data(), P.v[D - 1].data(), P.rho.data(), P.p.data(), K(prm.h), mass,
-         ArtificialViscosity{s.alpha, prm.c, prm.h}},
-        P.m.data(), &P,
-        s.acc[0].data(), s.acc[1].data(), s.acc[D - 1].data(),
-        prm.g,
-        {in.particles, in.walls},
-        in.ghosts ? &in.ghosts->plane : nullptr, prm.r0};
-    const auto q = on_simd_path<S>(p);
+    const auto q = on_simd_path<S>(momentum_functor<D, K>(in, mass));
     const WithGhost<D, decltype(q)> g(q, in.ghosts);
-    s.pair_count = in.loop.run(q, fluid_coordinates(P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force,
+    s.pair_count = in.loop.run(q, fluid_coordinates(s.P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force,
                                g.ghost);
   });
   if (in.dummy.on()) wall_momentum_rates<D, K, S>(in);
+}
+
+// Every rate from the current state: one neighbour walk of both functors (all_rates_pass.hpp);
+// with dummy walls, the two passes one after the other (their wall passes come between).
+template <int D, class K, SimdPath S>
+void all_rates(RateInputs<D>& in) {
+  if (in.dummy.on()) {
+    xsph_continuity_rates<D, K, S>(in);
+    momentum_rates<D, K, S>(in);
+    return;
+  }
+  SolverState<D>& s = in.s;
+  const auto& prm = s.prm;
+  with_mass_and_diffusion(in, [&](auto mass, auto diffusion) {
+    using A = decltype(xsph_continuity_functor<D, K>(in, mass, diffusion));
+    using B = decltype(momentum_functor<D, K>(in, mass));
+    const auto q = on_simd_path<S>(AllRatesPass<D, A, B>{xsph_continuity_functor<D, K>(in, mass, diffusion),
+                                                         momentum_functor<D, K>(in, mass)});
+    const WithGhost<D, decltype(q)> g(q, in.ghosts);
+    s.pair_count = in.loop.run(q, fluid_coordinates(s.P), 4.0 * prm.h * prm.h, s.tag_names.size(), &s.tag_force,
+                               g.ghost);
+  });
 }
 
 // Each pass is tagged with S (on_simd_path), so that the loop engine's instantiations of this
@@ -133,7 +179,7 @@ template <int D, SimdPath S>
 RatePasses<D> rate_passes_on(KernelKind k) {
   return visit_kernel<D>(k, 1.0, [](auto kernel) {
     using K = decltype(kernel);
-    return RatePasses<D>{&xsph_continuity_rates<D, K, S>, &momentum_rates<D, K, S>};
+    return RatePasses<D>{&xsph_continuity_rates<D, K, S>, &momentum_rates<D, K, S>, &all_rates<D, K, S>};
   });
 }
 

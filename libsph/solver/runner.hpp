@@ -95,6 +95,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
       st.next_out = st.damp_t0;
     }
   }
+  if (st.phase == RunState::Phase::Damping) sim.use_scheme(TimeScheme::Leapfrog);  // (simulation.hpp)
   // frames/series.xdmf, the index of the frames (io/xdmf_index.hpp), made at the first frame
   std::optional<XdmfIndex> index;
   auto write = [&]() {
@@ -199,6 +200,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   if (st.phase == RunState::Phase::Damping) {  // start of the main phase: t = 0
     sim.release_bodies();
     sim.open_gates();
+    sim.use_scheme(sim.prm.scheme);
     sim.set_time(0.0);
     st.phase = RunState::Phase::Main;
     st.main_start_steps = sim.steps;

@@ -27,6 +27,8 @@ SolverParams<D> solver_params(const CaseInput& in, double dx, const RepulsionCon
   p.cfl = in["time"].real("cfl");
   p.force_factor = in["time"].real("force_factor");
   p.dt_fixed = in["time"].real("dt");
+  p.scheme = time_scheme(in["time"].str("scheme"));
+  p.verlet_steps = static_cast<int>(in["time"].integer("verlet_steps"));
   p.dom_min = in["domain"].vec<D>("min");
   p.dom_max = in["domain"].vec<D>("max");
   p.kernel = kernel_kind(in["physics"].str("kernel"));

@@ -22,6 +22,7 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   this->P = std::move(particles);
   this->walls = std::move(walls);
   this->prm = p;
+  this->scheme_ = p.scheme;
   this->tag_names = std::move(tags);
   this->bodies = std::move(bodies);
   this->alpha = p.alpha;
@@ -103,14 +104,35 @@ void Simulation<D>::xsph_continuity_pass() {
 
 template <int D>
 void Simulation<D>::momentum_pass() {
-  if (dummy_.on() && !this->bodies.empty()) {  // the walls' accelerations (wall_pressure.hpp)
-    tag_accel_.assign(this->tag_names.size(), Vec<D>::Zero());
-    for (const auto& b : this->bodies)
-      if (b.tag >= 0 && b.moving()) tag_accel_[b.tag] = b.accel(this->prm.g);
-  }
+  set_wall_accelerations();
   if (this->prm.mirror.on()) ghosts_.refresh(this->P, nullptr);
   RateInputs<D> in = rate_inputs();
   passes_.momentum(in);
+  bodies_from_forces();
+}
+
+template <int D>
+void Simulation<D>::all_rates_pass() {
+  set_wall_accelerations();
+  if (this->prm.mirror.on()) ghosts_.refresh(this->P, &this->xsph[this->prm.mirror.axis]);
+  RateInputs<D> in = rate_inputs();
+  passes_.all(in);
+  std::swap(this->xsph, xsph_new_);
+  bodies_from_forces();
+}
+
+// The accelerations of the moving bodies' dummy walls (wall_pressure.hpp).
+template <int D>
+void Simulation<D>::set_wall_accelerations() {
+  if (!dummy_.on() || this->bodies.empty()) return;
+  tag_accel_.assign(this->tag_names.size(), Vec<D>::Zero());
+  for (const auto& b : this->bodies)
+    if (b.tag >= 0 && b.moving()) tag_accel_[b.tag] = b.accel(this->prm.g);
+}
+
+// The bodies' forces from the groups' (eq. 8), and the hinged bodies' moments.
+template <int D>
+void Simulation<D>::bodies_from_forces() {
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
   body_moments();
 }
@@ -155,10 +177,32 @@ template <int D>
 void Simulation<D>::compute_rates() {
   sort_particles();
   const double t0 = omp_get_wtime();
-  xsph_continuity_pass();
-  std::swap(this->xsph, xsph_new_);
-  momentum_pass();
+  if (this->scheme_ == TimeScheme::Verlet) {
+    all_rates_pass();
+  } else {
+    xsph_continuity_pass();
+    std::swap(this->xsph, xsph_new_);
+    momentum_pass();
+  }
   this->timing.forces += omp_get_wtime() - t0;
+}
+
+// The Verlet scheme's step before: the current state (none with the leapfrog).
+template <int D>
+void Simulation<D>::start_history() {
+  const bool on = this->scheme_ == TimeScheme::Verlet;
+  const auto nf = static_cast<std::ptrdiff_t>(this->nf);
+  for (int d = 0; d < D; ++d)
+    this->v_prev[d] = on ? std::vector<double>(this->P.v[d].begin(), this->P.v[d].begin() + nf) : std::vector<double>{};
+  this->rho_prev = on ? std::vector<double>(this->P.rho.begin(), this->P.rho.begin() + nf) : std::vector<double>{};
+  this->verlet_fresh = on;
+}
+
+template <int D>
+void Simulation<D>::use_scheme(TimeScheme s) {
+  if (s == this->scheme_) return;
+  this->scheme_ = s;
+  start_history();
 }
 
 template <int D>
@@ -197,6 +241,8 @@ template <int D>
 void Simulation<D>::scale_fluid_velocity(double f) {
   for (std::size_t i = 0; i < this->nf; ++i)
     for (int d = 0; d < D; ++d) this->P.v[d][i] *= f;
+  for (auto& v : this->v_prev)  // (Verlet: v(n+1) comes from v(n-1))
+    for (double& u : v) u *= f;
 }
 
 // Stable partition: fluid particles first, then the fixed boundary particles, then those of
@@ -225,6 +271,7 @@ void Simulation<D>::resize() {
     xsph_new_[d].assign(nf, 0.0f);
   }
   this->drho.assign(nf, 0.0f);
+  start_history();
   osc_.reset(nf);
   this->osc_step = {};
   this->tag_force.assign(this->tag_names.size(), Vec<D>::Zero());

@@ -34,8 +34,12 @@ class Simulation : public SolverState<D> {
 
   // Largest stable step: CFL and force conditions (Monaghan 1994), or the fixed step.
   double stable_dt() const;
-  // One leapfrog step of size dt (leapfrog.cpp).
+  // One step of size dt: leapfrog (leapfrog.cpp) or Verlet (verlet.cpp), by scheme().
   void step(double dt);
+  // The scheme of the steps from now on: prm.scheme starts it; the runner takes the leapfrog for
+  // the damping phase, whose large viscosity the three-level Verlet scheme amplifies (a diffusive
+  // term grows its odd-even mode). A switch to Verlet takes the current state as the step before.
+  void use_scheme(TimeScheme s);
   // Evaluate the rates at the current state (start of a run, or after a change of viscosity).
   void compute_rates();
   // Re-bucket the fluid by cell and reorder its arrays (stable: a particle that stays in its
@@ -100,6 +104,10 @@ class Simulation : public SolverState<D> {
   RateInputs<D> rate_inputs();
   void xsph_continuity_pass();
   void momentum_pass();
+  void all_rates_pass();  // both from the current state (the Verlet scheme)
+  void bodies_from_forces();
+  void set_wall_accelerations();
+  void start_history();
   std::size_t compact(const std::vector<std::uint32_t>& keep);
   void fluid_first();
   void resize();
@@ -115,6 +123,9 @@ class Simulation : public SolverState<D> {
   void set_body_particle_velocities();
   void body_moments();  // RigidBody::moment of the hinged bodies, after the momentum pass
   void reflect_crossing();  // fluid that crossed the symmetry plane, back as its mirror image
+  // Verlet parts (verlet.cpp).
+  void verlet_step(double dt);
+  double verlet_update(double dt, bool from_current);
 };
 
 }  // namespace sph

@@ -7,6 +7,7 @@
 #include "boundary/boundary_kind.hpp"
 #include "core/vec.hpp"
 #include "kernel/kernel_kind.hpp"
+#include "solver/time_scheme.hpp"
 #include "symmetry/mirror_plane.hpp"
 
 namespace sph {
@@ -19,6 +20,8 @@ struct SolverParams {
   double delta{};                    // physics.delta: density diffusion (0 = off)
   double D_rep{}, r0{};              // eq. (6), resolved (params/derived_params.hpp)
   double cfl{}, force_factor{}, dt_fixed{};  // time.cfl, force_factor, dt
+  TimeScheme scheme{};               // time.scheme
+  int verlet_steps{};                // time.verlet_steps
   Vec<D> dom_min = Vec<D>::Zero(), dom_max = Vec<D>::Zero();  // domain.min, max
   KernelKind kernel{};               // physics.kernel
   BoundaryKind boundary{};           // physics.boundary

@@ -40,6 +40,12 @@ struct SolverState {
   // precision: they are sums accumulated in double and only ever multiplied by dt.
   std::array<std::vector<float>, D> acc, xsph;  // dv/dt (eq. 1), XSPH correction (eq. 2)
   std::vector<float> drho;                      // drho/dt (eq. 3)
+  // The Verlet scheme's state of the step before, of the fluid: v(n-1), rho(n-1) (empty while the
+  // leapfrog runs). Whatever changes v between steps changes these too. verlet_fresh: they are a
+  // copy of the current state (after a switch to the scheme): the next step goes from v(n).
+  std::array<std::vector<double>, D> v_prev;
+  std::vector<double> rho_prev;
+  bool verlet_fresh = false;
   std::vector<Vec<D>> tag_force;                // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
   std::int64_t pair_count = 0;                  // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
   PhaseTimes timing;
@@ -51,6 +57,8 @@ struct SolverState {
   // speed at its end.
   const OscillationStep& oscillation() const { return osc_step; }
   double step_end_max_speed() const;
+  // The time scheme of the steps now (time.scheme, but the leapfrog in the damping phase).
+  TimeScheme scheme() const { return scheme_; }
   std::string tag_label(std::int32_t t) const {
     return t >= 0 && t < static_cast<std::int32_t>(tag_names.size()) ? tag_names[t] : "untagged";
   }
@@ -59,6 +67,7 @@ struct SolverState {
   std::size_t nf = 0, nstatic = 0;
   OscillationStep osc_step;
   double end_vmax2 = 0;  // largest fluid |v|^2 at the end of the last step
+  TimeScheme scheme_ = TimeScheme::Leapfrog;
 };
 
 template <int D>

@@ -2,9 +2,11 @@
 // What the pair passes read of a ghost j (mirror_plane.hpp): j's own arrays, but for the normal
 // component of its velocity and of its XSPH correction, read from negated copies (GhostFields,
 // refreshed before each pass). ghost_view(p, f) is pass p reading j as its ghost: it swaps the
-// members V0-V2 (velocity) and W0-W2 (XSPH) where the pass has them; a pass that reads another
-// vector of j provides its own ghost_view(const GhostFields<D>&) member.
+// members V0-V2 (velocity) and W0-W2 (XSPH) where the pass has them, in each part of a pass made
+// of two (Composite); a pass that reads another vector of j provides its own
+// ghost_view(const GhostFields<D>&) member.
 #include <array>
+#include <type_traits>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -39,6 +41,12 @@ template <int D, class Pass>
 Pass ghost_view(const Pass& p, const GhostFields<D>& f) {
   if constexpr (requires { p.ghost_view(f); }) {
     return p.ghost_view(f);
+  } else if constexpr (requires { typename Pass::Composite; }) {  // two passes in one (all_rates_pass.hpp)
+    const typename Pass::Composite c{ghost_view<D>(p.a, f), ghost_view<D>(p.b, f)};
+    if constexpr (std::is_same_v<Pass, typename Pass::Composite>)
+      return c;
+    else
+      return Pass{c};  // (tagged with its SIMD path)
   } else {
     Pass q = p;
     if constexpr (requires { q.V0; }) f.swap_in(q.V0, q.V1, q.V2, f.v_neg.data());

@@ -2,7 +2,8 @@
 // precision rates) against the plain pair-by-pair reference, on random particles: a jittered
 // lattice of fluid with random velocities and densities, a row of boundary particles in two
 // tag groups and an analytic wall, in 2D and 3D, for both kernels, with and without delta-SPH,
-// on every SIMD path this CPU runs (neighbour/simd_path.hpp).
+// on every SIMD path this CPU runs (neighbour/simd_path.hpp), for the passes of both time schemes
+// (the leapfrog's two, the Verlet scheme's one).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -60,12 +61,13 @@ sph::Particles<D> random_particles(unsigned seed, int side, double dx) {
 }
 
 template <int D, class K>
-void compare_on_path(double delta, unsigned seed) {
+void compare_on_path(double delta, unsigned seed, sph::TimeScheme scheme) {
   const double dx = 0.01;
   sph::SolverParams<D> prm = sph::default_solver_params<D>(dx, 0.2);  // h = dx, r0 = dx, D = 5 g 0.2 m
   prm.delta = delta;
   prm.kernel = std::is_same_v<K, sph::WendlandC2<D>> ? sph::KernelKind::WendlandC2 : sph::KernelKind::CubicSpline;
   prm.alpha = 0.3;  // large, so that the viscosity term matters in the comparison
+  prm.scheme = scheme;  // verlet: every rate in one neighbour walk (solver/passes/all_rates_pass.hpp)
   std::vector<sph::AnalyticWall<D>> walls(1);
   walls[0].point = sph::Vec<D>::Zero();
   walls[0].normal = sph::Vec<D>::UnitX();  // the left wall, tag 2
@@ -117,7 +119,10 @@ void compare(double delta, unsigned seed) {
     if (!sph::simd_path_supported(path)) continue;
     SCOPED_TRACE(std::string("SIMD path ") + sph::simd_path_name(path));
     sph::select_simd_path(path);
-    compare_on_path<D, K>(delta, seed);
+    for (sph::TimeScheme scheme : {sph::TimeScheme::Leapfrog, sph::TimeScheme::Verlet}) {
+      SCOPED_TRACE(std::string("time scheme ") + sph::time_scheme_name(scheme));
+      compare_on_path<D, K>(delta, seed, scheme);
+    }
     ++paths;
   }
   sph::select_simd_path(before);

@@ -82,11 +82,12 @@ TEST(FixedStep, AboveLimitStopsInTheDampingPhase) {
 // Without it (hydrostatic start): the blow-up comes in the main phase; every frame written before
 // the stop holds the state a stable run (adaptive step) has at that time: its largest density
 // deviation within 20 % (or 0.005) of the stable run's.
-TEST(FixedStep, AboveLimitStopsBeforeGarbageFrames) {
-  const std::string hydro = "--set damping.enabled=false --set physics.initial_density=\\\"hydrostatic\\\"";
-  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_hydro", hydro);
+void expect_stop_before_garbage_frames(const std::string& scheme) {
+  const std::string hydro = "--set damping.enabled=false --set physics.initial_density=\\\"hydrostatic\\\" "
+                            "--set time.scheme=\\\"" + scheme + "\\\"";
+  const auto b = run_at(1.5, ::testing::TempDir() + "sph_dt15_hydro_" + scheme, hydro);
   expect_time_step_named(b);
-  const auto ref = run_at(0.0, ::testing::TempDir() + "sph_dt0_hydro", hydro, 0.3);  // time.dt = 0: adaptive
+  const auto ref = run_at(0.0, ::testing::TempDir() + "sph_dt0_hydro_" + scheme, hydro, 0.3);  // time.dt = 0: adaptive
   ASSERT_EQ(ref.code, 0) << ref.err;
   ASSERT_FALSE(b.frames.empty());
   ASSERT_LT(b.frames.size(), ref.frames.size());
@@ -104,3 +105,6 @@ TEST(FixedStep, AboveLimitStopsBeforeGarbageFrames) {
   }
   std::printf("%zu frames before the stop\n%s", b.frames.size(), b.err.c_str());
 }
+TEST(FixedStep, AboveLimitStopsBeforeGarbageFrames) { expect_stop_before_garbage_frames("leapfrog"); }
+// The Verlet scheme (its guard allows verlet_steps more steps of growth: stability_guard.hpp).
+TEST(FixedStep, AboveLimitStopsBeforeGarbageFramesVerlet) { expect_stop_before_garbage_frames("verlet"); }

@@ -1,7 +1,7 @@
 // A mirror-symmetry plane (symmetry/): the kept half of a symmetric scene with its ghosts has the
 // rates of the whole scene (fluid rows on the plane at half mass, or midway), for both boundary
 // models, and a part across the plane the load of the whole part (with its mirror image); a few
-// steps later the two runs still agree.
+// steps later the two runs still agree; with either time scheme.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,7 @@ constexpr double kAt = 0.2;  // the plane y = 0.2
 
 // A 3D tank of water with a column across the plane; fluid_y0 = 0 puts a fluid row on the plane
 // (h = dx = 0.02), 0.01 puts the plane between two rows.
-std::string tank(bool half, const std::string& boundary, double fluid_y0) {
+std::string tank(bool half, const std::string& boundary, double fluid_y0, const std::string& scheme) {
   std::string t = R"([case]
 name = "sym"
 dim = 3
@@ -29,6 +29,7 @@ initial_density = "hydrostatic"
 enabled = false
 [time]
 end = 0.01
+scheme = ")" + scheme + R"("
 [domain]
 min = [-0.1, -0.1, -0.1]
 max = [0.7, 0.5, 0.5]
@@ -114,8 +115,8 @@ void expect_same_load(const sph::Simulation<3>& full, const sph::Simulation<3>& 
   EXPECT_LT((f - g).norm(), 1e-6 * f.norm()) << tag << ": whole " << f.transpose() << ", half " << g.transpose();
 }
 
-void compare(const std::string& boundary, double fluid_y0) {
-  sph::test::CaseRun<3> full(tank(false, boundary, fluid_y0)), half(tank(true, boundary, fluid_y0));
+void compare(const std::string& boundary, double fluid_y0, const std::string& scheme = "leapfrog") {
+  sph::test::CaseRun<3> full(tank(false, boundary, fluid_y0, scheme)), half(tank(true, boundary, fluid_y0, scheme));
   ASSERT_TRUE(half.sim->prm.mirror.on());
   set_flow(*full.sim);
   set_flow(*half.sim);
@@ -139,3 +140,6 @@ void compare(const std::string& boundary, double fluid_y0) {
 TEST(SymmetryPlane, RepulsiveRowOnThePlane) { compare("repulsive", 0.0); }
 TEST(SymmetryPlane, RepulsivePlaneBetweenRows) { compare("repulsive", 0.01); }
 TEST(SymmetryPlane, DummyWalls) { compare("dummy", 0.0); }
+// The Verlet scheme's single pass (both functors read the ghosts) and its state of the step before.
+TEST(SymmetryPlane, RepulsiveVerlet) { compare("repulsive", 0.01, "verlet"); }
+TEST(SymmetryPlane, DummyWallsVerlet) { compare("dummy", 0.0, "verlet"); }

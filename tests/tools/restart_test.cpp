@@ -364,6 +364,13 @@ TEST_F(Restart, DummyWallsFromMainPhaseCheckpointIsBitForBit) {
   expect_variant_restarts_bit_for_bit(dir_ / "dummy", dir_ / "case.toml", "physics.boundary=\"dummy\"");
 }
 
+// With the Verlet scheme (time.scheme = "verlet"): its state of the step before comes back from
+// the checkpoint (step 900, between two of its steps from the current state, every 40th), through
+// the block's fall and the outflow's removals.
+TEST_F(Restart, VerletSchemeFromMainPhaseCheckpointIsBitForBit) {
+  expect_variant_restarts_bit_for_bit(dir_ / "verlet", dir_ / "case.toml", "time.scheme=\"verlet\"");
+}
+
 // With the block's faces analytic (representation = "analytic"): the faces follow the body
 // restored from the checkpoint.
 TEST_F(Restart, AnalyticBodyFromMainPhaseCheckpointIsBitForBit) {

@@ -37,7 +37,7 @@ constexpr double a = 0.1, g = 9.8, h = 0.005;
 // The dam break at h = a/20: the front curve (T, Z) of every step. Front: the largest x of the
 // fluid particles in the bottom layer (z < 3h), the leading edge on the bed; measured against
 // a thickness threshold (the last dx-wide column holding 1.5 dx of water) it differs by < 2 %.
-sph::FrontCurve run_dam_break() {
+sph::FrontCurve run_dam_break(const std::string& scheme = "leapfrog") {
   std::string toml = R"(
 [case]
 name = "dambreak"
@@ -48,6 +48,7 @@ h = 0.005
 initial_density = "hydrostatic"
 [time]
 end = 0.23
+scheme = ")" + scheme + R"("
 [damping]
 enabled = false
 [domain]
@@ -81,10 +82,11 @@ sph::FrontCurve to_curve(const std::vector<Point>& ref) {
 
 // |Z_sph - Z_ref| / Z_ref < tol for 0.5 <= T <= t_max (where the reference has moved), with the
 // measurements' time origin at the release (t0 = 0) or fitted (release_fit: t0 in [0, 0.3]).
-sph::FrontComparison dam_break(const std::string& source, double tol, double t_max, bool release_fit = false) {
+sph::FrontComparison dam_break(const std::string& source, double tol, double t_max, bool release_fit = false,
+                               const std::string& scheme = "leapfrog") {
   const auto ref = reference(source);
   EXPECT_GE(ref.size(), 4u);
-  const auto sim = run_dam_break();
+  const auto sim = run_dam_break(scheme);
   const auto cmp = release_fit ? sph::fit_front_time_origin(sim, to_curve(ref), 0.5, t_max, 0.3)
                                : sph::compare_front(sim, to_curve(ref), 0.5, t_max);
   EXPECT_GE(cmp.points, 3);
@@ -151,4 +153,17 @@ TEST(DamBreak, ReleaseDelayFittedEarlyPredictsLaterFront) {
   EXPECT_LT(mm.worst, 0.10);
   EXPECT_GT(mm.t0, 0.0);
   EXPECT_GE(predicted_from_early(sim, "ko", 1.6).points, 3);
+}
+
+// The Verlet scheme (time.scheme = "verlet", one pair pass per step): the same front, fitted to
+// Martin & Moyce as above, and within 2 % of the leapfrog's curve at every step time they share.
+TEST(DamBreak, VerletSchemeFrontAsLeapfrog) {
+  const auto c = dam_break("mm", 0.10, 3.0, true, "verlet");
+  EXPECT_LT(c.worst, 0.03);
+  const auto lf = run_dam_break(), vt = run_dam_break("verlet");
+  double worst = 0;
+  for (const auto& [T, Z] : lf)
+    if (T >= 0.5 && T <= 3.0) worst = std::max(worst, std::abs(sph::front_at(vt, T) - Z) / Z);
+  std::printf("Verlet against leapfrog: largest front difference %.2f %% for 0.5 <= T <= 3\n", 100 * worst);
+  EXPECT_LT(worst, 0.02);
 }

@@ -16,6 +16,7 @@ struct Preparation {
   double jitter = 0.0;
   int seed = 1;
   std::string damping = "max_time = 2.0\n";
+  std::string scheme = "leapfrog";  // time.scheme
 };
 
 // Off the lattice, then relaxed to a tight static equilibrium: the lattice jittered by 0.1 dx,
@@ -34,7 +35,7 @@ std::string tank(int dim, double h, double end, const std::string& kernel, const
        std::to_string(h_over_dx) + "\njitter = " + std::to_string(prep.jitter) + "\nseed = " +
        std::to_string(prep.seed) + "\n";
   s += "[physics]\nkernel = \"" + kernel + "\"\ndelta = " + std::to_string(delta) + "\n";
-  s += "[time]\nend = " + std::to_string(end) + "\n[output]\ninterval = 0.25\n";
+  s += "[time]\nend = " + std::to_string(end) + "\nscheme = \"" + prep.scheme + "\"\n[output]\ninterval = 0.25\n";
   s += "[damping]\n" + prep.damping;
   if (dim == 2) {
     s += "[domain]\nmin = [-0.1, -0.1]\nmax = [0.5, 0.5]\n";
@@ -178,6 +179,22 @@ TEST(StillWater, Tank3DWendlandMaxSpeedOnePercent) {
   const auto s = still_water<3, sph::WendlandC2<3>>(0.02, 1.0);
   EXPECT_LT(s.max, 0.01);
   EXPECT_NEAR(s.bottom, 1.0, 0.05);  // measured +1.4 %
+}
+
+// The same with the Verlet scheme (time.scheme = "verlet", one pair pass per step).
+TEST(StillWater, Tank2DWendlandVerletMaxSpeedOnePercent) {
+  Preparation verlet;
+  verlet.scheme = "verlet";
+  const auto s = still_water<2, sph::WendlandC2<2>>(0.01, 1.0, "square", 1.0, 0.0, verlet);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
+}
+TEST(StillWater, Tank3DWendlandVerletMaxSpeedOnePercent) {
+  Preparation verlet;
+  verlet.scheme = "verlet";
+  const auto s = still_water<3, sph::WendlandC2<3>>(0.02, 1.0, "square", 1.0, 0.0, verlet);
+  EXPECT_LT(s.max, 0.01);
+  EXPECT_NEAR(s.bottom, 1.0, 0.05);
 }
 
 // The damping phase ends at static equilibrium: slow fluid and, with the normal viscosity,
