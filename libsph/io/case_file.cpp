@@ -155,32 +155,29 @@ CaseData<D> read_case_file(const std::string& path) {
   c.source = f.attr_string("/", "source");
   c.source_file = f.attr_string("/", "source_file");
   c.overrides = f.attr_string("/", "overrides");
-  std::size_t cols = 0;
-  const auto x = f.read_double("/particles/x", &cols);
-  const auto v = f.read_double("/particles/v");
   auto& P = c.particles;
+  // straight into the particle arrays, column by column: no N x D copy beside them
+  std::vector<std::vector<double>*> xc, vc;
+  for (int d = 0; d < D; ++d) {
+    xc.push_back(&P.x[d]);
+    vc.push_back(&P.v[d]);
+  }
+  f.read_columns("/particles/x", xc);
+  f.read_columns("/particles/v", vc);
   P.rho = f.read_double("/particles/rho");
   P.m = f.read_double("/particles/mass");
   P.id = f.read_int64("/particles/id");
   P.kind = f.read_uint8("/particles/kind");
   P.tag = f.read_int32("/particles/tag");
   const std::size_t n = P.rho.size();
-  if ((n && cols != static_cast<std::size_t>(D)) || x.size() != n * D || v.size() != n * D || P.m.size() != n ||
-      P.id.size() != n || P.kind.size() != n || P.tag.size() != n)
+  if (P.x[0].size() != n || P.v[0].size() != n || P.m.size() != n || P.id.size() != n || P.kind.size() != n ||
+      P.tag.size() != n)
     throw InputError(fmt::format("{}: inconsistent particle arrays", path));
   for (std::size_t i = 0; i < n; ++i)
     if (P.kind[i] > static_cast<std::uint8_t>(Kind::Body))
       throw InputError(fmt::format("{}: /particles/kind[{}] = {}: allowed 0 (fluid), 1 (boundary), 2 (body)", path, i,
                                    static_cast<int>(P.kind[i])));
   P.p.assign(n, 0.0);
-  for (int d = 0; d < D; ++d) {
-    P.x[d].resize(n);
-    P.v[d].resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      P.x[d][i] = x[i * D + d];
-      P.v[d][i] = v[i * D + d];
-    }
-  }
   const auto type = f.read_uint8("/walls/type");
   const auto active = f.read_uint8("/walls/active");
   const auto gate = f.read_uint8("/walls/gate");

@@ -212,7 +212,7 @@ double checkpoint_bytes(const SolverState<D>& s) {
   using ckpt::bytes_of;
   const auto& P = s.P;
   return bytes_of(P.x) + bytes_of(P.v) + bytes_of(P.rho) + bytes_of(P.p) + bytes_of(P.m) + bytes_of(P.id) +
-         bytes_of(P.kind) + bytes_of(P.tag) + bytes_of(s.acc) + bytes_of(s.xsph) + bytes_of(s.drho) + bytes_of(s.v_prev) + bytes_of(s.rho_prev) + 65536.0;
+         bytes_of(P.kind) + bytes_of(P.tag) + bytes_of(s.acc) + bytes_of(s.xsph) + bytes_of(s.drho) + bytes_of(s.dv_prev) + bytes_of(s.drho_prev) + 65536.0;
 }
 
 template <int D>
@@ -233,8 +233,8 @@ void write_checkpoint(const std::string& path, const SolverState<D>& s, const Ch
     put(f, "/rates/drho", s.drho);
     put(f, "/rates/tag_force", s.tag_force);
     if (s.scheme() == TimeScheme::Verlet) {  // the Verlet scheme's step before
-      put(f, "/verlet/v_prev", s.v_prev);
-      put(f, "/verlet/rho_prev", s.rho_prev);
+      put(f, "/verlet/dv_prev", s.dv_prev);
+      put(f, "/verlet/drho_prev", s.drho_prev);
       f.attr("/", "verlet_fresh", static_cast<std::int64_t>(s.verlet_fresh));
     }
     std::vector<Vec<D>> pos, vel, force;
@@ -332,18 +332,18 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   get_into(f, "/rates/acc", nfq, acc);
   get_into(f, "/rates/xsph", nfq, xsph);
   get_into(f, "/rates/drho", nfq, drho);
-  auto v_prev = s.v_prev;
-  auto rho_prev = s.rho_prev;
+  auto dv_prev = s.dv_prev;
+  auto drho_prev = s.drho_prev;
   // the Verlet scheme runs in the main phase only (Simulation::use_scheme)
   const bool verlet = s.prm.scheme == TimeScheme::Verlet && m.run.phase == RunState::Phase::Main;
-  if (verlet != f.exists("/verlet/rho_prev"))
+  if (verlet != f.exists("/verlet/drho_prev"))
     throw InputError(fmt::format("{}: {} the Verlet scheme's state of the step before, and the run uses time.scheme = "
                                  "\"{}\": not a checkpoint of this run", path, verlet ? "lacks" : "holds",
                                  time_scheme_name(s.prm.scheme)));
   const bool fresh = verlet && f.attr_int("/", "verlet_fresh") != 0;
   if (verlet) {
-    get_into(f, "/verlet/v_prev", nfq, v_prev);
-    get_into(f, "/verlet/rho_prev", nfq, rho_prev);
+    get_into(f, "/verlet/dv_prev", nfq, dv_prev);
+    get_into(f, "/verlet/drho_prev", nfq, drho_prev);
   }
   const double time = f.attr_double("/", "time"), alpha = f.attr_double("/", "alpha");
   using ckpt::check_finite;
@@ -358,8 +358,8 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   check_finite(path, "/rates/acc", acc);
   check_finite(path, "/rates/xsph", xsph);
   check_finite(path, "/rates/drho", drho);
-  check_finite(path, "/verlet/v_prev", v_prev);
-  check_finite(path, "/verlet/rho_prev", rho_prev);
+  check_finite(path, "/verlet/dv_prev", dv_prev);
+  check_finite(path, "/verlet/drho_prev", drho_prev);
   check_finite(path, "time and alpha", std::vector<double>{time, alpha});
   const std::int64_t steps = f.attr_int("/", "steps"), pairs = f.attr_int("/", "pair_count");
 
@@ -390,8 +390,8 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   st.xsph = std::move(xsph);
   st.drho = std::move(drho);
   if (verlet) {
-    st.v_prev = std::move(v_prev);
-    st.rho_prev = std::move(rho_prev);
+    st.dv_prev = std::move(dv_prev);
+    st.drho_prev = std::move(drho_prev);
     st.verlet_fresh = fresh;
   }
   st.tag_force = tag_force;

@@ -55,6 +55,11 @@ struct Handle {  // closes any HDF5 object id
     if (id >= 0) H5Oclose(id);
   }
   operator hid_t() const { return id; }
+  hid_t release() {  // the id, no longer closed here
+    const hid_t i = id;
+    id = -1;
+    return i;
+  }
 };
 struct Space {
   hid_t id;
@@ -106,34 +111,62 @@ double physical_memory() {
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 1e18;
 }
 
+// A numeric dataset of rank 1 or 2, opened and checked: rows, columns (1 for rank 1) and the
+// bytes of its elements of size `elem` within what this machine could hold.
+struct NumericDataset {
+  Handle ds;
+  hsize_t rows = 0, cols = 1;
+  int rank = 1;
+  NumericDataset(hid_t file, const std::string& path, const std::string& name, std::size_t elem)
+      : ds(open(file, path, name), "open " + name + " in " + path, Side::Reading) {
+    Space space(H5Dget_space(ds));
+    hsize_t dims[2] = {0, 1};
+    rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1 || rank > 2) throw InputError(fmt::format("{}: dataset {} has rank {}", path, name, rank));
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    rows = dims[0];
+    cols = rank == 2 ? dims[1] : 1;
+    // a corrupt header may claim any size: more than the memory could hold is refused, not bad_alloc
+    const double bytes = static_cast<double>(rows) * static_cast<double>(cols) * static_cast<double>(elem);
+    if (bytes > 0.5 * physical_memory())
+      throw InputError(fmt::format("{}: dataset {} claims {} x {} elements, more than this machine's memory "
+                                   "(corrupt file?)", path, name, rows, cols));
+    if (rows * cols > 0) check_chunks(path, name, ds);  // libhdf5 1.10.8 trusts a chunk's filter mask
+  }
+  static hid_t open(hid_t file, const std::string& path, const std::string& name) {
+    if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+      throw InputError(fmt::format("{}: dataset {} is missing", path, name));
+    return Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path),
+                  Side::Reading).release();
+  }
+};
+
 template <class T>
 std::vector<T> read_numbers(hid_t file, const std::string& path, const std::string& name, hid_t mem_type,
                             std::size_t* cols) {
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-    throw InputError(fmt::format("{}: dataset {} is missing", path, name));
-  Handle ds(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path),
-            Side::Reading);
-  Space space(H5Dget_space(ds));
-  hsize_t dims[2] = {0, 1};
-  const int rank = H5Sget_simple_extent_ndims(space);
-  if (rank < 1 || rank > 2) throw InputError(fmt::format("{}: dataset {} has rank {}", path, name, rank));
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  if (cols) *cols = rank == 2 ? dims[1] : 1;
-  // a corrupt header may claim any size: more than the memory could hold is refused, not bad_alloc
-  const double bytes = static_cast<double>(dims[0]) * static_cast<double>(rank == 2 ? dims[1] : 1) * sizeof(T);
-  if (bytes > 0.5 * physical_memory())
-    throw InputError(fmt::format("{}: dataset {} claims {} x {} elements, more than this machine's memory "
-                                 "(corrupt file?)", path, name, dims[0], rank == 2 ? dims[1] : 1));
-  std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
-  if (!v.empty()) check_chunks(path, name, ds);  // libhdf5 1.10.8 trusts a chunk's filter mask
-  if (!v.empty() && H5Dread(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+  const NumericDataset d(file, path, name, sizeof(T));
+  if (cols) *cols = d.cols;
+  std::vector<T> v(d.rows * d.cols);
+  if (!v.empty() && H5Dread(d.ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path, name));
   return v;
 }
 
 }  // namespace
 
+// libhdf5 keeps the blocks it frees on free lists for reuse, unbounded by default: at the peak of
+// a run (the case read, then the first frame) they held 4 MB of a 25 k-particle run's 8.6 MB of
+// heap (heaptrack). Capped before the first file is opened.
+void limit_free_lists() {
+  static const bool once = [] {
+    H5set_free_list_limits(256 * 1024, 64 * 1024, 256 * 1024, 64 * 1024, 256 * 1024, 64 * 1024);
+    return true;
+  }();
+  (void)once;
+}
+
 File File::create(const std::string& path, int deflate) {
+  limit_free_lists();
   // the 1.8 object-header format stores an attribute of any size (a case file's TOML source, the
   // run parameters of a checkpoint); the 1.6 default refuses attributes over 64 KB
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -159,6 +192,7 @@ void sync_file(const std::string& path) {
 
 File File::open(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path));
+  limit_free_lists();
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw InputError(fmt::format("{}: not a readable HDF5 file (truncated or corrupt?)", path));
   return File(id, path);
@@ -254,6 +288,26 @@ void File::write(const std::string& name, const std::vector<std::string>& v) {
 std::vector<double> File::read_double(const std::string& n, std::size_t* cols) const {
   return read_numbers<double>(id_, path_, n, H5T_NATIVE_DOUBLE, cols);
 }
+void File::read_columns(const std::string& name, const std::vector<std::vector<double>*>& out) const {
+  const NumericDataset d(id_, path_, name, sizeof(double));
+  const std::size_t nc = out.size();
+  for (auto* c : out) c->resize(d.rows);
+  if (d.rows == 0) return;
+  if (d.cols != nc)
+    throw InputError(fmt::format("{}: dataset {} has {} columns, expected {}", path_, name, d.cols, nc));
+  Space file_space(H5Dget_space(d.ds));
+  std::vector<double> buf(std::min<std::size_t>(d.rows, kChunkRows) * nc);  // one chunk of rows at a time
+  for (std::size_t first = 0; first < d.rows; first += kChunkRows) {
+    const std::size_t rows = std::min<std::size_t>(kChunkRows, d.rows - first);
+    hsize_t start[2] = {first, 0}, count[2] = {rows, nc};
+    Space mem(H5Screate_simple(d.rank, count, nullptr));
+    if (H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 || H5Dread(d.ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()) < 0)
+      throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path_, name));
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t c = 0; c < nc; ++c) (*out[c])[first + i] = buf[i * nc + c];
+  }
+}
+
 std::vector<float> File::read_float(const std::string& n, std::size_t* cols) const {
   return read_numbers<float>(id_, path_, n, H5T_NATIVE_FLOAT, cols);
 }

@@ -43,6 +43,9 @@ class File {
 
   std::vector<double> read_double(const std::string& name, std::size_t* cols = nullptr) const;
   std::vector<float> read_float(const std::string& name, std::size_t* cols = nullptr) const;
+  // An N x out.size() double dataset (N when there is one column) into one vector per column,
+  // in blocks of rows through a small buffer (the mirror of write_columns: no N x cols copy).
+  void read_columns(const std::string& name, const std::vector<std::vector<double>*>& out) const;
   std::vector<std::int64_t> read_int64(const std::string& name) const;
   std::vector<std::int32_t> read_int32(const std::string& name) const;
   std::vector<std::uint8_t> read_uint8(const std::string& name) const;

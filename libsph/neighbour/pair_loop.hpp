@@ -46,6 +46,12 @@ struct PairGeometry {
   double d0, d1, d2, r2, r;
 };
 
+// What every fluid pass reads of a neighbour j: its velocity and density, loaded once per pair
+// where two passes run in one walk (solver/passes/all_rates_pass.hpp).
+struct FluidNeighbour {
+  double v0, v1, v2, rho;
+};
+
 // The lane l of a particle's kSums lane arrays: s[k] is sum k's lane.
 template <int N>
 struct LaneSums {

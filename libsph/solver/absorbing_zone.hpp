@@ -38,8 +38,8 @@ void absorb(State& s, const std::vector<AbsorbingZone>& zones, double dt) {
       if (r <= 0) continue;
       const double f = std::exp(-r * dt);
       for (int d = 0; d < D; ++d) P.v[d][i] *= f;
-      for (auto& v : s.v_prev)  // (the Verlet scheme's v(n-1), if any)
-        if (!v.empty()) v[i] *= f;
+      for (auto& v : s.dv_prev)  // (the Verlet scheme's v(n-1) - v(n), if any)
+        if (!v.empty()) v[i] *= static_cast<float>(f);
     }
 }
 

@@ -39,9 +39,9 @@ void Simulation<D>::sort_particles() {
         if (d > 0) R::reorder(g, buf, P.x[d], lo, hi, sync);
         R::reorder(g, buf, P.v[d], lo, hi, sync);
         R::reorder(g, buf, this->xsph[d], lo, hi, sync);  // the XSPH velocities of the last evaluation (eq. 3)
-        if (!this->v_prev[d].empty()) R::reorder(g, buf, this->v_prev[d], lo, hi, sync);
+        if (!this->dv_prev[d].empty()) R::reorder(g, buf, this->dv_prev[d], lo, hi, sync);
       }
-      if (!this->rho_prev.empty()) R::reorder(g, buf, this->rho_prev, lo, hi, sync);
+      if (!this->drho_prev.empty()) R::reorder(g, buf, this->drho_prev, lo, hi, sync);
       R::reorder(g, buf, P.rho, lo, hi, sync);
       R::reorder(g, buf, P.p, lo, hi, sync);
       R::reorder(g, buf, P.m, lo, hi, sync);
@@ -66,9 +66,9 @@ std::size_t Simulation<D>::compact(const std::vector<std::uint32_t>& keep_all) {
     gather(this->acc[d], keep);
     gather(this->xsph[d], keep);
     xsph_new_[d].resize(this->nf);
-    if (!this->v_prev[d].empty()) gather(this->v_prev[d], keep);
+    if (!this->dv_prev[d].empty()) gather(this->dv_prev[d], keep);
   }
-  if (!this->rho_prev.empty()) gather(this->rho_prev, keep);
+  if (!this->drho_prev.empty()) gather(this->drho_prev, keep);
   gather(this->drho, keep);
   gather(osc_.prev(), keep);
   gather(osc_.streaks(), keep);

@@ -181,7 +181,7 @@ void Simulation<D>::reflect_crossing() {
       P.x[a][i] = m.reflect(P.x[a][i]);
       P.v[a][i] = -P.v[a][i];
       this->xsph[a][i] = -this->xsph[a][i];
-      if (!this->v_prev[a].empty()) this->v_prev[a][i] = -this->v_prev[a][i];
+      if (!this->dv_prev[a].empty()) this->dv_prev[a][i] = -this->dv_prev[a][i];
     }
 }
 

@@ -191,10 +191,10 @@ void Simulation<D>::compute_rates() {
 template <int D>
 void Simulation<D>::start_history() {
   const bool on = this->scheme_ == TimeScheme::Verlet;
-  const auto nf = static_cast<std::ptrdiff_t>(this->nf);
+  const std::size_t nf = on ? this->nf : 0;
   for (int d = 0; d < D; ++d)
-    this->v_prev[d] = on ? std::vector<double>(this->P.v[d].begin(), this->P.v[d].begin() + nf) : std::vector<double>{};
-  this->rho_prev = on ? std::vector<double>(this->P.rho.begin(), this->P.rho.begin() + nf) : std::vector<double>{};
+    this->dv_prev[d].assign(nf, 0.0f);
+  this->drho_prev.assign(nf, 0.0f);
   this->verlet_fresh = on;
 }
 
@@ -241,8 +241,8 @@ template <int D>
 void Simulation<D>::scale_fluid_velocity(double f) {
   for (std::size_t i = 0; i < this->nf; ++i)
     for (int d = 0; d < D; ++d) this->P.v[d][i] *= f;
-  for (auto& v : this->v_prev)  // (Verlet: v(n+1) comes from v(n-1))
-    for (double& u : v) u *= f;
+  for (auto& v : this->dv_prev)  // (Verlet: v(n+1) comes from v(n-1))
+    for (float& u : v) u *= static_cast<float>(f);
 }
 
 // Stable partition: fluid particles first, then the fixed boundary particles, then those of

@@ -40,11 +40,13 @@ struct SolverState {
   // precision: they are sums accumulated in double and only ever multiplied by dt.
   std::array<std::vector<float>, D> acc, xsph;  // dv/dt (eq. 1), XSPH correction (eq. 2)
   std::vector<float> drho;                      // drho/dt (eq. 3)
-  // The Verlet scheme's state of the step before, of the fluid: v(n-1), rho(n-1) (empty while the
-  // leapfrog runs). Whatever changes v between steps changes these too. verlet_fresh: they are a
-  // copy of the current state (after a switch to the scheme): the next step goes from v(n).
-  std::array<std::vector<double>, D> v_prev;
-  std::vector<double> rho_prev;
+  // The Verlet scheme's state of the step before, of the fluid, as its difference from the current
+  // one: v(n-1) - v(n), rho(n-1) - rho(n) (empty while the leapfrog runs). Single precision: a
+  // difference of one step, kept to 1e-7 of itself. Whatever scales or turns v between steps does
+  // the same to these. verlet_fresh: they are zero after a switch to the scheme: the next step
+  // goes from v(n).
+  std::array<std::vector<float>, D> dv_prev;
+  std::vector<float> drho_prev;
   bool verlet_fresh = false;
   std::vector<Vec<D>> tag_force;                // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
   std::int64_t pair_count = 0;                  // fluid-fluid pairs within 2h in the last evaluation (each once per particle)

@@ -22,9 +22,12 @@ struct AllRatesPass {
     typename Second::Own b;
   };
   Own own(std::uint32_t i) const { return {a.own(i), b.own(i)}; }
+  // j's velocity and density loaded once, for both (read through a's arrays: a ghost view swaps
+  // them in both parts alike)
   void pair(const Own& o, std::size_t j, const PairGeometry& g, LaneSums<kSums> s) const {
-    a.pair(o.a, j, g, LaneSums<First::kSums>{s.a, s.l});
-    b.pair(o.b, j, g, LaneSums<Second::kSums>{s.a + First::kSums, s.l});
+    const FluidNeighbour n = a.neighbour(j);
+    a.pair(o.a, j, n, g, LaneSums<First::kSums>{s.a, s.l});
+    b.pair(o.b, j, n, g, LaneSums<Second::kSums>{s.a + First::kSums, s.l});
   }
   void finish(std::uint32_t i, const Own& o, const double (&sum)[kSums], Vec<D>* groups) const {
     double sa[First::kSums], sb[Second::kSums];

@@ -35,11 +35,15 @@ struct MomentumTerms {
     const double rhoi = R[i];
     return {V0[i], V1[i], V2[i], rhoi, MomentumEquation::pressure_term(Pp[i], rhoi)};
   }
+  FluidNeighbour neighbour(std::size_t j) const { return {V0[j], V1[j], V2[j], R[j]}; }
   void pair(const Own& o, std::size_t j, const PairGeometry& gm, LaneSums<kSums> s) const {
+    pair(o, j, neighbour(j), gm, s);
+  }
+  void pair(const Own& o, std::size_t j, const FluidNeighbour& n, const PairGeometry& gm, LaneSums<kSums> s) const {
     const double F = K.dW_over_r(gm.r);
-    double vr = (o.vi0 - V0[j]) * gm.d0 + (o.vi1 - V1[j]) * gm.d1;
-    if constexpr (D == 3) vr += (o.vi2 - V2[j]) * gm.d2;
-    const double rhoj = R[j];
+    double vr = (o.vi0 - n.v0) * gm.d0 + (o.vi1 - n.v1) * gm.d1;
+    if constexpr (D == 3) vr += (o.vi2 - n.v2) * gm.d2;
+    const double rhoj = n.rho;
     const double Pi = visc.pi(vr, gm.r2, o.rhoi, rhoj);  // eq. (5)
     const double coef = MomentumEquation::pair(mass(j), o.pi_term, Pp[j], rhoj, Pi, F);
     s[0] -= coef * gm.d0;

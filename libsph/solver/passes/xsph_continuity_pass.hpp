@@ -34,17 +34,21 @@ struct XsphContinuityPass {
     const double vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
     return {vi0, vi1, vi2, vi0 + W0[i], vi1 + W1[i], vi2 + W2[i], R[i]};
   }
+  FluidNeighbour neighbour(std::size_t j) const { return {V0[j], V1[j], V2[j], R[j]}; }
   void pair(const Own& o, std::size_t j, const PairGeometry& g, LaneSums<kSums> s) const {
+    pair(o, j, neighbour(j), g, s);
+  }
+  void pair(const Own& o, std::size_t j, const FluidNeighbour& n, const PairGeometry& g, LaneSums<kSums> s) const {
     const double mj = mass(j);
     const double mw = XsphCorrection::weight(mj, K.W(g.r));
     const double mF = mj * K.dW_over_r(g.r);
-    s[0] += mw * (o.vi0 - V0[j]);
-    s[1] += mw * (o.vi1 - V1[j]);
-    if constexpr (D == 3) s[2] += mw * (o.vi2 - V2[j]);
-    double vr = (o.bi0 - V0[j] - W0[j]) * g.d0 + (o.bi1 - V1[j] - W1[j]) * g.d1;
-    if constexpr (D == 3) vr += (o.bi2 - V2[j] - W2[j]) * g.d2;
+    s[0] += mw * (o.vi0 - n.v0);
+    s[1] += mw * (o.vi1 - n.v1);
+    if constexpr (D == 3) s[2] += mw * (o.vi2 - n.v2);
+    double vr = (o.bi0 - n.v0 - W0[j]) * g.d0 + (o.bi1 - n.v1 - W1[j]) * g.d1;
+    if constexpr (D == 3) vr += (o.bi2 - n.v2 - W2[j]) * g.d2;
     double sum = ContinuityEquation::pair(mF, vr);
-    if constexpr (Diffusion::on) sum -= diffusion.pair(mF, o.rhoi, R[j], up_axis<D>() == 2 ? g.d2 : g.d1, g.r2);
+    if constexpr (Diffusion::on) sum -= diffusion.pair(mF, o.rhoi, n.rho, up_axis<D>() == 2 ? g.d2 : g.d1, g.r2);
     s[D] += sum;
   }
   void finish(std::uint32_t i, const Own& o, const double (&sum)[kSums], Vec<D>*) const {
