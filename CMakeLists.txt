@@ -26,6 +26,30 @@ include(CTest)
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# libhdf5 for the solver: shared, or (SPH_STATIC_HDF5, where the archive exists) its static
+# archive for the executables that set the property SPH_STATIC_HDF5 (sphrun: it links no VTK,
+# which brings the shared one). The shared library drags in libcurl, GnuTLS, OpenSSL, Kerberos
+# and LDAP (its read-only S3 driver), 6.5 MB of a run's resident memory; the archive links only
+# what is called (pipelines/bench/README.md).
+add_library(sph_hdf5_shared INTERFACE)
+target_link_libraries(sph_hdf5_shared INTERFACE ${HDF5_C_LIBRARIES})
+find_library(SPH_HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a HINTS ${HDF5_C_LIBRARY_DIRS} /usr/lib/x86_64-linux-gnu)
+find_library(SPH_SZ_LIBRARY NAMES sz)
+find_library(SPH_AEC_LIBRARY NAMES aec)
+find_package(ZLIB)
+set(SPH_STATIC_HDF5_DEFAULT OFF)
+if(SPH_HDF5_ARCHIVE AND SPH_SZ_LIBRARY AND SPH_AEC_LIBRARY AND ZLIB_FOUND)
+  set(SPH_STATIC_HDF5_DEFAULT ON)
+endif()
+option(SPH_STATIC_HDF5 "link sphrun with libhdf5's static archive" ${SPH_STATIC_HDF5_DEFAULT})
+add_library(sph_hdf5_static INTERFACE)
+if(SPH_STATIC_HDF5)
+  target_link_libraries(sph_hdf5_static INTERFACE ${SPH_HDF5_ARCHIVE} ${SPH_SZ_LIBRARY} ${SPH_AEC_LIBRARY} ZLIB::ZLIB
+                        ${CMAKE_DL_LIBS} m)
+  message(STATUS "sphrun links libhdf5 statically: ${SPH_HDF5_ARCHIVE}")
+else()
+  target_link_libraries(sph_hdf5_static INTERFACE sph_hdf5_shared)
+endif()
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -6,7 +6,8 @@ list(REMOVE_ITEM SPH_SOURCES ${SPH_PASS_SOURCES})
 add_library(sph STATIC ${SPH_SOURCES})
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sph SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
+target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus
+                      $<IF:$<BOOL:$<TARGET_PROPERTY:SPH_STATIC_HDF5>>,sph_hdf5_static,sph_hdf5_shared>)
 
 # SIMD paths: on x86-64 with GCC or Clang, scalar (x86-64-v2), avx2 (x86-64-v3: AVX2, FMA) and
 # avx512 (x86-64-v4: AVX-512 F, VL, BW, DQ, CD), chosen at run time; elsewhere the scalar one

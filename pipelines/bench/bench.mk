@@ -12,7 +12,8 @@
 # particles (h from 0.0112 to 0.0033 m), 10 steps of a fixed dt each, the median of BENCH_REPEAT
 # runs per size; the time stepping only (wall less output_s: the frame sphrun writes at t = 0
 # took 25 % of a 10-step run at 25 k particles, a cost per run and not per step).
-# The host first (host.txt, also at the top of summary.txt): the CPU's model and which of sse4.2
+# The host first (host.txt, also at the top of summary.txt): the core's measured peak (core_peak.cpp:
+# clock, FMA throughput per SIMD width, one thread's memory bandwidth), the CPU's model and which of sse4.2
 # avx2 fma avx512f avx512vl it has, the SIMD path the runs take (sphrun --cpu-info), uptime and
 # the thread counts. simd.csv: the 3D dam break on each SIMD path this CPU runs (sphrun --simd),
 # 1 thread, alternated (simd_paths.sh). busy.csv: the 3D dam break beside a busy loop on one
@@ -47,6 +48,7 @@ bench: build
 	@mkdir -p $(BE)
 	@{ $(BIN)/sphrun --cpu-info | sed 's/^/host: /'; echo "host: uptime: $$(uptime)"; \
 	  echo "host: $$(nproc) cores; runs at -t 1, -t 2, two -t 1 side by side, and the default (chosen by timing)"; } | tee $(BE)/host.txt
+	@$(CXX) -O2 -std=c++20 -o $(BE)/core_peak pipelines/bench/core_peak.cpp && $(BE)/core_peak | sed 's/^/host: core peak: /' | tee -a $(BE)/host.txt
 	$(BIN)/sphgeom pipelines/bench/dambreak3d.toml -o $(BE)/dambreak3d.h5 > /dev/null
 	$(BIN)/sphgeom pipelines/solitary/solitary.toml -o $(BE)/solitary2d.h5 --set resolution.h=0.01 > /dev/null
 	$(BIN)/sphgeom pipelines/houses/houses.toml -o $(BE)/house.h5 --set resolution.h=0.02 \
