@@ -30,25 +30,13 @@ void Simulation<D>::step(double dt) {
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   drift(dt);
-  if (this->prm.mirror.on()) reflect_crossing();
-  const bool bodies_moved = move_bodies(dt);
-  timing.integration += omp_get_wtime() - t0;
-  if (bodies_moved) build_body_grid();
-  ++this->steps;
-  this->time += dt;
-  sort_particles();
+  end_drift(dt, t0);
   t0 = omp_get_wtime();
   momentum_pass();
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   this->end_vmax2 = kick(0.5 * dt);
-  for (auto& b : this->bodies) {
-    if (!b.moving()) continue;
-    const BodyMotion<D>& m = motion_of(b);
-    m.kick(b, this->time - 0.5 * dt, 0.5 * dt, g);
-    m.end_step(b);
-  }
-  set_body_particle_velocities();
+  end_body_step(dt);
   timing.integration += omp_get_wtime() - t0;
 }
 
@@ -120,12 +108,45 @@ void Simulation<D>::drift(double dt) {
       if constexpr (D == 3) X2[i] += dt * (V2[i] + B2[i]);
     }
   }
+  record_oscillation(longest, loudest, loud);
+}
+
+// After the fluid's drift (its integration time from t0): fluid across the symmetry plane back,
+// the bodies moved, the step counted, the fluid sorted by cell again.
+template <int D>
+void Simulation<D>::end_drift(double dt, double t0) {
+  if (this->prm.mirror.on()) reflect_crossing();
+  const bool bodies_moved = move_bodies(dt);
+  this->timing.integration += omp_get_wtime() - t0;
+  if (bodies_moved) build_body_grid();
+  ++this->steps;
+  this->time += dt;
+  sort_particles();
+}
+
+// The step's density-oscillation record for the stability guard: the longest streak, and the
+// particle of the loudest, if any change was above the loud threshold.
+template <int D>
+void Simulation<D>::record_oscillation(int longest, int loudest, float loud) {
   this->osc_step = {longest, loudest, -1, 0.0};
-  if (loudest >= 0) {  // a step with a change above the loud threshold: find the particle
+  if (loudest >= 0) {
     const std::size_t i = osc_.first_loud(loudest, loud);
-    this->osc_step.loud_id = P.id[i];
+    this->osc_step.loud_id = this->P.id[i];
     this->osc_step.loud_change = osc_.last_change(i);
   }
+}
+
+// The second half kick of the moving bodies with the force of the new state, the end of their
+// step, and their particles' velocities.
+template <int D>
+void Simulation<D>::end_body_step(double dt) {
+  for (auto& b : this->bodies) {
+    if (!b.moving()) continue;
+    const BodyMotion<D>& m = motion_of(b);
+    m.kick(b, this->time - 0.5 * dt, 0.5 * dt, this->prm.g);
+    m.end_step(b);
+  }
+  set_body_particle_velocities();
 }
 
 // Drift of the rigid bodies and their particles; true if any moved.
@@ -191,7 +212,10 @@ void Simulation<D>::reflect_crossing() {
   template void Simulation<D>::drift(double);           \
   template bool Simulation<D>::move_bodies(double);     \
   template void Simulation<D>::set_body_particle_velocities();  \
-  template void Simulation<D>::reflect_crossing();
+  template void Simulation<D>::reflect_crossing();      \
+  template void Simulation<D>::record_oscillation(int, int, float); \
+  template void Simulation<D>::end_body_step(double); \
+  template void Simulation<D>::end_drift(double, double);
 SPH_LEAPFROG(2)
 SPH_LEAPFROG(3)
 #undef SPH_LEAPFROG

@@ -123,6 +123,9 @@ class Simulation : public SolverState<D> {
   void set_body_particle_velocities();
   void body_moments();  // RigidBody::moment of the hinged bodies, after the momentum pass
   void reflect_crossing();  // fluid that crossed the symmetry plane, back as its mirror image
+  void record_oscillation(int longest, int loudest, float loud);
+  void end_body_step(double dt);
+  void end_drift(double dt, double t0);
   // Verlet parts (verlet.cpp).
   void verlet_step(double dt);
   double verlet_update(double dt, bool from_current);

@@ -26,29 +26,18 @@ void Simulation<D>::verlet_step(double dt) {
       this->verlet_fresh || this->prm.verlet_steps <= 1 || this->steps % this->prm.verlet_steps == 0;
   this->end_vmax2 = verlet_update(dt, from_current);
   this->verlet_fresh = false;
-  if (this->prm.mirror.on()) reflect_crossing();
-  const bool bodies_moved = move_bodies(dt);
-  timing.integration += omp_get_wtime() - t0;
-  if (bodies_moved) build_body_grid();
-  ++this->steps;
-  this->time += dt;
-  sort_particles();
+  end_drift(dt, t0);
   t0 = omp_get_wtime();
   all_rates_pass();
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
-  for (auto& b : this->bodies) {
-    if (!b.moving()) continue;
-    const BodyMotion<D>& m = motion_of(b);
-    m.kick(b, this->time - 0.5 * dt, 0.5 * dt, g);
-    m.end_step(b);
-  }
-  set_body_particle_velocities();
+  end_body_step(dt);
   timing.integration += omp_get_wtime() - t0;
 }
 
 // The fluid from step n to n+1 (from_current: v and rho from step n); v(n), rho(n) become the
-// step before (kept as their differences from v(n+1), rho(n+1)); P = P(rho) (eq. 4); the density-oscillation record as in the leapfrog's drift.
+// step before (kept as their differences from v(n+1), rho(n+1)); P = P(rho) (eq. 4); the
+// density-oscillation record as in the leapfrog's drift.
 // Returns the largest |v(n+1)|^2.
 template <int D>
 double Simulation<D>::verlet_update(double dt, bool from_current) {
@@ -111,12 +100,7 @@ double Simulation<D>::verlet_update(double dt, bool from_current) {
       v2max = std::max(v2max, v2);
     }
   }
-  this->osc_step = {longest, loudest, -1, 0.0};
-  if (loudest >= 0) {
-    const std::size_t i = osc_.first_loud(loudest, loud);
-    this->osc_step.loud_id = P.id[i];
-    this->osc_step.loud_change = osc_.last_change(i);
-  }
+  record_oscillation(longest, loudest, loud);
   return v2max;
 }
 

@@ -182,20 +182,16 @@ TEST(StillWater, Tank3DWendlandMaxSpeedOnePercent) {
 }
 
 // The same with the Verlet scheme (time.scheme = "verlet", one pair pass per step).
-TEST(StillWater, Tank2DWendlandVerletMaxSpeedOnePercent) {
+template <int D>
+void wendland_verlet_one_percent(double h) {
   Preparation verlet;
   verlet.scheme = "verlet";
-  const auto s = still_water<2, sph::WendlandC2<2>>(0.01, 1.0, "square", 1.0, 0.0, verlet);
+  const auto s = still_water<D, sph::WendlandC2<D>>(h, 1.0, "square", 1.0, 0.0, verlet);
   EXPECT_LT(s.max, 0.01);
   EXPECT_NEAR(s.bottom, 1.0, 0.05);
 }
-TEST(StillWater, Tank3DWendlandVerletMaxSpeedOnePercent) {
-  Preparation verlet;
-  verlet.scheme = "verlet";
-  const auto s = still_water<3, sph::WendlandC2<3>>(0.02, 1.0, "square", 1.0, 0.0, verlet);
-  EXPECT_LT(s.max, 0.01);
-  EXPECT_NEAR(s.bottom, 1.0, 0.05);
-}
+TEST(StillWater, Tank2DWendlandVerletMaxSpeedOnePercent) { wendland_verlet_one_percent<2>(0.01); }
+TEST(StillWater, Tank3DWendlandVerletMaxSpeedOnePercent) { wendland_verlet_one_percent<3>(0.02); }
 
 // The damping phase ends at static equilibrium: slow fluid and, with the normal viscosity,
 // forces balanced below damping.a_tol; with the RMS speed alone (a_tol = 0) it ends earlier,
