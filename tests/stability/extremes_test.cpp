@@ -68,6 +68,18 @@ TEST(Stability, FixedStepBelowLimit) {
   sph::test::expect_stable(r, kEnd, kMargin);
 }
 
+// The same with the Verlet scheme at 0.9 times its limit kCourantLimitVerlet h / c (the damping
+// phase runs the leapfrog), and its heaviest block at the default step.
+TEST(Stability, FixedStepBelowLimitVerlet) {
+  const double dt = 0.9 * sph::kCourantLimitVerlet * 0.02 / 20.0;
+  const auto r = sph::test::run_stability(kSolitary, coarse({"time.dt=" + std::to_string(dt), "time.scheme=\"verlet\""}));
+  sph::test::expect_stable(r, kEnd, kMargin);
+}
+TEST(Stability, Block150kgVerlet) {
+  const auto r = sph::test::run_stability(kSolitary, coarse({"body.mass=150", "time.scheme=\"verlet\""}));
+  sph::test::expect_stable(r, kEnd, kMargin);
+}
+
 // A very coarse h: 0.05 m, four particle rows in the 0.21 m depth.
 TEST(Stability, VeryCoarseH) {
   auto o = coarse({});
