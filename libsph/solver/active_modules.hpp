@@ -65,6 +65,11 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
   add("artificial viscosity", sim.prm.alpha > 0, fmt::format("alpha = {:g}", sim.prm.alpha));
   add("damping phase", opt.damping, fmt::format("alpha {:g}, {:g}-{:g} s", opt.damp_alpha, opt.damp_min, opt.damp_max));
   add("fixed time step", sim.prm.dt_fixed > 0, fmt::format("dt = {:g} s", sim.prm.dt_fixed));
+  add("time scheme", true,
+      sim.prm.scheme == TimeScheme::Verlet
+          ? fmt::format("verlet (one pair pass per step, every {}th from v(n); the damping phase: leapfrog)",
+                        sim.prm.verlet_steps)
+          : std::string("leapfrog (kick-drift-kick, two pair passes per step)"));
   add("absorbing zones", !opt.absorbers.empty(), fmt::format("{} zone(s)", opt.absorbers.size()));
   return m;
 }

@@ -51,6 +51,9 @@ WAVE_DEP_2d    = $(HO)/wave2d/done
 WAVE_DEP_block =
 DESIGNS   = traditional original modified
 HOUSE_THREADS ?= 1
+# the 3D runs' time scheme (time.scheme): leapfrog, the paper's; verlet, one pair pass per step
+# (measured at h = 0.01: x1.33 faster, loads within the members' scatter: pipelines/houses/README.md)
+HOUSE_SCHEME ?= leapfrog
 ENSEMBLE_N ?= 4
 # ParaView opens each run's own frames: <design>/run/frames/series.xdmf (no VTU copy; `sphpost vtk
 # RUN -o DIR` still writes one on demand).
@@ -75,7 +78,7 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)
 	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H) $(CUT_X); fi) || exit 2; \
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
 	  --set mesh.inset=$(HOUSE_INSET) $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
-	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS)
+	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS) --set time.scheme=\"$(HOUSE_SCHEME)\"
 	@touch $@
 
 $(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done

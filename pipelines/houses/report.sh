@@ -80,6 +80,8 @@ trad_front=$(awk -F, '$1 == "traditional" && $2 == "front_wall" { print $3 }' "$
   echo
   model=$(grep -o "wall particles [0-9]* boundary particles ([^)]*)" "$HO/$first/run/run.log" 2>/dev/null | sed 's/.*(\(.*\))/\1/' || true)
   echo "Boundary model: ${model:-not recorded in run.log} (pipelines/boundary/README.md)$(awk -v i="$INSET" -v h="$H" 'BEGIN { if (i > 0) printf "; the house'"'"'s particles set %g dx = %g m into its solid ([mesh] inset = %g: the fluid fills up to its surface, pipelines/houses/README.md, \"The inset\")", i, i * h, i }')."
+  scheme=$(grep -o "time scheme [a-z]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 | sed 's/time scheme //' || true)
+  echo "Time scheme: ${scheme:-leapfrog (not recorded in run.log)} (time.scheme; houses.mk HOUSE_SCHEME)."
   sym=$(grep -o "symmetry plane [a-z] = [0-9.]*" "$HO/$first/run/run.log" 2>/dev/null | head -1 || true)
   if [ -n "$nest" ] && [ -n "$cut" ]; then
     echo "Wave: made by the falling block in 2D (pipelines/houses/house2d.toml, the flume's x-z plane) and carried into the 3D scene at t = ${T0} s, the 2D run ${nest}; the 3D flume starts at x = $cut m, where the 2D flow was then at rest: the water behind the wave and the block are left out (houses.mk WAVE=2d, CUT_X). Times are from the block's release."

@@ -80,6 +80,10 @@ TEST(ActiveModules, SolitaryCaseNeedsWallsAndABodyOnly) {
   EXPECT_EQ(m.at("analytic walls").detail, "3 (3 planes, 0 patches)");
   EXPECT_NE(m.at("rigid bodies").detail.find("'block' 95.5 kg/m vertical"), std::string::npos) << m.at("rigid bodies").detail;
   EXPECT_NE(m.at("kernel").detail.find("cubic_spline"), std::string::npos);
+  EXPECT_EQ(m.at("time scheme").detail.rfind("leapfrog", 0), 0u) << m.at("time scheme").detail;
+  const auto v = modules(std::string(SPH_SOURCE_DIR) + "/pipelines/solitary/solitary.toml",
+                         {"resolution.h=0.04", "time.scheme=\"verlet\""});
+  EXPECT_EQ(v.at("time scheme").detail.rfind("verlet", 0), 0u) << v.at("time scheme").detail;
 }
 
 TEST(ActiveModules, EveryModuleOfAScene) {
