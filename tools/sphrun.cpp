@@ -37,6 +37,7 @@
 #include "solver/setup.hpp"
 #include "solver/stability_guard.hpp"
 #include "solver/stop_request.hpp"
+#include "solver/other_load.hpp"
 #include "solver/thread_chooser.hpp"
 
 namespace {
@@ -56,6 +57,12 @@ struct Cli {
 // budget, the output folder, the log, the series and checkpoints, the run, its report.
 // `writing` is set once the output folder is accepted and this run writes it: only then are the
 // checkpoints in it this run's (or its restart's), which the stop message may point to.
+// Other processes' load, measured from the start of main (sphrun's setup is the first interval).
+sph::OtherLoad& other_load() {
+  static sph::OtherLoad load;
+  return load;
+}
+
 template <int D>
 int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& writing) {
   const std::string& run_dir = cli.out_dir;
@@ -115,10 +122,14 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   // the thread count: fixed by -t or OMP_NUM_THREADS, else chosen by timing (thread_chooser.hpp)
   sph::ThreadChooser chooser(omp_get_max_threads(), cli.threads > 0 || std::getenv("OMP_NUM_THREADS"));
   if (chooser.adaptive()) {
+    chooser.limit_by([cores = omp_get_max_threads()] { return other_load().usable_cores(cores); });
     log.say(fmt::format("threads: chosen by timing among {} ({} timed steps each, again after {} to {} steps; -t N "
                         "fixes N)",
                         fmt::join(chooser.candidates(), ", "), sph::ThreadChooser::kTimed, sph::ThreadChooser::kHold,
                         sph::ThreadChooser::kHoldMax));
+    log.say(fmt::format("threads: {} to start: {} of {} cores free of other processes during the set-up (no count "
+                        "above the free cores is timed)", chooser.threads(), std::min(chooser.limit(),
+                        omp_get_max_threads()), omp_get_max_threads()));
     omp_set_num_threads(chooser.threads());
     hooks.step_timed = [&](double s) {
       const int n = chooser.step_done(s);
@@ -156,6 +167,7 @@ int run_dim(const Cli& cli, bool& writing) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  other_load();  // the start of the first interval
   CLI::App app{
       "sphrun: weakly-compressible SPH (Liang et al. 2010, eqs. 1-8) on a case file written by sphgeom.\n"
       "Writes OUT/frames/frame_NNNNNN.h5 (one per output interval; output.fields selects the arrays),\n"

@@ -6,9 +6,13 @@
 // is kept for kHold steps, then the others are timed again; while the choice stays the same the
 // hold doubles, up to kHoldMax, so that timing the slower counts costs little. Allowed because a step gives the
 // same bits on any thread count (tests/solver/thread_count_test.cpp). Pure logic: it is fed the
-// wall time of each step and says the count of the next one.
+// wall time of each step and says the count of the next one. Given the cores other processes
+// leave free (limit_by: other_load.hpp), it starts at the largest count within them and times no
+// count above them: beside a busy core the 2-thread probes alone cost a short run 5 %.
 #include <algorithm>
+#include <climits>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,7 +39,17 @@ class ThreadChooser {
   }
 
   bool adaptive() const { return cands_.size() > 1; }
+  // The cores usable now (asked here and at the start of each round of timings); counts above
+  // them are neither held nor timed until they are usable again.
+  void limit_by(std::function<int()> usable) {
+    usable_ = std::move(usable);
+    limit_ = usable_();
+    std::size_t c = 0;
+    while (c + 1 < cands_.size() && cands_[c] > limit_) ++c;
+    cur_ = best_ = c;  // (before any step: not a switch)
+  }
   int threads() const { return cands_[cur_]; }
+  int limit() const { return limit_; }  // the usable cores of the last limit_by() question
   const std::vector<int>& candidates() const { return cands_; }
 
   // The wall time of the step just taken at threads(); returns the count of the next step.
@@ -50,6 +64,7 @@ class ThreadChooser {
       next_probe();
     } else if (--hold_left_ <= 0) {
       times_[cur_] = median_of_last(kTimed);  // the chosen count's time: the end of its hold
+      if (usable_) limit_ = usable_();
       best_ = cur_;
       probe_ = 0;
       probing_ = true;
@@ -77,14 +92,15 @@ class ThreadChooser {
  private:
   // The next candidate to time (other than the held one), or, all timed, the fastest to hold.
   void next_probe() {
-    while (probe_ < cands_.size() && probe_ == best_) ++probe_;
+    while (probe_ < cands_.size() && (probe_ == best_ || cands_[probe_] > limit_)) ++probe_;
     if (probe_ < cands_.size()) {
       set(probe_++);
       return;
     }
-    std::size_t fastest = best_;
+    std::size_t fastest = cands_.size() - 1;  // 1 thread: always within the limit
+    if (cands_[best_] <= limit_) fastest = best_;
     for (std::size_t c = 0; c < cands_.size(); ++c)
-      if (times_[c] < times_[fastest]) fastest = c;
+      if (cands_[c] <= limit_ && times_[c] > 0 && times_[c] < times_[fastest]) fastest = c;
     probing_ = false;
     hold_ = fastest == best_ && chosen_once_ ? std::min(2 * hold_, kHoldMax) : kHold;
     chosen_once_ = true;
@@ -108,6 +124,8 @@ class ThreadChooser {
   std::size_t cur_ = 0, best_ = 0, probe_ = 0;
   bool probing_ = false, chosen_once_ = false;
   int hold_ = kHold, hold_left_ = 0, switches_ = 0;
+  std::function<int()> usable_;
+  int limit_ = INT_MAX;
   std::map<int, long long> steps_at_;
   std::map<int, double> wall_at_;  // seconds of the steps at each count
 };

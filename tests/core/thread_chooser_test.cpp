@@ -94,3 +94,22 @@ TEST(ThreadChooser, NeverSwitchesWhenFixed) {
   sph::ThreadChooser one(1, false);  // one core: nothing to choose
   EXPECT_FALSE(one.adaptive());
 }
+
+// Beside a busy process (limit_by: other_load.hpp says one core is free) it starts on one thread
+// and never times two, though two would be faster here; once the core is free again, the next
+// round of timings finds two faster and keeps them.
+TEST(ThreadChooser, TimesNoCountAboveTheFreeCores) {
+  sph::ThreadChooser c(2, false);
+  int free = 1, asked = 0;
+  c.limit_by([&] { ++asked; return free; });
+  EXPECT_EQ(c.threads(), 1);
+  const auto busy = drive(c, 1000, [](int n, int, int) { return n == 2 ? 0.6 : 1.0; });
+  EXPECT_EQ(busy.count(2), 0u);
+  EXPECT_GT(asked, 2);  // asked again at each round
+  free = 2;
+  // (the held single thread's hold has grown meanwhile: up to kHoldMax steps before that round)
+  const auto idle = drive(c, 4000, [](int n, int, int) { return n == 2 ? 0.6 : 1.0; });
+  EXPECT_GT(idle.at(2), 0.8 * 4000);
+  const auto later = drive(c, 1000, [](int n, int, int) { return n == 2 ? 0.6 : 1.0; });
+  EXPECT_GE(later.at(2), 990);
+}
