@@ -42,7 +42,11 @@ BENCH_RUN    = --set damping.enabled=false --set output.interval=1
 # simulated time of the SIMD-path and busy-core runs of the 3D dam break
 BENCH_SIMD_END = 0.005
 BENCH_BUSY_END = 0.02
-.PHONY: bench
+.PHONY: bench bench-peer
+# Side by side with a peer code (peer.sh; ../shared/peer/README.md says how to build one under
+# /tmp): PEER is a command that runs the peer once at h = dp = its argument and prints one CSV
+# line (peer.sh's header says which); results/bench/peer/peer.csv and summary.txt.
+PEER_H ?= 0.0112 0.0072 0.004536
 
 bench: build
 	@mkdir -p $(BE)
@@ -100,3 +104,8 @@ bench: build
 	  awk -f pipelines/bench/summary.awk $(BE)/bench.csv; column -s, -t $(BE)/scaling.csv; \
 	  echo "SIMD paths, 3D dam break, 1 thread (simd.csv):"; cat $(BE)/simd.txt; \
 	  echo "beside a busy loop on one core, 3D dam break (busy.csv):"; cat $(BE)/busy.txt; } | tee $(BE)/summary.txt
+
+bench-peer: build
+	@test -n "$(PEER)" || { echo "bench-peer: set PEER, a command that runs the peer at one h (pipelines/bench/peer.sh)"; exit 2; }
+	BIN=$(BIN) bash pipelines/bench/peer.sh $(BE)/peer "$(PEER)" $(PEER_H)
+	awk -F, -f pipelines/bench/peer_summary.awk $(BE)/peer/peer.csv | tee $(BE)/peer/summary.txt
