@@ -39,7 +39,9 @@ void check(herr_t e, const std::string& what) {
   if (e < 0) throw OutputError("HDF5: " + what + " (disk full?)");
 }
 
-constexpr std::size_t kChunkRows = 65536;  // rows per chunk of a compressed dataset
+// rows per chunk of a compressed dataset: its deflate buffers are of that size (larger chunks:
+// more peak memory, slightly smaller frames; pipelines/bench/README.md)
+constexpr std::size_t kChunkRows = 16384;
 
 // Whether a failure to open an object is the input's fault (a corrupt file: InputError, exit 1)
 // or the output's (a full disk: OutputError, exit 2); a std::runtime_error was "internal error".
