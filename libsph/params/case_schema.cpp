@@ -65,7 +65,8 @@ Schema build() {
              "time integrator: leapfrog = kick-drift-kick, symplectic for (v, rho), two pair passes per step (XSPH and "
              "continuity at x(n), momentum at x(n+1)); verlet = the Verlet scheme of DualSPHysics (v(n+1) = v(n-1) + "
              "2 dt a(n), the same for rho; every verlet_steps-th step from v(n)), all rates from one state in one pair "
-             "pass per step"),
+             "pass per step, in the main phase (the damping phase runs the leapfrog); its step limit is cfl = 0.37, "
+             "the leapfrog's 1.05"),
       integer(RunTime, "verlet_steps", 40, 1, 1000,
               "with scheme = verlet: every verlet_steps-th step advances v and rho from step n instead of n-1, which "
               "damps the scheme's odd-even mode (DualSPHysics's VerletSteps)"),
