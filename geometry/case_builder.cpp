@@ -366,8 +366,8 @@ struct Builder {
           "fluid keeps {:g} m ({}) from every surface, and one column of particles (dx = {:g} m) does not fit between, "
           "so at h = {:g} m the region stays dry or fills late. It opens below about h = {:.2g} m",
           m.where("file"), m.str("file"), r.volume, r.inside[0], r.inside[1], r.inside[2], 2 * pass,
-          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep, dummy ? "dx/2" : solid.inset > 0 ? "r0 - inset" : "r0", dx, h,
-          h * r.half_width / pass));
+          2 * r.half_width, r.opening[0], r.opening[1], r.opening[2], part, keep,
+          dummy ? "dx/2" : solid.inset > 0 ? "r0 - inset" : "r0", dx, h, h * r.half_width / pass));
     }
   }
 

@@ -33,11 +33,11 @@
 #include "run/run_log.hpp"
 #include "run/run_report.hpp"
 #include "run/run_series.hpp"
+#include "solver/other_load.hpp"
 #include "solver/runner.hpp"
 #include "solver/setup.hpp"
 #include "solver/stability_guard.hpp"
 #include "solver/stop_request.hpp"
-#include "solver/other_load.hpp"
 #include "solver/thread_chooser.hpp"
 
 namespace {

@@ -212,7 +212,8 @@ double checkpoint_bytes(const SolverState<D>& s) {
   using ckpt::bytes_of;
   const auto& P = s.P;
   return bytes_of(P.x) + bytes_of(P.v) + bytes_of(P.rho) + bytes_of(P.p) + bytes_of(P.m) + bytes_of(P.id) +
-         bytes_of(P.kind) + bytes_of(P.tag) + bytes_of(s.acc) + bytes_of(s.xsph) + bytes_of(s.drho) + bytes_of(s.dv_prev) + bytes_of(s.drho_prev) + 65536.0;
+         bytes_of(P.kind) + bytes_of(P.tag) + bytes_of(s.acc) + bytes_of(s.xsph) + bytes_of(s.drho) +
+         bytes_of(s.dv_prev) + bytes_of(s.drho_prev) + 65536.0;
 }
 
 template <int D>
@@ -235,7 +236,6 @@ void write_checkpoint(const std::string& path, const SolverState<D>& s, const Ch
     if (s.scheme() == TimeScheme::Verlet) {  // the Verlet scheme's step before
       put(f, "/verlet/dv_prev", s.dv_prev);
       put(f, "/verlet/drho_prev", s.drho_prev);
-      f.attr("/", "verlet_fresh", static_cast<std::int64_t>(s.verlet_fresh));
     }
     std::vector<Vec<D>> pos, vel, force;
     std::vector<std::uint8_t> held, stopped, active;
@@ -332,15 +332,14 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   get_into(f, "/rates/acc", nfq, acc);
   get_into(f, "/rates/xsph", nfq, xsph);
   get_into(f, "/rates/drho", nfq, drho);
-  auto dv_prev = s.dv_prev;
-  auto drho_prev = s.drho_prev;
+  decltype(s.dv_prev) dv_prev;  // the solver's own types, as above
+  decltype(s.drho_prev) drho_prev;
   // the Verlet scheme runs in the main phase only (Simulation::use_scheme)
   const bool verlet = s.prm.scheme == TimeScheme::Verlet && m.run.phase == RunState::Phase::Main;
   if (verlet != f.exists("/verlet/drho_prev"))
     throw InputError(fmt::format("{}: {} the Verlet scheme's state of the step before, and the run uses time.scheme = "
                                  "\"{}\": not a checkpoint of this run", path, verlet ? "lacks" : "holds",
                                  time_scheme_name(s.prm.scheme)));
-  const bool fresh = verlet && f.attr_int("/", "verlet_fresh") != 0;
   if (verlet) {
     get_into(f, "/verlet/dv_prev", nfq, dv_prev);
     get_into(f, "/verlet/drho_prev", nfq, drho_prev);
@@ -392,7 +391,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   if (verlet) {
     st.dv_prev = std::move(dv_prev);
     st.drho_prev = std::move(drho_prev);
-    st.verlet_fresh = fresh;
+    st.verlet_fresh = false;  // a checkpoint comes after a step: the step before is that step's
   }
   st.tag_force = tag_force;
   st.pair_count = pairs;

@@ -57,11 +57,6 @@ struct Handle {  // closes any HDF5 object id
     if (id >= 0) H5Oclose(id);
   }
   operator hid_t() const { return id; }
-  hid_t release() {  // the id, no longer closed here
-    const hid_t i = id;
-    id = -1;
-    return i;
-  }
 };
 struct Space {
   hid_t id;
@@ -120,7 +115,7 @@ struct NumericDataset {
   hsize_t rows = 0, cols = 1;
   int rank = 1;
   NumericDataset(hid_t file, const std::string& path, const std::string& name, std::size_t elem)
-      : ds(open(file, path, name), "open " + name + " in " + path, Side::Reading) {
+      : ds(open(file, path, name), fmt::format("cannot open {} in {}", name, path), Side::Reading) {
     Space space(H5Dget_space(ds));
     hsize_t dims[2] = {0, 1};
     rank = H5Sget_simple_extent_ndims(space);
@@ -135,11 +130,11 @@ struct NumericDataset {
                                    "(corrupt file?)", path, name, rows, cols));
     if (rows * cols > 0) check_chunks(path, name, ds);  // libhdf5 1.10.8 trusts a chunk's filter mask
   }
+  // the dataset's id (negative if it cannot be opened: the Handle says so), once it exists
   static hid_t open(hid_t file, const std::string& path, const std::string& name) {
     if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
       throw InputError(fmt::format("{}: dataset {} is missing", path, name));
-    return Handle(H5Dopen2(file, name.c_str(), H5P_DEFAULT), fmt::format("cannot open {} in {}", name, path),
-                  Side::Reading).release();
+    return H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   }
 };
 
@@ -156,9 +151,9 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
 
 }  // namespace
 
-// libhdf5 keeps the blocks it frees on free lists for reuse, unbounded by default: at the peak of
-// a run (the case read, then the first frame) they held 4 MB of a 25 k-particle run's 8.6 MB of
-// heap (heaptrack). Capped before the first file is opened.
+// libhdf5 keeps the blocks it frees on free lists for reuse, unbounded by default, and they were a
+// large share of a small run's peak heap (pipelines/bench/README.md): capped before the first file
+// is opened.
 void limit_free_lists() {
   static const bool once = [] {
     H5set_free_list_limits(256 * 1024, 64 * 1024, 256 * 1024, 64 * 1024, 256 * 1024, 64 * 1024);
@@ -303,7 +298,8 @@ void File::read_columns(const std::string& name, const std::vector<std::vector<d
     const std::size_t rows = std::min<std::size_t>(kChunkRows, d.rows - first);
     hsize_t start[2] = {first, 0}, count[2] = {rows, nc};
     Space mem(H5Screate_simple(d.rank, count, nullptr));
-    if (H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 || H5Dread(d.ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()) < 0)
+    if (H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dread(d.ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()) < 0)
       throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path_, name));
     for (std::size_t i = 0; i < rows; ++i)
       for (std::size_t c = 0; c < nc; ++c) (*out[c])[first + i] = buf[i * nc + c];

@@ -16,12 +16,9 @@ template <int D>
 void Simulation<D>::step(double dt) {
   if (this->scheme_ == TimeScheme::Verlet) return verlet_step(dt);
   auto& timing = this->timing;
-  const double g = this->prm.g;
   double t0 = omp_get_wtime();
-  sync_body_walls();  // (a restart restores the bodies after the solver is built)
   kick(0.5 * dt);
-  for (auto& b : this->bodies)
-    if (b.moving()) motion_of(b).kick(b, this->time, 0.5 * dt, g);
+  begin_body_step(dt);
   timing.integration += omp_get_wtime() - t0;
   // XSPH and continuity at x(n) with v(n+1/2), on the neighbour grid of x(n)
   t0 = omp_get_wtime();
@@ -136,6 +133,15 @@ void Simulation<D>::record_oscillation(int longest, int loudest, float loud) {
   }
 }
 
+// The first half kick of the moving bodies, with the force of the state before (their analytic
+// faces first put where they are: a restart restores the bodies after the solver is built).
+template <int D>
+void Simulation<D>::begin_body_step(double dt) {
+  sync_body_walls();
+  for (auto& b : this->bodies)
+    if (b.moving()) motion_of(b).kick(b, this->time, 0.5 * dt, this->prm.g);
+}
+
 // The second half kick of the moving bodies with the force of the new state, the end of their
 // step, and their particles' velocities.
 template <int D>
@@ -214,6 +220,7 @@ void Simulation<D>::reflect_crossing() {
   template void Simulation<D>::set_body_particle_velocities();  \
   template void Simulation<D>::reflect_crossing();      \
   template void Simulation<D>::record_oscillation(int, int, float); \
+  template void Simulation<D>::begin_body_step(double); \
   template void Simulation<D>::end_body_step(double); \
   template void Simulation<D>::end_drift(double, double);
 SPH_LEAPFROG(2)

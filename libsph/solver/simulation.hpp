@@ -124,6 +124,7 @@ class Simulation : public SolverState<D> {
   void body_moments();  // RigidBody::moment of the hinged bodies, after the momentum pass
   void reflect_crossing();  // fluid that crossed the symmetry plane, back as its mirror image
   void record_oscillation(int longest, int loudest, float loud);
+  void begin_body_step(double dt);
   void end_body_step(double dt);
   void end_drift(double dt, double t0);
   // Verlet parts (verlet.cpp).

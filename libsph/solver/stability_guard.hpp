@@ -41,7 +41,7 @@ struct StabilityGuardOptions {
 template <int D>
 class StabilityGuard {
  public:
-  explicit StabilityGuard(StabilityGuardOptions o = {}) : o_(o) {}
+  explicit StabilityGuard(StabilityGuardOptions o = {}) : o_(o), limit_(o.osc_steps) {}
 
   // A reason to stop the run, or nothing. Call after every step (damping phase included).
   std::optional<std::string> check(const SolverState<D>& s) {
@@ -71,17 +71,17 @@ class StabilityGuard {
   std::string summary() const {
     if (!started_)
       return fmt::format("stability guard: longest growing density oscillation {} steps (limit {}); mechanical energy "
-                         "not measured (the run stopped before t = 0)", longest_, std::max(limit_, o_.osc_steps));
+                         "not measured (the run stopped before t = 0)", longest_, limit_);
     return fmt::format("stability guard: longest growing density oscillation {} steps (limit {}); mechanical "
                        "energy at t = 0 {:.6g} J{}, largest rise {:+.3g} J = {:+.2f} % of the energy scale {:.4g} "
-                       "J{} (limit {:.1f} %)", longest_, std::max(limit_, o_.osc_steps), e0_, D == 2 ? "/m" : "", max_rise_,
+                       "J{} (limit {:.1f} %)", longest_, limit_, e0_, D == 2 ? "/m" : "", max_rise_,
                        scale_ > 0 ? 100 * max_rise_ / scale_ : 0.0, scale_, D == 2 ? "/m" : "", 100 * o_.energy_margin);
   }
 
  private:
   StabilityGuardOptions o_;
   int longest_ = 0;
-  int limit_ = 0;     // the streak limit of the last check (streak_limit)
+  int limit_;        // the streak limit of the last check (streak_limit)
   double vmax_ = 0;  // largest fluid speed at the checks that passed
   bool started_ = false;
   double e0_ = 0, scale_ = 0, max_rise_ = -std::numeric_limits<double>::infinity();
@@ -92,9 +92,8 @@ class StabilityGuard {
 
   // The streak that stops a run: osc_steps, and with the Verlet scheme verlet_steps more. Its
   // odd-even mode flips the density change every step and may grow until the next step from the
-  // current state (every verlet_steps-th) cuts it (measured: streaks of 15 steps in a 2D block
-  // impact at h = 0.02 that ran to its end as the leapfrog did); a step above the stability limit
-  // grows through those steps too.
+  // current state (every verlet_steps-th) cuts it (tests/stability/README.md); a step above the
+  // stability limit grows through those steps too.
   int streak_limit(const SolverState<D>& s) const {
     return s.scheme() == TimeScheme::Verlet ? o_.osc_steps + s.prm.verlet_steps : o_.osc_steps;
   }

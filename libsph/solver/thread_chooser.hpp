@@ -8,7 +8,8 @@
 // same bits on any thread count (tests/solver/thread_count_test.cpp). Pure logic: it is fed the
 // wall time of each step and says the count of the next one. Given the cores other processes
 // leave free (limit_by: other_load.hpp), it starts at the largest count within them and times no
-// count above them: beside a busy core the 2-thread probes alone cost a short run 5 %.
+// count above them: beside a busy core the 2-thread probes alone slowed a short run
+// (pipelines/bench/README.md).
 #include <algorithm>
 #include <climits>
 #include <cstdio>

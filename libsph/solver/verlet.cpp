@@ -17,11 +17,8 @@ namespace sph {
 template <int D>
 void Simulation<D>::verlet_step(double dt) {
   auto& timing = this->timing;
-  const double g = this->prm.g;
   double t0 = omp_get_wtime();
-  sync_body_walls();
-  for (auto& b : this->bodies)
-    if (b.moving()) motion_of(b).kick(b, this->time, 0.5 * dt, g);
+  begin_body_step(dt);
   const bool from_current =
       this->verlet_fresh || this->prm.verlet_steps <= 1 || this->steps % this->prm.verlet_steps == 0;
   this->end_vmax2 = verlet_update(dt, from_current);
