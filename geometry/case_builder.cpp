@@ -19,6 +19,7 @@
 #include "body/motion_from_case.hpp"
 #include "dummy_layers.hpp"
 #include "lattice_fill.hpp"
+#include "open_region_check.hpp"
 #include "opening_check.hpp"
 #include "lattice_jitter.hpp"
 #include "mesh_part_name.hpp"
@@ -452,6 +453,7 @@ struct Builder {
     check_monitor_points<D>(in);
     check_outflows<D>(in);
     check_absorbers<D>(in);
+    check_open_regions<D>(in);
     check_memory();
     add_walls();
     add_boxes();

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/cosine_ramp.hpp"
+
 namespace sph {
 
 class RegularStroke {
  public:
-  RegularStroke(double stroke, double period, double ramp) : stroke_(stroke), w_(2.0 * std::numbers::pi / period), ramp_(ramp) {}
+  RegularStroke(double stroke, double period, double ramp) : stroke_(stroke), w_(2.0 * std::numbers::pi / period), ramp_{ramp} {}
   double at(double t) const { return t > 0 ? 0.5 * stroke_ * r(t) * std::sin(w_ * t) : 0.0; }
   double rate(double t) const {
     if (t <= 0) return 0.0;
@@ -18,11 +20,10 @@ class RegularStroke {
   double stroke() const { return stroke_; }
 
  private:
-  double r(double t) const { return t < ramp_ ? 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_)) : 1.0; }
-  double dr(double t) const {
-    return t < ramp_ ? 0.5 * std::numbers::pi / ramp_ * std::sin(std::numbers::pi * t / ramp_) : 0.0;
-  }
-  double stroke_, w_, ramp_;
+  double r(double t) const { return ramp_.at(t); }
+  double dr(double t) const { return ramp_.rate(t); }
+  double stroke_, w_;
+  CosineRamp ramp_;
 };
 
 }  // namespace sph

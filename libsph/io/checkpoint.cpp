@@ -30,6 +30,8 @@ void write_meta(h5::File& f, const CheckpointMeta& m) {
   f.attr("/", "run.damp_end_accel", r.damp_end_accel);
   f.attr("/", "run.removed", r.removed);
   f.attr("/", "run.removed_mass", r.removed_mass);
+  f.attr("/", "run.added", r.added);
+  f.attr("/", "run.added_mass", r.added_mass);
   f.attr("/", "mass0", m.mass0);
   f.attr("/", "case_id", m.case_id);
   f.attr("/", "parameters", m.parameters);
@@ -74,6 +76,10 @@ CheckpointMeta read_meta(const h5::File& f) {
   r.damp_end_accel = f.attr_double("/", "run.damp_end_accel");
   r.removed = f.attr_int("/", "run.removed");
   r.removed_mass = f.attr_double("/", "run.removed_mass");
+  if (f.has_attr("/", "run.added")) {  // (checkpoints before inflows had none)
+    r.added = f.attr_int("/", "run.added");
+    r.added_mass = f.attr_double("/", "run.added_mass");
+  }
   m.mass0 = f.attr_double("/", "mass0");
   m.case_id = f.attr_string("/", "case_id");
   m.parameters = f.attr_string("/", "parameters");

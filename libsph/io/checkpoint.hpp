@@ -15,6 +15,7 @@
 // The particle and rate arrays are written and read generically (templated on the element
 // type of the solver's vectors); a checkpoint whose element types differ from the build's is
 // refused, since a conversion would not continue bit for bit.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -269,6 +270,7 @@ void write_checkpoint(const std::string& path, const SolverState<D>& s, const Ch
     f.attr("/", "time", s.time);
     f.attr("/", "steps", static_cast<std::int64_t>(s.steps));
     f.attr("/", "alpha", s.alpha);
+    f.attr("/", "open_work", s.open_work);
     f.attr("/", "pair_count", static_cast<std::int64_t>(s.pair_count));
     write_meta(f, m);
   }, deflate, /*sync=*/true);
@@ -292,7 +294,8 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   const std::size_t nb_case = P.size() - P.count(Kind::Fluid);
   std::size_t cols = 1;
   const std::size_t n = ckpt::read_typed<std::uint8_t>(f, "/particles/kind", &cols).size();
-  if (n > P.size())
+  const bool inflow = std::any_of(s.prm.open.begin(), s.prm.open.end(), [](const auto& r) { return r.inflow(); });
+  if (n > P.size() && !inflow)  // (an inflow creates fluid particles)
     throw InputError(fmt::format("{}: {} particles, more than the {} of the case file: not a checkpoint of this case",
                                  path, n, P.size()));
   Particles<D> Q;
@@ -345,6 +348,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
     get_into(f, "/verlet/drho_prev", nfq, drho_prev);
   }
   const double time = f.attr_double("/", "time"), alpha = f.attr_double("/", "alpha");
+  const double open_work = f.has_attr("/", "open_work") ? f.attr_double("/", "open_work") : 0.0;  // (none before inflows)
   using ckpt::check_finite;
   check_finite(path, "/bodies/pos", pos);
   check_finite(path, "/bodies/vel", vel);
@@ -359,7 +363,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   check_finite(path, "/rates/drho", drho);
   check_finite(path, "/verlet/dv_prev", dv_prev);
   check_finite(path, "/verlet/drho_prev", drho_prev);
-  check_finite(path, "time and alpha", std::vector<double>{time, alpha});
+  check_finite(path, "time, alpha and open_work", std::vector<double>{time, alpha, open_work});
   const std::int64_t steps = f.attr_int("/", "steps"), pairs = f.attr_int("/", "pair_count");
 
   // everything is read: only now change the solver (a bad file leaves it as it was)
@@ -369,6 +373,7 @@ CheckpointMeta read_checkpoint(const std::string& path, Simulation<D>& sim) {
   st.time = time;
   st.steps = steps;
   st.alpha = alpha;
+  st.open_work = open_work;
   for (std::size_t k = 0; k < nw; ++k) st.walls[k].active = active[k] != 0;
   for (std::size_t k = 0; k < nbod; ++k) {
     auto& b = st.bodies[k];

@@ -153,9 +153,35 @@ Schema build() {
 
   s.sections.push_back({"outflow", true,
       "An outflow region: fluid particles that enter the box are removed and counted (mass ledger in "
-      "run.log).", {
+      "run.log). With a velocity, a velocity outlet: in the main phase the fluid in the box moves at that "
+      "velocity (its acceleration and XSPH correction held at zero) and is removed as it leaves the box's "
+      "downstream face, so that the water upstream keeps its depth.", {
       vec(Geometry, "min", "m", "lower corner"),
       vec(Geometry, "max", "m", "upper corner"),
+      vec(Geometry, "velocity", "m/s",
+          "velocity outlet: the velocity of the fluid in the box, along one axis, out of the box's downstream "
+          "face; the box at least 2h long along it; empty = remove what enters", false, ""),
+      real(Geometry, "ramp", "s", 0.0, 0.0, 1e6,
+           "velocity outlet: the time over which its velocity rises from rest at t = 0 (half a cosine); 0 = at once"),
+  }});
+
+  s.sections.push_back({"inflow", true,
+      "An inflow: a buffer box, filled with fluid by a [[fluid]] box, whose particles move at 'velocity' in "
+      "the main phase (acceleration, XSPH correction and density rate held at zero, the density as the water "
+      "settled: hydrostatic below the box's highest particle + dx/2 at the start) and leave it through its "
+      "downstream face into the flow; each time the layer nearest the upstream face has moved a lattice "
+      "spacing, a copy of it enters one spacing upstream (counted in run.log's mass ledger; the work the "
+      "buffer does goes to the stability guard's energy budget). The depth of the inflow is that of the "
+      "fluid in the box.", {
+      vec(Geometry, "min", "m", "lower corner"),
+      vec(Geometry, "max", "m", "upper corner"),
+      vec(Geometry, "velocity", "m/s",
+          "the inflow velocity, along one axis (one non-zero component), into the domain through the box's "
+          "downstream face; the box at least 2h long along it (the kernel support of the fluid beside it)"),
+      real(Geometry, "ramp", "s", 0.0, 0.0, 1e6,
+           "the time over which the velocity rises from rest at t = 0 (half a cosine; in the damping phase the "
+           "buffer is held at rest along the velocity's axis only, and the water in it settles with the rest); "
+           "0 = at once"),
   }});
 
   s.sections.push_back({"absorber", true,

@@ -62,11 +62,14 @@ void log_run_header(RunLog& log, const CaseInput& in, const SolverState<D>& sim,
   if (auto n = unstable_lattice_note(sim, in["resolution"].str("lattice"))) log.say(*n);
 }
 
-// The lines of the case's outflow regions and gates.
+// The lines of the case's outflow regions, inflows, velocity outlets and gates.
 template <int D>
 void log_open_boundaries(RunLog& log, const SolverState<D>& sim, const RunOptions& opt) {
   for (const auto& o : opt.outflow)
     log.say(fmt::format("outflow region [{}] - [{}]", format_coords(o.first, D), format_coords(o.second, D)));
+  for (const auto& r : sim.prm.open)
+    log.say(fmt::format("{} [{}] - [{}] at {} m/s (held from t = 0)", r.inflow() ? "inflow" : "velocity outlet",
+                        format_coords(r.lo, D), format_coords(r.hi, D), format_coords(r.velocity(), D)));
   for (const auto& w : sim.walls)
     if (w.gate) log.say(fmt::format("gate '{}': removed at t = 0", sim.tag_label(w.tag)));
 }

@@ -83,9 +83,9 @@ RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulatio
                         omp_get_max_threads(), sim.P.size(), sim.fluid_count(), npp, r.steps, r.wall, ps, pairs_s,
                         t.neighbours, t.forces, t.integration, r.output_s, other, peak_mb, bpp);
   }
-  log.say(fmt::format("fluid mass: initial {:.6e} = present {:.6e} + removed by outflow {:.6e} ({} particles); "
-                      "unaccounted {:.3e}", mass0, fluid_mass(sim), r.removed_mass, r.removed,
-                      mass0 - fluid_mass(sim) - r.removed_mass));
+  log.say(fmt::format("fluid mass: initial {:.6e} + created by inflow {:.6e} ({} particles) = present {:.6e} + "
+                      "removed by outflow {:.6e} ({} particles); unaccounted {:.3e}", mass0, r.added_mass, r.added,
+                      fluid_mass(sim), r.removed_mass, r.removed, mass0 + r.added_mass - fluid_mass(sim) - r.removed_mass));
   return RunOutcome::Done;
 }
 

@@ -53,6 +53,10 @@ std::vector<ActiveModule> active_modules(const SolverState<D>& sim, const CaseIn
       fmt::format("{} = {:g} (the side below simulated, ghosts beyond; forces of a part with its mirror image)",
                   axes[std::max(0, sim.prm.mirror.axis)], sim.prm.mirror.at));
   add("outflow", !opt.outflow.empty(), fmt::format("{} region(s)", opt.outflow.size()));
+  std::size_t inflows = 0;
+  for (const auto& r : sim.prm.open) inflows += r.inflow();
+  add("inflow", inflows > 0, fmt::format("{} buffer(s), particles created as they enter", inflows));
+  add("velocity outlet", sim.prm.open.size() > inflows, fmt::format("{} buffer(s)", sim.prm.open.size() - inflows));
   std::size_t force = 0, probe = 0, gauge = 0, pressure = 0;
   for (const ParamSet& e : in.list("monitor")) {
     const std::string& t = e.str("type");

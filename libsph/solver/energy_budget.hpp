@@ -8,7 +8,8 @@
 //                    eq. (6) between fluid and every active analytic wall and boundary particle;
 //                    none with dummy walls (dummy_particles.hpp), whose work is the fluid's pressure
 //   bodies           sum 1/2 M |V|^2 + M g z of the free rigid bodies (eq. 7)
-//   input            the work the prescribed bodies have done on the fluid (body/prescribed_motion.hpp)
+//   input            the work the prescribed bodies have done on the fluid (body/prescribed_motion.hpp),
+//                    and the open boundaries' (open/held_rates.hpp: their buffers' hold, an inflow's new fluid)
 // Energies in J (J/m in 2D). In a closed tank total() - input can only fall (viscosity, the
 // bodies' stop at 2h); the leapfrog keeps it up to O(dt^2) fluctuations.
 #include <algorithm>
@@ -48,6 +49,7 @@ EnergyBudget energy_budget(const SolverState<D>& s, RepulsiveParticles<D>& cells
     e.elastic += P.m[i] * c2 * (std::log(q) + 1.0 / q - 1.0);
     e.wall += P.m[i] * cells.potential(r, walls.potential(r));
   }
+  e.input = s.open_work;
   for (const auto& b : s.bodies) {
     if (b.motion && b.motion->prescribed()) {
       e.input += b.work_in;

@@ -24,12 +24,14 @@ void Simulation<D>::step(double dt) {
   t0 = omp_get_wtime();
   xsph_continuity_pass();
   std::swap(this->xsph, xsph_new_);
+  hold_open_xsph();
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   drift(dt);
   end_drift(dt, t0);
   t0 = omp_get_wtime();
   momentum_pass();
+  hold_open_motion(dt);
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   this->end_vmax2 = kick(0.5 * dt);

@@ -1,6 +1,6 @@
 #pragma once
 // Where a run stands between two steps, beyond the solver's own state: the phase (damping or
-// main), the next frame time and number, the outflow ledger and the damping-phase summary.
+// main), the next frame time and number, the outflow and inflow ledger and the damping-phase summary.
 // run_case() keeps it, hands it to the checkpoint hook, and resumes from it (sphrun --restart).
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +20,8 @@ struct RunState {
   double damping_time = 0, damp_end_rms = 0, damp_end_accel = 0;  // damping summary (for run.log)
   std::int64_t removed = 0;    // fluid particles removed by outflow
   double removed_mass = 0.0;   // their mass
+  std::int64_t added = 0;      // fluid particles created by inflows
+  double added_mass = 0.0;     // their mass
 };
 
 }  // namespace sph

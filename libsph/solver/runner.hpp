@@ -30,6 +30,8 @@ struct RunResult {
   double output_s = 0;        // wall time spent writing frames and checkpoints (part of wall)
   std::size_t removed = 0;    // fluid particles removed by outflow
   double removed_mass = 0.0;
+  std::size_t added = 0;      // fluid particles created by inflows
+  double added_mass = 0.0;
 };
 
 // A frame of the solver's state with the given fields (x, id and kind always), as a view of
@@ -120,6 +122,8 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     res.frames = static_cast<int>(st.frame_no);
     res.removed = static_cast<std::size_t>(st.removed);
     res.removed_mass = st.removed_mass;
+    res.added = static_cast<std::size_t>(st.added);
+    res.added_mass = st.added_mass;
     res.steps = st.phase == RunState::Phase::Main ? sim.steps - st.main_start_steps : 0;
     prog.done();
     res.wall = prog.elapsed();
@@ -202,6 +206,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     sim.open_gates();
     sim.use_scheme(sim.prm.scheme);
     sim.set_time(0.0);
+    sim.start_open_boundaries();
     st.phase = RunState::Phase::Main;
     st.main_start_steps = sim.steps;
     st.next_out = 0.0;
@@ -215,18 +220,23 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     sim.step(dt);
     if (!o.absorbers.empty()) absorb<D>(sim, o.absorbers, dt);
     if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
-    if (!o.outflow.empty()) {
+    if (!sim.prm.open.empty()) {
+      const auto fed = sim.feed_inflow();
+      st.added += static_cast<std::int64_t>(fed.count);
+      st.added_mass += fed.mass;
+    }
+    if (!o.outflow.empty() || !sim.prm.open.empty()) {
       double mass = 0;
       st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {
+        bool out = false;
         for (const auto& [lo, hi] : o.outflow) {
           bool in = true;
           for (int d = 0; d < D; ++d) in = in && sim.P.x[d][i] >= lo[d] && sim.P.x[d][i] <= hi[d];
-          if (in) {
-            mass += sim.P.m[i];
-            return true;
-          }
+          out = out || in;
         }
-        return false;
+        for (const auto& r : sim.prm.open) out = out || (!r.inflow() && r.past_downstream(sim.P.x, i));
+        if (out) mass += sim.P.m[i];
+        return out;
       }));
       st.removed_mass += mass;
     }

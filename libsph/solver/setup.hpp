@@ -9,6 +9,21 @@
 
 namespace sph {
 
+// An [[inflow]] or velocity [[outflow]] entry (checked by sphgeom: geometry/open_region_check.hpp).
+template <int D>
+OpenRegion<D> open_region(const ParamSet& e, typename OpenRegion<D>::Kind kind) {
+  OpenRegion<D> r;
+  r.kind = kind;
+  r.lo = e.vec<D>("min");
+  r.hi = e.vec<D>("max");
+  const Vec<D> u = e.vec<D>("velocity");
+  for (int d = 0; d < D; ++d)
+    if (u[d] != 0) r.axis = d;
+  r.speed = u[r.axis];
+  r.ramp.T = e.real("ramp");
+  return r;
+}
+
 // The solver's numbers: the case's keys, with the lattice spacing dx and the constants of eq. (6)
 // as resolved (params/derived_params.hpp).
 template <int D>
@@ -34,6 +49,9 @@ SolverParams<D> solver_params(const CaseInput& in, double dx, const RepulsionCon
   p.kernel = kernel_kind(in["physics"].str("kernel"));
   p.boundary = boundary_kind(in["physics"].str("boundary"));
   p.mirror = mirror_plane<D>(in["domain"]);
+  for (const auto& e : in.list("inflow")) p.open.push_back(open_region<D>(e, OpenRegion<D>::Kind::Inflow));
+  for (const auto& e : in.list("outflow"))
+    if (e.has("velocity")) p.open.push_back(open_region<D>(e, OpenRegion<D>::Kind::Outlet));
   return p;
 }
 
@@ -60,7 +78,7 @@ inline RunOptions run_options(const CaseInput& in) {
   o.checkpoint_steps = static_cast<std::int64_t>(in["checkpoint"].integer("every_steps"));
   o.checkpoint_wall_s = 60.0 * in["checkpoint"].real("every_minutes");
   for (const auto& e : in.list("outflow"))
-    o.outflow.emplace_back(e.get("min").vecs.at(0), e.get("max").vecs.at(0));
+    if (!e.has("velocity")) o.outflow.emplace_back(e.get("min").vecs.at(0), e.get("max").vecs.at(0));
   for (const auto& e : in.list("absorber")) {
     const std::string& dir = e.str("direction");  // "+x", "-x", ...
     o.absorbers.push_back({e.get("min").vecs.at(0), e.get("max").vecs.at(0), dir[1] - 'x', dir[0] == '+' ? 1 : -1,

@@ -38,6 +38,7 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   resize();
   auto& P = this->P;
   for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = this->is_fluid(i) ? eos_.pressure(P.rho[i]) : 0.0;
+  hydrostatic_inflows();
   build_boundary_grid();
   find_body_walls();
   compute_rates();
@@ -184,6 +185,8 @@ void Simulation<D>::compute_rates() {
     std::swap(this->xsph, xsph_new_);
     momentum_pass();
   }
+  hold_open_xsph();
+  hold_open_motion(0.0);
   this->timing.forces += omp_get_wtime() - t0;
 }
 

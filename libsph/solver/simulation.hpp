@@ -70,6 +70,16 @@ class Simulation : public SolverState<D> {
       if (i >= nf || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
     return compact(keep);
   }
+  // The open boundaries (open/, prm.open): their buffers are held at rest before t = 0 (the
+  // damping phase), at their velocity from then on; start_open_boundaries() sets them moving (at
+  // t = 0); feed_inflow() creates the layers that are due (after a step of the main phase) and
+  // returns how many particles and what mass entered.
+  void start_open_boundaries();
+  struct Fed {
+    std::size_t count = 0;
+    double mass = 0;
+  };
+  Fed feed_inflow();
   // Replace the particles (a restart from a checkpoint): the fluid first, the rates resized
   // (their values are the caller's), the boundary grid rebuilt.
   void adopt_particles(Particles<D> Q);
@@ -116,6 +126,11 @@ class Simulation : public SolverState<D> {
   void remove_boundary_group(std::int32_t tag);
   void find_body_walls();
   void sync_body_walls();  // the analytic faces where their bodies are
+  // Open boundaries (open_boundaries.cpp): the holds after the passes, the insertion of fluid.
+  void hydrostatic_inflows();
+  void hold_open_xsph();
+  void hold_open_motion(double dt);
+  void insert_fluid(const Particles<D>& q);
   // Leapfrog parts (leapfrog.cpp).
   double kick(double half_dt);
   void drift(double dt);

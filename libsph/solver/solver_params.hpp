@@ -3,10 +3,12 @@
 // solver_params() (setup.hpp), or default_solver_params() (default_params.hpp) without one: the
 // defaults live only in the schema (case_schema.cpp), so the members here are only zero-initialised.
 #include <cstdint>
+#include <vector>
 
 #include "boundary/boundary_kind.hpp"
 #include "core/vec.hpp"
 #include "kernel/kernel_kind.hpp"
+#include "open/open_region.hpp"
 #include "solver/time_scheme.hpp"
 #include "symmetry/mirror_plane.hpp"
 
@@ -26,6 +28,7 @@ struct SolverParams {
   KernelKind kernel{};               // physics.kernel
   BoundaryKind boundary{};           // physics.boundary
   MirrorPlane<D> mirror;             // domain.symmetry_axis, symmetry_at (axis -1: none)
+  std::vector<OpenRegion<D>> open;   // [[inflow]] and velocity [[outflow]] buffers
 };
 
 }  // namespace sph

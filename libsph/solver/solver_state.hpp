@@ -49,6 +49,8 @@ struct SolverState {
   std::vector<float> drho_prev;
   bool verlet_fresh = false;
   std::vector<Vec<D>> tag_force;                // fluid force on each boundary group (eq. 8) [N, N/m in 2D]
+  double open_work = 0;                         // work the open boundaries' buffers did on the fluid, and the
+                                                // energy of the particles an inflow created [J, J/m in 2D]
   std::int64_t pair_count = 0;                  // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
   PhaseTimes timing;
 

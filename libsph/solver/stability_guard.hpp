@@ -13,8 +13,8 @@
 //     potential, elastic, wall potential, and the rigid bodies) must not exceed its value at
 //     t = 0 by more than energy_margin * E_s, with E_s the energy scale of the case: the
 //     potential energy of fluid and bodies above the lowest fluid particle plus the initial
-//     kinetic energy. Nothing else feeds a case with energy (no inflow): the work of prescribed bodies is
-//     subtracted (EnergyBudget::input), any other rise is numerical.
+//     kinetic energy. The work of prescribed bodies and of open boundaries (an inflow) is subtracted
+//     (EnergyBudget::input); any other rise is numerical.
 #include <cmath>
 #include <limits>
 #include <optional>

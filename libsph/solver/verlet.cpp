@@ -26,6 +26,8 @@ void Simulation<D>::verlet_step(double dt) {
   end_drift(dt, t0);
   t0 = omp_get_wtime();
   all_rates_pass();
+  hold_open_xsph();
+  hold_open_motion(dt);
   timing.forces += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
   end_body_step(dt);

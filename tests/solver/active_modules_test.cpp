@@ -95,7 +95,8 @@ TEST(ActiveModules, EveryModuleOfAScene) {
   for (const char* on : {"analytic walls", "wall particles", "gates", "outflow", "monitors", "delta-SPH",
                          "fixed time step"})
     EXPECT_TRUE(m.at(on).active) << on;
-  for (const char* off : {"rigid bodies", "damping phase"}) EXPECT_FALSE(m.at(off).active) << off;
+  for (const char* off : {"rigid bodies", "damping phase", "inflow", "velocity outlet"})
+    EXPECT_FALSE(m.at(off).active) << off;
   EXPECT_EQ(m.at("analytic walls").detail, "2 (1 planes, 1 patches)");
   EXPECT_EQ(m.at("gates").detail, "1 (removed at t = 0)");
   EXPECT_EQ(m.at("monitors").detail, "1 force, 0 probe, 1 gauge, 0 pressure");
@@ -104,5 +105,6 @@ TEST(ActiveModules, EveryModuleOfAScene) {
   // the two log lines
   const std::string log = sph::format_active_modules(sph::active_modules(*c.sim, c.in, c.opt));
   EXPECT_EQ(log.substr(0, 8), "active: ");
-  EXPECT_NE(log.find("\ninactive: rigid bodies, symmetry plane, damping phase"), std::string::npos) << log;
+  EXPECT_NE(log.find("\ninactive: rigid bodies, symmetry plane, inflow, velocity outlet, damping phase"),
+            std::string::npos) << log;
 }

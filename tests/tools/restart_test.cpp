@@ -396,3 +396,22 @@ TEST_F(Restart, FlapFromMainPhaseCheckpointIsBitForBit) {
   expect_variant_restarts_bit_for_bit(dir_ / "flap", dir_ / "flap" / "flap.toml", "time.end=0.3");
   EXPECT_NE(slurp(dir_ / "flap" / "ref" / "bodies.csv").find(",angle_rad,omega_rad_s,moment"), std::string::npos);
 }
+
+// With an inflow and a velocity outlet: the particles the inflow created before the checkpoint
+// (more than the case file holds), the ledger and the buffers' work come back from it, and the
+// layers due after it are created at the same steps.
+TEST_F(Restart, InflowFromMainPhaseCheckpointIsBitForBit) {
+  const std::string channel =
+      "[case]\nname = \"channel\"\ndim = 2\n[resolution]\nh = 0.02\n[time]\nend = 0.5\n[output]\ninterval = 0.05\n"
+      "[damping]\nenabled = false\n[domain]\nmin = [-0.1, -0.1]\nmax = [1.2, 0.4]\n"
+      "[[wall]]\npoint = [0, 0]\nnormal = [0, 1]\n"
+      "[[fluid]]\nmin = [0, 0]\nmax = [1.0, 0.1]\nvelocity = [0.2, 0]\n"
+      "[[inflow]]\nmin = [0, 0]\nmax = [0.06, 0.15]\nvelocity = [0.2, 0]\n"
+      "[[outflow]]\nmin = [0.9, 0]\nmax = [1.0, 0.15]\nvelocity = [0.2, 0]\n";
+  fs::create_directories(dir_ / "inflow");
+  std::ofstream(dir_ / "inflow" / "channel.toml") << channel;
+  expect_variant_restarts_bit_for_bit(dir_ / "inflow", dir_ / "inflow" / "channel.toml", "time.end=0.5");
+  const std::string log = slurp(dir_ / "inflow" / "from_900" / "run.log");
+  EXPECT_NE(log.find("created by inflow"), std::string::npos);
+  EXPECT_EQ(log.find("created by inflow 0.000000e+00"), std::string::npos) << log;
+}
