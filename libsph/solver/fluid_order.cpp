@@ -7,7 +7,7 @@
 namespace sph {
 
 template <int D>
-void Simulation<D>::sort_particles() {
+void Simulation<D>::sort_particles(bool with_rates) {
   const double t0 = omp_get_wtime();
   auto& P = this->P;
   const std::size_t nf = this->nf;
@@ -40,7 +40,9 @@ void Simulation<D>::sort_particles() {
         R::reorder(g, buf, P.v[d], lo, hi, sync);
         R::reorder(g, buf, this->xsph[d], lo, hi, sync);  // the XSPH velocities of the last evaluation (eq. 3)
         if (!this->dv_prev[d].empty()) R::reorder(g, buf, this->dv_prev[d], lo, hi, sync);
+        if (with_rates) R::reorder(g, buf, this->acc[d], lo, hi, sync);
       }
+      if (with_rates) R::reorder(g, buf, this->drho, lo, hi, sync);
       if (!this->drho_prev.empty()) R::reorder(g, buf, this->drho_prev, lo, hi, sync);
       R::reorder(g, buf, P.rho, lo, hi, sync);
       R::reorder(g, buf, P.p, lo, hi, sync);
@@ -72,13 +74,13 @@ std::size_t Simulation<D>::compact(const std::vector<std::uint32_t>& keep_all) {
   gather(this->drho, keep);
   gather(osc_.prev(), keep);
   gather(osc_.streaks(), keep);
-  sort_particles();
+  sort_particles(/*with_rates=*/true);
   build_boundary_grid();
   return removed;
 }
 
-template void Simulation<2>::sort_particles();
-template void Simulation<3>::sort_particles();
+template void Simulation<2>::sort_particles(bool);
+template void Simulation<3>::sort_particles(bool);
 template std::size_t Simulation<2>::compact(const std::vector<std::uint32_t>&);
 template std::size_t Simulation<3>::compact(const std::vector<std::uint32_t>&);
 

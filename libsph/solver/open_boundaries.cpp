@@ -22,8 +22,10 @@ void Simulation<D>::hold_open_motion(double dt) {
                                       this->time);
 }
 
-// An inflow's density is frozen: it starts hydrostatic below the surface of the fluid in its box
-// (its highest particle + dx/2), so that the buffer carries the pressure of the depth it feeds.
+// An inflow's density is frozen: hydrostatic below the surface of the fluid in its box (its highest
+// particle + dx/2), so that the buffer carries the pressure of the depth it feeds; set at the start
+// and again at t = 0 (the water in the buffer settles in the damping phase, with a density noise
+// of about 0.5 % from row to row that frozen and copied would feed the flow).
 template <int D>
 void Simulation<D>::hydrostatic_inflows() {
   auto& P = this->P;
@@ -44,6 +46,7 @@ void Simulation<D>::hydrostatic_inflows() {
 
 template <int D>
 void Simulation<D>::start_open_boundaries() {
+  hydrostatic_inflows();  // as the water settled: the damping phase leaves a row-to-row density noise
   hold_open_xsph();
   hold_open_motion(0.0);  // the buffers brought to their velocity: that kinetic energy is input
 }
@@ -96,7 +99,7 @@ void Simulation<D>::insert_fluid(const Particles<D>& q) {
   this->drho.resize(this->nf, 0.0f);
   osc_.prev().resize(this->nf, 0.0f);
   osc_.streaks().resize(this->nf, 0);
-  sort_particles();
+  sort_particles(/*with_rates=*/true);  // the next step starts from the rates of these particles
   build_boundary_grid();
 }
 

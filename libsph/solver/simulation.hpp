@@ -43,8 +43,10 @@ class Simulation : public SolverState<D> {
   // Evaluate the rates at the current state (start of a run, or after a change of viscosity).
   void compute_rates();
   // Re-bucket the fluid by cell and reorder its arrays (stable: a particle that stays in its
-  // cell keeps its place), so that the particles of a grid row are contiguous in memory.
-  void sort_particles();
+  // cell keeps its place), so that the particles of a grid row are contiguous in memory. The
+  // rates acc and drho only with_rates: between the steps' sorts and the passes that follow them
+  // they are not read; after fluid is inserted between two steps they are.
+  void sort_particles(bool with_rates = false);
 
   // Let the rigid bodies move and open the gates (at the end of the damping phase).
   void release_bodies();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "../validation/case_runner.hpp"
 #include "solver/diagnostics.hpp"
@@ -185,6 +186,43 @@ TEST(OpenBoundaries, VerletSchemeHoldsTheBuffersToo) {
   ASSERT_TRUE(res.ok) << res.error;
   EXPECT_EQ(worst, 0.0);
   EXPECT_NEAR(static_cast<double>(res.added), 25.0, 5.0);
+}
+
+// The fluid an inflow inserts between two steps is put in cell order with the rest: the rates the
+// next step starts from (acc, drho: the Verlet scheme's update reads both) follow their particles,
+// the new ones' are zero. (Left behind by the sort, they had the Verlet scheme blow up beside the
+// buffer of pipelines/current.)
+TEST(OpenBoundaries, InsertedFluidKeepsEveryParticlesRates) {
+  for (const char* scheme : {"leapfrog", "verlet"}) {
+    sph::test::CaseRun<2> c(channel(std::string("end = 0.5\nscheme = \"") + scheme + "\"\n"));
+    auto& sim = *c.sim;
+    sim.use_scheme(sim.prm.scheme);
+    sim.start_open_boundaries();
+    std::size_t fed = 0;
+    for (int n = 0; n < 2000 && fed == 0; ++n) {
+      sim.step(sim.stable_dt());
+      std::map<std::int64_t, std::pair<float, float>> before;
+      for (std::size_t i = 0; i < sim.fluid_count(); ++i) before[sim.P.id[i]] = {sim.acc[1][i], sim.drho[i]};
+      fed = sim.feed_inflow().count;
+      if (fed == 0) continue;
+      std::size_t moved = 0, fresh = 0;
+      for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
+        const auto it = before.find(sim.P.id[i]);
+        if (it == before.end()) {
+          ++fresh;
+          EXPECT_EQ(sim.acc[1][i], 0.0f);
+          EXPECT_EQ(sim.drho[i], 0.0f);
+          continue;
+        }
+        EXPECT_EQ(sim.acc[1][i], it->second.first) << scheme << " id " << sim.P.id[i];
+        EXPECT_EQ(sim.drho[i], it->second.second) << scheme << " id " << sim.P.id[i];
+        moved += sim.acc[1][i] != 0.0f;
+      }
+      EXPECT_EQ(fresh, fed);
+      EXPECT_GT(moved, 100u);  // the rates were there to move
+    }
+    EXPECT_EQ(fed, 5u) << scheme;  // one layer of the 5 rows
+  }
 }
 
 TEST(OpenBoundaries, BadBuffersRefusedNamingTheKey) {
