@@ -9,8 +9,9 @@
 //       /walls/active (gates)
 //   /monitors/{name,next}: each monitor's next sample time
 //   /series/{file,bytes,lines}: the mark of every CSV series (truncated to it on a restart)
-//   root attributes: format, dim, kernel, time, steps, alpha, pair_count, the run state
-//       (run.*: phase, next frame time and number, outflow ledger, damping summary), mass0,
+//   root attributes: format, dim, kernel, time, steps, alpha, open_work, pair_count, the run
+//       state (run.*: phase, next frame time and number, outflow and inflow ledger, damping
+//       summary), mass0,
 //       case_id (a fingerprint of the case file) and parameters (the run's parameters)
 // The particle and rate arrays are written and read generically (templated on the element
 // type of the solver's vectors); a checkpoint whose element types differ from the build's is

@@ -1,5 +1,6 @@
 #include "io/hdf5_file.hpp"
 
+#include <algorithm>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -39,9 +40,11 @@ void check(herr_t e, const std::string& what) {
   if (e < 0) throw OutputError("HDF5: " + what + " (disk full?)");
 }
 
-// rows per chunk of a compressed dataset: its deflate buffers are of that size (larger chunks:
-// more peak memory, slightly smaller frames; pipelines/bench/README.md)
-constexpr std::size_t kChunkRows = 16384;
+// Rows per chunk of a compressed dataset of n rows: its deflate and shuffle buffers are of that
+// size, so a quarter of the dataset, between 4,096 and 16,384 rows (larger chunks: more peak
+// memory, slightly smaller frames; a small run's peak is its first frame's buffers;
+// pipelines/bench/README.md).
+std::size_t chunk_rows(std::size_t n) { return std::clamp<std::size_t>(n / 4, 4096, 16384); }
 
 // Whether a failure to open an object is the input's fault (a corrupt file: InputError, exit 1)
 // or the output's (a full disk: OutputError, exit 2); a std::runtime_error was "internal error".
@@ -71,6 +74,19 @@ struct Type {
   operator hid_t() const { return id; }
 };
 
+// The transfer properties of every read and write: type-conversion buffers of 64 KiB, not 1 MiB
+// each (libhdf5 allocates the two for a converted transfer, such as a frame's variable-length part
+// names; with the smaller chunks they were the largest part of a small run's peak; larger
+// conversions go in strips).
+hid_t transfer() {
+  static const hid_t dxpl = [] {
+    const hid_t p = H5Pcreate(H5P_DATASET_XFER);
+    H5Pset_buffer(p, 64 * 1024, nullptr, nullptr);
+    return p;
+  }();
+  return dxpl;
+}
+
 // A dataset of rows x cols (rank 1 when cols = 1), chunked and compressed as `deflate` says.
 hid_t create_dataset(hid_t file, const std::string& path, const std::string& name, std::size_t rows,
                      std::size_t cols, hid_t file_type, int deflate) {
@@ -78,8 +94,8 @@ hid_t create_dataset(hid_t file, const std::string& path, const std::string& nam
   const int rank = cols > 1 ? 2 : 1;
   Space space(H5Screate_simple(rank, dims, nullptr));
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  if (deflate > 0 && dims[0] >= 64) {  // chunks of at most 64 Ki rows (1.5 MiB of N x 3 doubles)
-    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], kChunkRows), dims[1]};
+  if (deflate > 0 && dims[0] >= 64) {  // chunks of chunk_rows() rows
+    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], chunk_rows(rows)), dims[1]};
     H5Pset_chunk(dcpl, rank, chunk);
     H5Pset_shuffle(dcpl);
     H5Pset_deflate(dcpl, static_cast<unsigned>(deflate));
@@ -99,7 +115,7 @@ void write_numbers(hid_t file, const std::string& path, const std::string& name,
   if (cols == 0 || v.size() % cols) throw std::logic_error("HDF5 write: size not a multiple of columns");
   Handle ds(create_dataset(file, path, name, v.size() / cols, cols, file_type, deflate),
             fmt::format("cannot create dataset {} in {}", name, path), Side::Writing);
-  if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+  if (!v.empty()) check(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, transfer(), v.data()),
                         fmt::format("cannot write dataset {} in {}", name, path));
 }
 
@@ -144,7 +160,7 @@ std::vector<T> read_numbers(hid_t file, const std::string& path, const std::stri
   const NumericDataset d(file, path, name, sizeof(T));
   if (cols) *cols = d.cols;
   std::vector<T> v(d.rows * d.cols);
-  if (!v.empty() && H5Dread(d.ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+  if (!v.empty() && H5Dread(d.ds, mem_type, H5S_ALL, H5S_ALL, transfer(), v.data()) < 0)
     throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path, name));
   return v;
 }
@@ -253,16 +269,17 @@ void File::write_columns(const std::string& name, const std::vector<Column>& col
   Handle ds(create_dataset(id_, path_, name, n, nc, H5T_IEEE_F64LE, deflate_),
             fmt::format("cannot create dataset {} in {}", name, path_), Side::Writing);
   Space file_space(H5Dget_space(ds));
-  std::vector<double> buf(std::min<std::size_t>(n, kChunkRows) * nc);  // one chunk of rows at a time
-  for (std::size_t first = 0; first < n; first += kChunkRows) {
-    const std::size_t rows = std::min<std::size_t>(kChunkRows, n - first);
+  const std::size_t chunk = chunk_rows(n);
+  std::vector<double> buf(std::min(n, chunk) * nc);  // one chunk of rows at a time
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t rows = std::min(chunk, n - first);
     for (std::size_t i = 0; i < rows; ++i)
       for (std::size_t c = 0; c < nc; ++c) buf[i * nc + c] = cols[c].p[(first + i) * cols[c].stride];
     hsize_t start[2] = {first, 0}, count[2] = {rows, nc};
     check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr),
           "select rows of " + name);
     Space mem(H5Screate_simple(nc > 1 ? 2 : 1, count, nullptr));
-    check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()),
+    check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, file_space, transfer(), buf.data()),
           fmt::format("cannot write dataset {} in {}", name, path_));
   }
 }
@@ -279,7 +296,7 @@ void File::write(const std::string& name, const std::vector<std::string>& v) {
   Handle ds(H5Dcreate2(id_, name.c_str(), t, space, lcpl, H5P_DEFAULT, H5P_DEFAULT),
             fmt::format("cannot create {} in {}", name, path_), Side::Writing);
   H5Pclose(lcpl);
-  if (!v.empty()) check(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "write strings " + name);
+  if (!v.empty()) check(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, transfer(), ptrs.data()), "write strings " + name);
 }
 
 std::vector<double> File::read_double(const std::string& n, std::size_t* cols) const {
@@ -293,13 +310,14 @@ void File::read_columns(const std::string& name, const std::vector<std::vector<d
   if (d.cols != nc)
     throw InputError(fmt::format("{}: dataset {} has {} columns, expected {}", path_, name, d.cols, nc));
   Space file_space(H5Dget_space(d.ds));
-  std::vector<double> buf(std::min<std::size_t>(d.rows, kChunkRows) * nc);  // one chunk of rows at a time
-  for (std::size_t first = 0; first < d.rows; first += kChunkRows) {
-    const std::size_t rows = std::min<std::size_t>(kChunkRows, d.rows - first);
+  const std::size_t n = d.rows, chunk = chunk_rows(n);
+  std::vector<double> buf(std::min(n, chunk) * nc);  // one chunk of rows at a time
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t rows = std::min(chunk, n - first);
     hsize_t start[2] = {first, 0}, count[2] = {rows, nc};
     Space mem(H5Screate_simple(d.rank, count, nullptr));
     if (H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
-        H5Dread(d.ds, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buf.data()) < 0)
+        H5Dread(d.ds, H5T_NATIVE_DOUBLE, mem, file_space, transfer(), buf.data()) < 0)
       throw InputError(fmt::format("{}: dataset {} cannot be read (truncated or corrupt file?)", path_, name));
     for (std::size_t i = 0; i < rows; ++i)
       for (std::size_t c = 0; c < nc; ++c) (*out[c])[first + i] = buf[i * nc + c];
@@ -413,7 +431,7 @@ std::vector<std::string> File::read_strings(const std::string& name) const {
   if (n) check_chunks(path_, name, ds);
   std::vector<char*> ptrs(n, nullptr);
   std::vector<std::string> out;
-  if (n && H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+  if (n && H5Dread(ds, t, H5S_ALL, H5S_ALL, transfer(), ptrs.data()) < 0)
     throw InputError(fmt::format("{}: dataset {} cannot be read", path_, name));
   for (auto* p : ptrs) out.emplace_back(p ? p : "");
   if (n) H5Dvlen_reclaim(t, space, H5P_DEFAULT, ptrs.data());

@@ -24,8 +24,24 @@ $(WM)/sol_%/done: pipelines/wavemaker/piston_solitary.toml | build
 	  rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
 	@touch $@
 
-wavemaker-solitary: $(WM_SOL)
-	bash pipelines/wavemaker/solitary_summary.sh $(WM) $(WM_D) $(patsubst $(WM)/sol_%/done,%,$(WM_SOL)) > $(WM)/solitary.md
+# WM_3D=1 adds the narrow 3D flume (piston_solitary3d.toml, 0.05 m wide, 4.5 m long) at each H/d
+# and d/h: results/wavemaker/sol3d_<H/d>_<d/h>/ (H/d = 0.3 at d/20: 39.7 k particles, about 15 min
+# of one core).
+WM_SOL3D = $(if $(WM_3D),$(foreach a,$(WM_HD),$(foreach n,$(WM_RES),$(WM)/sol3d_$(a)_$(n)/done)))
+.PRECIOUS: $(WM)/sol3d_%/done
+
+$(WM)/sol3d_%/done: pipelines/wavemaker/piston_solitary3d.toml | build
+	@mkdir -p $(@D)
+	s='$*'; hd=$${s%_*}; n=$${s#*_}; \
+	  h=$$(awk -v n=$$n 'BEGIN{print $(WM_D) / n}'); H=$$(awk -v a=$$hd 'BEGIN{print a * $(WM_D)}'); \
+	  $(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$$h --set body[0].wave_height=$$H \
+	    --set body[0].depth=$(WM_D) > $(@D)/sphgeom.txt && \
+	  rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
+	@touch $@
+
+wavemaker-solitary: $(WM_SOL) $(WM_SOL3D)
+	bash pipelines/wavemaker/solitary_summary.sh $(WM) $(WM_D) $(patsubst $(WM)/sol_%/done,%,$(WM_SOL)) \
+	  $(patsubst $(WM)/sol3d_%/done,3d_%,$(WM_SOL3D)) > $(WM)/solitary.md
 	@cat $(WM)/solitary.md
 
 wavemaker: wavemaker-solitary wavemaker-regular wavemaker-initial wavemaker-slosh
