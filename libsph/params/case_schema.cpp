@@ -167,8 +167,8 @@ Schema build() {
 
   s.sections.push_back({"inflow", true,
       "An inflow: a buffer box, filled with fluid by a [[fluid]] box, whose particles move at 'velocity' in "
-      "the main phase (acceleration, XSPH correction and density rate held at zero, the density as the water "
-      "settled: hydrostatic below the box's highest particle + dx/2 at the start) and leave it through its "
+      "the main phase (acceleration, XSPH correction and density rate held at zero, the density hydrostatic "
+      "below the box's highest particle + dx/2, set at the start and at t = 0) and leave it through its "
       "downstream face into the flow; each time the layer nearest the upstream face has moved a lattice "
       "spacing, a copy of it enters one spacing upstream (counted in run.log's mass ledger; the work the "
       "buffer does goes to the stability guard's energy budget). The depth of the inflow is that of the "
