@@ -386,6 +386,12 @@ TEST_F(BadInput, OutflowOverWholeDomain) {
                                      "covers every [[fluid]] box", "would remove all the fluid"});
 }
 
+TEST_F(BadInput, InflowVelocityOffOneAxis) {
+  geom("inflow_velocity_two_axes.toml", {at("inflow_velocity_two_axes.toml", "velocity = [0.2, 0.05]"),
+                                         "[inflow] velocity = [0.2, 0.05]: 2 non-zero components",
+                                         "allowed: a velocity along one axis"});
+}
+
 TEST_F(BadInput, DampingMinTimeAboveMaxTime) {
   geom("damping_min_above_max.toml", {at("damping_min_above_max.toml", "min_time"), "[damping] min_time = 3",
                                       "above max_time = 1", "allowed: min_time <= max_time"});
