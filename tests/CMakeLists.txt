@@ -66,6 +66,9 @@ add_test(NAME pipelines.paraview_house_view
 # pipelines/wavemaker's analyses (two-gauge separation, a gauge's solitary wave) on synthetic records
 add_test(NAME pipelines.wavemaker_analysis
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/wavemaker_analysis_test.sh ${PROJECT_SOURCE_DIR})
+# pipelines/current/current_summary.sh (the steady current's table) on a made-up run
+add_test(NAME pipelines.current_summary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/current_summary_test.sh ${PROJECT_SOURCE_DIR})
 # pipelines/houses/nest_sets.sh (the 2D wave nested into the 3D house scene) on a made-up 2D run
 add_test(NAME pipelines.house_nest_sets
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/nest_sets_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
@@ -73,5 +76,6 @@ add_test(NAME pipelines.house_nest_sets
 add_test(NAME pipelines.house_study_summary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipelines/study_summary_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_view pipelines.wavemaker_analysis
-                     pipelines.house_nest_sets pipelines.house_study_summary PROPERTIES LABELS pipelines)
+                     pipelines.current_summary pipelines.house_nest_sets pipelines.house_study_summary
+                     PROPERTIES LABELS pipelines)
 set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
