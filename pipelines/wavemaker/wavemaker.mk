@@ -52,7 +52,9 @@ wavemaker: wavemaker-solitary wavemaker-regular wavemaker-initial wavemaker-slos
 # reflection coefficient) and regular.png (a gauge's record in both runs). About 8 min of one
 # core per run at h = d/20.
 # results/wavemaker/reg_flap/: the same flume and waves from a flap hinged at the bed (flap_regular.toml).
-WM_REG = $(WM)/reg_absorber/done $(WM)/reg_wall/done $(WM)/reg_flap/done
+# reg_delta/, reg_flap_delta/: the piston and the flap with delta-SPH 0.1 (physics.delta), whose
+# waves lose far less height along the flume.
+WM_REG = $(WM)/reg_absorber/done $(WM)/reg_wall/done $(WM)/reg_flap/done $(WM)/reg_delta/done $(WM)/reg_flap_delta/done
 .PHONY: wavemaker-regular
 .PRECIOUS: $(WM)/reg_%/done
 
@@ -60,6 +62,18 @@ $(WM)/reg_flap/done: pipelines/wavemaker/flap_regular.toml | build
 	@mkdir -p $(@D)
 	cp $< $(@D)/case.toml
 	$(BIN)/sphgeom $(@D)/case.toml -o $(@D)/case.h5 > $(@D)/sphgeom.txt
+	rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
+	@touch $@
+
+$(WM)/reg_flap_delta/done: pipelines/wavemaker/flap_regular.toml | build
+	@mkdir -p $(@D)
+	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set physics.delta=0.1 > $(@D)/sphgeom.txt
+	rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
+	@touch $@
+
+$(WM)/reg_delta/done: pipelines/wavemaker/piston_regular.toml | build
+	@mkdir -p $(@D)
+	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set physics.delta=0.1 > $(@D)/sphgeom.txt
 	rm -rf $(@D)/run && $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -q $(SPHRUN_T)
 	@touch $@
 
@@ -71,7 +85,8 @@ $(WM)/reg_%/done: pipelines/wavemaker/piston_regular.toml | build
 	@touch $@
 
 wavemaker-regular: $(WM_REG)
-	bash pipelines/wavemaker/regular_summary.sh $(WM) 0.02 1.0 $(WM_D) 10 15 absorber wall flap > $(WM)/regular.md
+	bash pipelines/wavemaker/regular_summary.sh $(WM) 0.02 1.0 $(WM_D) 10 15 absorber wall flap delta flap_delta \
+	  > $(WM)/regular.md
 	gnuplot -e "set terminal pngcairo size 1000,400; set output '$(WM)/regular.png'; set datafile separator ','; \
 	  set xlabel 't (s)'; set ylabel 'eta at x = 1.5 m (m)'; set title 'piston regular waves, H = 0.02 m, T = 1 s, h = d/20'; \
 	  plot '$(WM)/reg_wall/run/monitors/g150.csv' u 1:2 w l t 'wall at the far end', \
