@@ -5,15 +5,14 @@
 
 #include "params/case_input.hpp"
 #include "params/input_error.hpp"
+#include "placement_checks.hpp"
 
 namespace sph {
 
 template <int D>
 void check_absorbers(const CaseInput& in) {
   for (const ParamSet& e : in.list("absorber")) {
-    const auto lo = e.vec<D>("min"), hi = e.vec<D>("max");
-    for (int d = 0; d < D; ++d)
-      if (!(hi[d] > lo[d])) throw InputError(e.where("max") + ": must exceed 'min' in every coordinate");
+    box_corners<D>(e);
     const std::string& dir = e.str("direction");
     if (dir[1] - 'x' >= D)
       throw InputError(fmt::format("{} = \"{}\": the case is {}D; allowed: +x, -x, +y, -y", e.where("direction"), dir, D));

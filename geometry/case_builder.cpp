@@ -202,9 +202,7 @@ struct Builder {
   void add_bodies() {
     const double two_h = 2.0 * h;
     for (const ParamSet& e : in.list("body")) {
-      const Vec<D> lo = e.vec<D>("min"), hi = e.vec<D>("max");
-      for (int d = 0; d < D; ++d)
-        if (!(hi[d] > lo[d])) throw InputError(e.where("max") + ": must exceed 'min' in every coordinate");
+      const auto [lo, hi] = box_corners<D>(e);  // placement_checks.hpp
       if (tag_index.count(e.str("tag")))
         throw InputError(fmt::format("{}: the tag '{}' is already used; a body needs a tag of its own",
                                      e.where("tag"), e.str("tag")));
@@ -253,9 +251,7 @@ struct Builder {
 
   void add_boxes() {
     for (const ParamSet& b : in.list("box")) {
-      const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
-      for (int d = 0; d < D; ++d)
-        if (!(hi[d] > lo[d])) throw InputError(b.where("max") + ": must exceed 'min' in every coordinate");
+      const auto [lo, hi] = box_corners<D>(b);
       const int t = tag(b.str("tag"));
       const std::size_t begin = bpts.size();
       for (const auto& p : dummy ? box_layers<D>(lo, hi, dx, depth) : sample_box_surface<D>(lo, hi, ds)) {
@@ -445,9 +441,7 @@ struct Builder {
   CaseData<D> build(BuildSummary* sum) {
     check_has_fluid(in);  // placement_checks.hpp
     const ParamSet& dom = in["domain"];
-    const Vec<D> dlo = dom.vec<D>("min"), dhi = dom.vec<D>("max");
-    for (int d = 0; d < D; ++d)
-      if (!(dhi[d] > dlo[d])) throw InputError(dom.where("max") + ": must exceed 'min' in every coordinate");
+    const auto [dlo, dhi] = box_corners<D>(dom);
     check_ordered_pairs(in);
     check_bodies<D>(in);
     check_monitor_points<D>(in);

@@ -28,9 +28,7 @@ void check_open_regions(const CaseInput& in) {
   };
   std::vector<Box> seen;
   auto check = [&](const ParamSet& e, const std::string& section, bool held) {
-    const Vec<D> lo = e.vec<D>("min"), hi = e.vec<D>("max");
-    for (int d = 0; d < D; ++d)
-      if (!(hi[d] > lo[d])) throw InputError(e.where("max") + ": must exceed 'min' in every coordinate");
+    const auto [lo, hi] = box_corners<D>(e);
     for (const Box& b : seen)
       if (placement::overlap<D>(lo, hi, b.lo, b.hi))
         throw InputError(fmt::format("{}: the {} box [{}] - [{}] overlaps the [{}] box of line {}; allowed: open "

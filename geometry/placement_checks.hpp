@@ -5,6 +5,7 @@
 // inside a solid; an outflow that covers all the fluid. Each refusal names the entry
 // (file:line: [section] key) and what is allowed.
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -34,6 +35,16 @@ bool overlap(const Vec<D>& alo, const Vec<D>& ahi, const Vec<D>& blo, const Vec<
 }
 
 }  // namespace placement
+
+// The corners (min, max) of a box entry, refused naming the entry unless max exceeds min in every
+// coordinate.
+template <int D>
+std::pair<Vec<D>, Vec<D>> box_corners(const ParamSet& e) {
+  const Vec<D> lo = e.vec<D>("min"), hi = e.vec<D>("max");
+  for (int d = 0; d < D; ++d)
+    if (!(hi[d] > lo[d])) throw InputError(e.where("max") + ": must exceed 'min' in every coordinate");
+  return {lo, hi};
+}
 
 inline void check_has_fluid(const CaseInput& in) {
   if (in.list("fluid").empty())
@@ -122,9 +133,7 @@ template <int D>
 void check_outflows(const CaseInput& in) {
   using placement::str;
   for (const ParamSet& o : in.list("outflow")) {
-    const Vec<D> lo = o.vec<D>("min"), hi = o.vec<D>("max");
-    for (int d = 0; d < D; ++d)
-      if (!(hi[d] > lo[d])) throw InputError(o.where("max") + ": must exceed 'min' in every coordinate");
+    const auto [lo, hi] = box_corners<D>(o);
     bool all = !in.list("fluid").empty();
     for (const ParamSet& f : in.list("fluid"))
       all = all && placement::inside<D>(f.vec<D>("min"), f.vec<D>("max"), lo, hi);

@@ -2,6 +2,7 @@
 // Particles as a structure of arrays. Fluid and boundary particles share the arrays; `kind`
 // tells them apart. Boundary particles only exert the repulsive force of eq. (6).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -56,6 +57,15 @@ struct Particles {
     std::size_t n = 0;
     for (auto c : kind) n += (c == static_cast<std::uint8_t>(k));
     return n;
+  }
+  // Insert the particles of q before index at, in every array.
+  void insert(std::size_t at, const Particles& q) {
+    auto put = [&](auto& a, const auto& b) { a.insert(a.begin() + static_cast<std::ptrdiff_t>(at), b.begin(), b.end()); };
+    for (int d = 0; d < D; ++d) {
+      put(x[d], q.x[d]);
+      put(v[d], q.v[d]);
+    }
+    put(rho, q.rho); put(p, q.p); put(m, q.m); put(kind, q.kind); put(tag, q.tag); put(id, q.id);
   }
   // Reorder or compact every array (see gather()).
   void permute(const std::vector<std::uint32_t>& perm) {

@@ -26,20 +26,23 @@ struct OpenRegion {
     return u;
   }
   Vec<D> velocity_at(double t) const { return ramp.at(t) * velocity(); }  // (0 before t = 0)
+  // Point i of the coordinate arrays x within the box's cross-section (every axis but the flow's).
   template <class X>
-  bool contains(const X& x, std::size_t i) const {  // x: the coordinate arrays
+  bool across(const X& x, std::size_t i) const {
     for (int d = 0; d < D; ++d)
-      if (x[d][i] < lo[d] || x[d][i] > hi[d]) return false;
+      if (d != axis && (x[d][i] < lo[d] || x[d][i] > hi[d])) return false;
     return true;
+  }
+  template <class X>
+  bool contains(const X& x, std::size_t i) const {
+    return x[axis][i] >= lo[axis] && x[axis][i] <= hi[axis] && across(x, i);
   }
   // Distance of a coordinate along axis from the upstream face, into the box.
   double from_upstream(double s) const { return speed > 0 ? s - lo[axis] : hi[axis] - s; }
   // True for a point of the box's cross-section beyond its downstream face (an outlet's particle that left).
   template <class X>
   bool past_downstream(const X& x, std::size_t i) const {
-    for (int d = 0; d < D; ++d)
-      if (d != axis && (x[d][i] < lo[d] || x[d][i] > hi[d])) return false;
-    return speed > 0 ? x[axis][i] > hi[axis] : x[axis][i] < lo[axis];
+    return (speed > 0 ? x[axis][i] > hi[axis] : x[axis][i] < lo[axis]) && across(x, i);
   }
 };
 

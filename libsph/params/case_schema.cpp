@@ -7,6 +7,14 @@ namespace sph {
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// The keys of an open boundary's buffer box ([[outflow]] with a velocity, [[inflow]]): its corners,
+// the velocity of the fluid in it, and that velocity's rise from rest at t = 0.
+std::vector<ParamDecl> buffer_keys(ParamDecl velocity, const std::string& ramp_help) {
+  using enum ParamScope;
+  return {vec(Geometry, "min", "m", "lower corner"), vec(Geometry, "max", "m", "upper corner"), std::move(velocity),
+          real(Geometry, "ramp", "s", 0.0, 0.0, 1e6, ramp_help)};
+}
+
 Schema build() {
   using enum ParamScope;  // every entry names its scope first: Geometry, RunTime or Restart (parameter.hpp)
   Schema s;
@@ -155,15 +163,12 @@ Schema build() {
       "An outflow region: fluid particles that enter the box are removed and counted (mass ledger in "
       "run.log). With a velocity, a velocity outlet: in the main phase the fluid in the box moves at that "
       "velocity (its acceleration and XSPH correction held at zero) and is removed as it leaves the box's "
-      "downstream face, so that the water upstream keeps its depth.", {
-      vec(Geometry, "min", "m", "lower corner"),
-      vec(Geometry, "max", "m", "upper corner"),
-      vec(Geometry, "velocity", "m/s",
-          "velocity outlet: the velocity of the fluid in the box, along one axis, out of the box's downstream "
-          "face; the box at least 2h long along it; empty = remove what enters", false, ""),
-      real(Geometry, "ramp", "s", 0.0, 0.0, 1e6,
-           "velocity outlet: the time over which its velocity rises from rest at t = 0 (half a cosine); 0 = at once"),
-  }});
+      "downstream face, so that the water upstream keeps its depth.",
+      buffer_keys(vec(Geometry, "velocity", "m/s",
+                      "velocity outlet: the velocity of the fluid in the box, along one axis, out of the box's "
+                      "downstream face; the box at least 2h long along it; empty = remove what enters", false, ""),
+                  "velocity outlet: the time over which its velocity rises from rest at t = 0 (half a cosine); "
+                  "0 = at once")});
 
   s.sections.push_back({"inflow", true,
       "An inflow: a buffer box, filled with fluid by a [[fluid]] box, whose particles move at 'velocity' in "
@@ -172,17 +177,14 @@ Schema build() {
       "downstream face into the flow; each time the layer nearest the upstream face has moved a lattice "
       "spacing, a copy of it enters one spacing upstream (counted in run.log's mass ledger; the work the "
       "buffer does goes to the stability guard's energy budget). The depth of the inflow is that of the "
-      "fluid in the box.", {
-      vec(Geometry, "min", "m", "lower corner"),
-      vec(Geometry, "max", "m", "upper corner"),
-      vec(Geometry, "velocity", "m/s",
-          "the inflow velocity, along one axis (one non-zero component), into the domain through the box's "
-          "downstream face; the box at least 2h long along it (the kernel support of the fluid beside it)"),
-      real(Geometry, "ramp", "s", 0.0, 0.0, 1e6,
-           "the time over which the velocity rises from rest at t = 0 (half a cosine; in the damping phase the "
-           "buffer is held at rest along the velocity's axis only, and the water in it settles with the rest); "
-           "0 = at once"),
-  }});
+      "fluid in the box.",
+      buffer_keys(vec(Geometry, "velocity", "m/s",
+                      "the inflow velocity, along one axis (one non-zero component), into the domain through the "
+                      "box's downstream face; the box at least 2h long along it (the kernel support of the fluid "
+                      "beside it)"),
+                  "the time over which the velocity rises from rest at t = 0 (half a cosine; in the damping phase "
+                  "the buffer is held at rest along the velocity's axis only, and the water in it settles with the "
+                  "rest); 0 = at once")});
 
   s.sections.push_back({"absorber", true,
       "An absorbing (sponge) zone, e.g. at a flume's far end: in the box the fluid velocity is relaxed toward "

@@ -64,16 +64,8 @@ std::size_t Simulation<D>::compact(const std::vector<std::uint32_t>& keep_all) {
   this->nf -= removed;
   this->nstatic -= removed;
   std::vector<std::uint32_t> keep(keep_all.begin(), keep_all.begin() + static_cast<std::ptrdiff_t>(this->nf));
-  for (int d = 0; d < D; ++d) {
-    gather(this->acc[d], keep);
-    gather(this->xsph[d], keep);
-    xsph_new_[d].resize(this->nf);
-    if (!this->dv_prev[d].empty()) gather(this->dv_prev[d], keep);
-  }
-  if (!this->drho_prev.empty()) gather(this->drho_prev, keep);
-  gather(this->drho, keep);
-  gather(osc_.prev(), keep);
-  gather(osc_.streaks(), keep);
+  for_each_fluid_array([&](auto& a) { gather(a, keep); });
+  for (auto& b : xsph_new_) b.resize(this->nf);
   sort_particles(/*with_rates=*/true);
   build_boundary_grid();
   return removed;

@@ -74,31 +74,11 @@ typename Simulation<D>::Fed Simulation<D>::feed_inflow() {
 // The particles q join the fluid (at its end; the cell sort puts them in place), their rates zero.
 template <int D>
 void Simulation<D>::insert_fluid(const Particles<D>& q) {
-  auto& P = this->P;
-  const auto at = [&](auto& a) { return a.begin() + static_cast<std::ptrdiff_t>(this->nf); };
-  for (int d = 0; d < D; ++d) {
-    P.x[d].insert(at(P.x[d]), q.x[d].begin(), q.x[d].end());
-    P.v[d].insert(at(P.v[d]), q.v[d].begin(), q.v[d].end());
-  }
-  P.rho.insert(at(P.rho), q.rho.begin(), q.rho.end());
-  P.p.insert(at(P.p), q.p.begin(), q.p.end());
-  P.m.insert(at(P.m), q.m.begin(), q.m.end());
-  P.kind.insert(at(P.kind), q.kind.begin(), q.kind.end());
-  P.tag.insert(at(P.tag), q.tag.begin(), q.tag.end());
-  P.id.insert(at(P.id), q.id.begin(), q.id.end());
-  const std::size_t k = q.size();
-  this->nf += k;
-  this->nstatic += k;
-  for (int d = 0; d < D; ++d) {
-    this->acc[d].resize(this->nf, 0.0f);
-    this->xsph[d].resize(this->nf, 0.0f);
-    xsph_new_[d].resize(this->nf, 0.0f);
-    if (!this->dv_prev[d].empty()) this->dv_prev[d].resize(this->nf, 0.0f);
-  }
-  if (!this->drho_prev.empty()) this->drho_prev.resize(this->nf, 0.0f);
-  this->drho.resize(this->nf, 0.0f);
-  osc_.prev().resize(this->nf, 0.0f);
-  osc_.streaks().resize(this->nf, 0);
+  this->P.insert(this->nf, q);
+  this->nf += q.size();
+  this->nstatic += q.size();
+  for_each_fluid_array([&](auto& a) { a.resize(this->nf, {}); });
+  for (auto& b : xsph_new_) b.resize(this->nf);
   sort_particles(/*with_rates=*/true);  // the next step starts from the rates of these particles
   build_boundary_grid();
 }

@@ -220,12 +220,11 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     sim.step(dt);
     if (!o.absorbers.empty()) absorb<D>(sim, o.absorbers, dt);
     if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
-    if (!sim.prm.open.empty()) {
-      const auto fed = sim.feed_inflow();
-      st.added += static_cast<std::int64_t>(fed.count);
-      st.added_mass += fed.mass;
-    }
-    if (!o.outflow.empty() || !sim.prm.open.empty()) {
+    const auto fed = sim.feed_inflow();
+    st.added += static_cast<std::int64_t>(fed.count);
+    st.added_mass += fed.mass;
+    const bool outlets = std::any_of(sim.prm.open.begin(), sim.prm.open.end(), [](const auto& r) { return !r.inflow(); });
+    if (!o.outflow.empty() || outlets) {
       double mass = 0;
       st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {
         bool out = false;

@@ -121,6 +121,21 @@ class Simulation : public SolverState<D> {
   void set_wall_accelerations();
   void start_history();
   std::size_t compact(const std::vector<std::uint32_t>& keep);
+  // f(a) for each per-fluid-particle array beside P that follows the particles (the rates, the
+  // Verlet scheme's step before when it runs, the oscillation record): what a compaction gathers
+  // and an insertion extends.
+  template <class F>
+  void for_each_fluid_array(F&& f) {
+    for (int d = 0; d < D; ++d) {
+      f(this->acc[d]);
+      f(this->xsph[d]);
+      if (!this->dv_prev[d].empty()) f(this->dv_prev[d]);
+    }
+    if (!this->drho_prev.empty()) f(this->drho_prev);
+    f(this->drho);
+    f(osc_.prev());
+    f(osc_.streaks());
+  }
   void fluid_first();
   void resize();
   void build_boundary_grid();
