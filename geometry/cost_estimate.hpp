@@ -45,8 +45,10 @@ struct CostEstimate {
   }
 };
 
-inline constexpr double kBaseBytes = 17e6;         // resident size of sphrun before the particles
-inline constexpr double kBytesPerParticle = 450.0;  // peak resident bytes per particle
+// peak resident memory, fitted to the 3D dam break at 25.7 k to 1.03 M particles with the Verlet
+// scheme, the larger of the two (pipelines/bench/README.md, memory against the peer)
+inline constexpr double kBaseBytes = 13e6;         // resident size of sphrun before the particles
+inline constexpr double kBytesPerParticle = 160.0;  // peak resident bytes per particle
 // fluid particle-steps per CPU second at h = dx with the cubic spline, measured in the full
 // `make convergence` study (one thread per run, two runs side by side): 2D solitary h = 0.02 to
 // 0.005, 4.2-4.6e6; 3D houses h = 0.02 and 0.015, 2.1e6; 3D solitary h = 0.02, 2.6e6.

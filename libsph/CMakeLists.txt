@@ -3,6 +3,8 @@ file(GLOB_RECURSE SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 # The pair passes are compiled once per SIMD path (neighbour/simd_path.hpp), below.
 set(SPH_PASS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/solver/rate_passes_2d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/solver/rate_passes_3d.cpp)
 list(REMOVE_ITEM SPH_SOURCES ${SPH_PASS_SOURCES})
+# MPI (parallel/mpi_comm.cpp) only in sph_mpi, built where Open MPI is found (SPH_MPI).
+list(REMOVE_ITEM SPH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_comm.cpp)
 add_library(sph STATIC ${SPH_SOURCES})
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sph SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
@@ -45,3 +47,9 @@ foreach(entry ${SPH_SIMD_PATHS})
   set_source_files_properties(${outs} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
   target_sources(sph PRIVATE ${outs})
 endforeach()
+
+if(SPH_MPI)
+  add_library(sph_mpi STATIC parallel/mpi_comm.cpp)
+  target_link_libraries(sph_mpi PUBLIC sph MPI::MPI_CXX)
+  target_compile_definitions(sph_mpi PUBLIC SPH_HAVE_MPI=1)
+endif()

@@ -7,6 +7,7 @@ pkgs=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libassimp-dev assimp-testmodels
   libhdf5-dev
+  libopenmpi-dev openmpi-bin
   libvtk9-dev
   libeigen3-dev
   libgtest-dev

@@ -39,6 +39,11 @@
 #include "solver/stability_guard.hpp"
 #include "solver/stop_request.hpp"
 #include "solver/thread_chooser.hpp"
+#include "parallel/distributable.hpp"
+#include "parallel/slab_exchange.hpp"
+#ifdef SPH_HAVE_MPI
+#include "parallel/mpi_comm.hpp"
+#endif
 
 namespace {
 
@@ -64,15 +69,30 @@ sph::OtherLoad& other_load() {
 }
 
 template <int D>
-int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& writing) {
+int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& writing, const sph::Comm& comm) {
   const std::string& run_dir = cli.out_dir;
   sph::RunOptions opt = sph::run_options(in);
   opt.out_dir = run_dir;
   opt.progress = !cli.quiet;
   sph::CheckpointIdentity id{0.0, sph::case_fingerprint(cd.source, cd.overrides),
                              sph::run_parameters(in, sph::case_schema())};
-  sph::Simulation<D> sim(std::move(cd.particles), cd.walls, sph::solver_params<D>(in, cd), cd.tags, cd.bodies);
-  id.mass0 = sph::fluid_mass(sim);
+  const sph::SolverParams<D> prm = sph::solver_params<D>(in, cd);
+  // several ranks (mpiexec): this rank's slab of the fluid and its halo (parallel/slab_exchange.hpp)
+  std::optional<sph::SlabExchange<D>> dist;
+  std::vector<std::uint8_t> halo;
+  if (comm.size() > 1) {
+    sph::check_distributable<D>(in, cd, opt, cli.restart, comm.size());
+    dist.emplace(comm, prm.h);
+    cd.particles = dist->split(cd.particles, halo);
+  }
+  sph::Simulation<D> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies, dist ? &comm : nullptr,
+                         std::move(halo));
+  const sph::SolverState<D>& whole = dist ? dist->gather(sim) : sim;  // what the observers read
+  if (!comm.root()) {  // its part of the run; root writes everything
+    const sph::RunResult r = sph::run_case(sim, opt, {}, nullptr, &*dist);
+    return r.ok ? 0 : r.interrupted ? kExitStopped : kExitBlowUp;
+  }
+  id.mass0 = sph::fluid_mass(whole);
 
   // The output folder: checked, and locked while this run writes it (io/output_target.hpp,
   // io/run_lock.hpp); one that does not exist yet is made only after the disk-space check below.
@@ -89,7 +109,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
     id.mass0 = ck->meta.mass0;
   }
   const sph::RunState* resume = ck ? &ck->meta.run : nullptr;
-  const sph::DiskBudget disk = sph::check_disk_budget(in, opt, sim, resume, run_dir);
+  const sph::DiskBudget disk = sph::check_disk_budget(in, opt, whole, resume, run_dir);
   if (!lock) {
     sph::prepare_run_dir(run_dir);
     lock.emplace(run_dir);
@@ -104,14 +124,15 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
     log.say(fmt::format("restart from {}: t = {:.6f} s, step {}, {} particles, next frame {}", ck->path, sim.time,
                         sim.steps, sim.P.size(), ck->meta.run.frame_no));
   }
-  sph::log_run_header(log, in, sim, opt, disk);
+  sph::log_run_header(log, in, whole, opt, disk);
+  if (dist) log.say("distributed: " + dist->describe());
 
   sph::RunHooks<D> hooks;
-  sph::RunSeries<D> series(in, sim, run_dir, opt.out_interval, ck ? &ck->meta : nullptr, ck ? ck->path : "");
+  sph::RunSeries<D> series(in, whole, run_dir, opt.out_interval, ck ? &ck->meta : nullptr, ck ? ck->path : "");
   series.attach(hooks);
   for (const auto& m : series.monitors()) log.say(m->describe());
   log.note(sph::series_line(series.files()));  // the series of this run, for sphpost check
-  sph::log_open_boundaries(log, sim, opt);
+  sph::log_open_boundaries(log, whole, opt);
   std::string last_checkpoint = ck ? ck->path : "";
   sph::attach_checkpoints(hooks, run_dir, id, static_cast<int>(in["checkpoint"].integer("keep")), opt.compression,
                           series, log, last_checkpoint);
@@ -137,7 +158,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
     };
   }
 
-  const sph::RunResult r = sph::run_case(sim, opt, hooks, resume);
+  const sph::RunResult r = sph::run_case(sim, opt, hooks, resume, dist ? &*dist : nullptr);
   if (chooser.adaptive()) log.say("threads: " + chooser.summary());
   switch (sph::report_run(r, opt, sim, guard, id.mass0, last_checkpoint, {cli.case_file, cli.out_dir}, log)) {
     case sph::RunOutcome::BlowUp: return kExitBlowUp;
@@ -148,7 +169,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
 }
 
 template <int D>
-int run_dim(const Cli& cli, bool& writing) {
+int run_dim(const Cli& cli, bool& writing, const sph::Comm& comm) {
   sph::CaseData<D> cd = sph::read_case_file<D>(cli.case_file);
   const auto& schema = sph::case_schema();
   sph::CaseInput in = sph::parse_case_text(cd.source, cd.source_file, schema);
@@ -161,13 +182,40 @@ int run_dim(const Cli& cli, bool& writing) {
   }
   sph::check_ordered_pairs(in);  // e.g. damping.min_time <= max_time, after the --set values
   sph::attach_body_motions<D>(in, cd.body_tables, cd.bodies);  // prescribed motions (body/motion_from_case.hpp)
-  return run<D>(cli, in, std::move(cd), writing);
+  return run<D>(cli, in, std::move(cd), writing, comm);
 }
 
 }  // namespace
 
+// True when mpiexec started this process (Open MPI's or a PMI launcher's environment).
+bool launched_by_mpiexec() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+}
+
 int main(int argc, char** argv) {
   other_load();  // the start of the first interval
+#ifdef SPH_HAVE_MPI
+  std::optional<sph::MpiSession> mpi;
+  std::optional<sph::MpiComm> mpi_comm;
+  if (launched_by_mpiexec()) {
+    mpi.emplace(&argc, &argv);
+    mpi_comm.emplace();
+  }
+  const sph::Comm& comm = mpi_comm ? static_cast<const sph::Comm&>(*mpi_comm) : sph::serial_comm();
+  // an error on one rank ends them all (the others would wait in the next exchange)
+  auto ended = [&](int code) {
+    if (code != 0 && comm.size() > 1) sph::MpiComm::abort(code);
+    return code;
+  };
+#else
+  if (launched_by_mpiexec() && std::getenv("OMPI_COMM_WORLD_SIZE") && std::string(std::getenv("OMPI_COMM_WORLD_SIZE")) != "1") {
+    std::cerr << "sphrun: error: started by mpiexec on several ranks, but this build has no MPI (install libopenmpi-dev "
+                 "and rebuild: CMake finds it and sets SPH_MPI)\n";
+    return kExitInput;
+  }
+  const sph::Comm& comm = sph::serial_comm();
+  auto ended = [](int code) { return code; };
+#endif
   CLI::App app{
       "sphrun: weakly-compressible SPH (Liang et al. 2010, eqs. 1-8) on a case file written by sphgeom.\n"
       "Writes OUT/frames/frame_NNNNNN.h5 (one per output interval; output.fields selects the arrays),\n"
@@ -226,23 +274,23 @@ int main(int argc, char** argv) {
   bool writing = false;  // the output folder accepted and written by this run
   try {
     const int dim = sph::case_file_dim(cli.case_file);
-    return dim == 2 ? run_dim<2>(cli, writing) : run_dim<3>(cli, writing);
-  } catch (const sph::InputError& e) {
-    std::cerr << "sphrun: error: " << e.what() << "\n";
+    return ended(dim == 2 ? run_dim<2>(cli, writing, comm) : run_dim<3>(cli, writing, comm));
+  } catch (const sph::InputError& e) {  // (every rank reads the same input: each stops here)
+    if (comm.root()) std::cerr << "sphrun: error: " << e.what() << "\n";
     return kExitInput;
   } catch (const sph::OutputError& e) {
     std::cerr << "sphrun: error: " << e.what() << "\n";
     // a refused folder (a symlink in it, another kind) or a refusal before the start: its
     // checkpoints, if any, are an earlier run's, and freeing space is not the remedy
-    if (!writing || cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return kExitOutput;
+    if (!writing || cli.out_dir.empty() || sph::list_checkpoints(cli.out_dir).empty()) return ended(kExitOutput);
     std::cerr << fmt::format("sphrun: the checkpoints in {} are kept: free space, then go on with --restart\n",
                              sph::checkpoint_dir(cli.out_dir));
-    return kExitOutput;
+    return ended(kExitOutput);
   } catch (const std::filesystem::filesystem_error& e) {  // an output path that cannot be made or written
     std::cerr << fmt::format("sphrun: error: {}: {}\n", e.path1().string(), e.code().message());
-    return kExitOutput;
+    return ended(kExitOutput);
   } catch (const std::exception& e) {
     std::cerr << "sphrun: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return ended(kExitInternal);
   }
 }

@@ -55,12 +55,15 @@ inline int sort_threads(std::size_t n) { return n >= kSortParallelMin ? omp_get_
 
 // Sort particles first..last) by cell on `threads` threads: afterwards cell_of[i - first] is the
 // cell of particle i, the sorted positions start[c]..start[c + 1]) hold cell c, and order[q] is
-// the (absolute) index of the particle at sorted position q.
+// the (absolute) index of the particle at sorted position q. `fixed_origin`, if given, is the
+// grid's origin instead of the box's lower corner (a distributed run: every rank's grid on the
+// same cells; particles below it go to the first cell).
 template <int D>
 void sort_by_cell(const std::array<std::vector<double>, D>& x, std::size_t first, std::size_t last,
                   const std::array<double, D>& inv, std::array<double, D>& origin, std::array<std::int64_t, D>& dims,
                   std::vector<std::uint32_t>& cell_of, std::vector<std::uint32_t>& start,
-                  std::vector<std::uint32_t>& order, CellSortScratch& s, int threads, const char* what) {
+                  std::vector<std::uint32_t>& order, CellSortScratch& s, int threads, const char* what,
+                  const std::array<double, D>* fixed_origin = nullptr) {
   const std::size_t n = last - first;
   const std::size_t req = static_cast<std::size_t>(std::max(1, threads));
   if (s.counters.size() < req - 1) s.counters.resize(req - 1);
@@ -108,6 +111,10 @@ void sort_by_cell(const std::array<std::vector<double>, D>& x, std::size_t first
           mx = std::max(mx, s.box[2 * D * k + D + d]);
         }
         if (n == 0) mn = mx = 0.0;
+        if (fixed_origin) {
+          mn = (*fixed_origin)[d];
+          mx = std::max(mx, mn);
+        }
         origin[d] = mn;
         dims[d] = static_cast<std::int64_t>(std::floor((mx - mn) * inv[d])) + 1;
         total *= static_cast<std::size_t>(dims[d]);

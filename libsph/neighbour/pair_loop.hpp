@@ -148,9 +148,11 @@ class PairLoop {
   static constexpr int kCellSub = 4;  // fluid cells per 2h along x (sorted_cells.hpp)
 
   // Grid the fluid particles [0, n) of x with cells of interaction radius `support` (2h).
-  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double support) {
+  // `fixed_origin`: the grid's origin (a distributed run's, the same on every rank).
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double support,
+             const std::array<double, D>* fixed_origin = nullptr) {
     n_ = n;
-    grid_.build(x, n, support, kCellSub);
+    grid_.build(x, n, support, kCellSub, fixed_origin);
   }
   const SortedCells<D>& grid() const { return grid_; }
   bool parallel() const { return n_ > kParallelMin; }

@@ -31,13 +31,17 @@ class SortedCells {
   // Bucket the particles 0..n) by a counting sort (stable: particles already in order stay
   // in order) on `threads` threads (cell_bucketing.hpp). `cell` is the interaction radius, `sub`
   // the number of cells per radius along x.
-  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub = 1) {
-    build(x, n, cell, sub, sort_threads(n));
+  // `fixed_origin`: the grid's origin (sort_by_cell), else the particles' lower corner.
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub = 1,
+             const std::array<double, D>* fixed_origin = nullptr) {
+    build(x, n, cell, sub, sort_threads(n), fixed_origin);
   }
-  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub, int threads) {
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cell, int sub, int threads,
+             const std::array<double, D>* fixed_origin = nullptr) {
     sub_ = sub;
     for (int d = 0; d < D; ++d) inv_[d] = (d == 0 ? sub : 1) / cell;
-    sort_by_cell<D>(x, 0, n, inv_, origin_, dims_, cell_of_, start_, order_, scratch_, threads, "cell grid");
+    sort_by_cell<D>(x, 0, n, inv_, origin_, dims_, cell_of_, start_, order_, scratch_, threads, "cell grid",
+                    fixed_origin);
     find_moved(n, threads);
   }
 
@@ -54,6 +58,8 @@ class SortedCells {
   const std::vector<std::size_t>& moved_offset() const { return moved_off_; }
 
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
+  const std::array<double, D>& origin() const { return origin_; }
+  const std::array<double, D>& inverse_edge() const { return inv_; }
   std::uint32_t begin(std::size_t c) const { return start_[c]; }
   std::uint32_t end(std::size_t c) const { return start_[c + 1]; }
 

@@ -1,6 +1,7 @@
 // The order of the fluid arrays: the cell sort of every step, and the compaction of an outflow.
 #include <omp.h>
 
+#include "parallel/halo_origin.hpp"
 #include "solver/cell_schedule.hpp"
 #include "solver/simulation.hpp"
 
@@ -11,7 +12,12 @@ void Simulation<D>::sort_particles(bool with_rates) {
   const double t0 = omp_get_wtime();
   auto& P = this->P;
   const std::size_t nf = this->nf;
-  loop_.build(P.x, nf, 2.0 * this->prm.h);
+  if (this->comm) {  // every rank's grid on the same cells (parallel/halo_origin.hpp)
+    const std::array<double, D> o = halo_origin<D>(P.x, nf, this->halo, *this->comm);
+    loop_.build(P.x, nf, 2.0 * this->prm.h, &o);
+  } else {
+    loop_.build(P.x, nf, 2.0 * this->prm.h);
+  }
   const SortedCells<D>& g = loop_.grid();
   if (!g.identity()) {
     // the XSPH output arrays hold nothing from the swap after an XSPH pass to the next pass (the
@@ -50,6 +56,7 @@ void Simulation<D>::sort_particles(bool with_rates) {
       R::reorder(g, buf, P.id, lo, hi, sync);
       R::reorder(g, buf, osc_.prev(), lo, hi, sync);
       R::reorder(g, buf, osc_.streaks(), lo, hi, sync);
+      if (!this->halo.empty()) R::reorder(g, buf, this->halo, lo, hi, sync);
     }
   }
   this->timing.neighbours += omp_get_wtime() - t0;

@@ -11,10 +11,12 @@
 
 #include "io/frame.hpp"
 #include "io/xdmf_index.hpp"
+#include "parallel/slab_exchange.hpp"
 #include "solver/progress.hpp"
 #include "solver/run_options.hpp"
 #include "solver/run_state.hpp"
 #include "solver/simulation.hpp"
+#include "solver/stable_step.hpp"
 
 namespace sph {
 
@@ -79,11 +81,23 @@ struct RunHooks {
 
 // The run from the start, or from `resume` (a state saved by the checkpoint hook, with the
 // solver restored to the same step): the loop then goes on exactly as it would have.
+// `dist`: a distributed run (parallel/slab_exchange.hpp). sim is then this rank's part; after
+// each step the ranks exchange their halos, and root gathers the whole state, which the hooks,
+// frames and every decision read (root's decisions reach the other ranks, whose hooks are empty).
 template <int D>
 RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& hooks = {},
-                   const RunState* resume = nullptr) {
+                   const RunState* resume = nullptr, SlabExchange<D>* dist = nullptr) {
   RunResult res;
-  Progress prog(o.progress);
+  const Comm& comm = sim.comm ? *sim.comm : serial_comm();
+  // the whole state: sim itself on one process, root's gathered copy in a distributed run
+  // (refreshed by gather() after each change of the state)
+  const SolverState<D>* whole = &sim;
+  auto gather = [&] {
+    if (dist) whole = &dist->gather(sim);
+  };
+  gather();
+  const SolverState<D>& g = *whole;  // (gather() keeps the address: dist's copy, or sim)
+  Progress prog(o.progress && comm.root());
   RunState st;
   if (resume) {
     st = *resume;
@@ -98,20 +112,25 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     }
   }
   if (st.phase == RunState::Phase::Damping) sim.use_scheme(TimeScheme::Leapfrog);  // (simulation.hpp)
+  gather();  // (the damping phase's time and viscosity)
   // frames/series.xdmf, the index of the frames (io/xdmf_index.hpp), made at the first frame
   std::optional<XdmfIndex> index;
   auto write = [&]() {
     if (o.out_dir.empty()) return;
+    if (!comm.root()) {
+      ++st.frame_no;
+      return;
+    }
     const double t0 = prog.elapsed();
     const auto dir = std::filesystem::path(o.out_dir) / "frames";
     std::filesystem::create_directories(dir);
     if (!index) index.emplace(dir.string(), st.frame_no, sim.tag_names);
     const std::string name = fmt::format("frame_{:06d}.h5", st.frame_no++);
-    const FrameView view = frame_view(sim, o.fields);
+    const FrameView view = frame_view(g, o.fields);
     write_frame((dir / name).string(), view, o.compression);
     index->add(name, view);
     res.output_s += prog.elapsed() - t0;
-    if (hooks.on_frame && sim.time >= 0) hooks.on_frame(sim);
+    if (hooks.on_frame && sim.time >= 0) hooks.on_frame(g);
   };
   auto finish = [&]() {
     res.damping_time = st.damping_time;
@@ -137,12 +156,12 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   // After a step: a checkpoint when one is due or a stop was asked for; true = stop now.
   double last_checkpoint = prog.elapsed();
   auto between_steps = [&]() {
-    const bool stop = hooks.stop_requested && hooks.stop_requested();
-    const bool due = (o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
-                     (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s);
+    const bool stop = comm.agree(hooks.stop_requested && hooks.stop_requested());
+    const bool due = comm.agree((o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
+                                (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s));
     if ((stop || due) && hooks.checkpoint) {
       const double t0 = prog.elapsed();
-      hooks.checkpoint(sim, st);
+      hooks.checkpoint(g, st);
       res.output_s += prog.elapsed() - t0;
       last_checkpoint = prog.elapsed();
     }
@@ -162,15 +181,17 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     // (Why the acceleration test matters, measured: pipelines/bench/README.md.)
     constexpr double kCheckInterval = 0.01;  // [s]
     auto settled = [&] {
-      if (rms_speed(sim) >= o.damp_vtol) return false;
+      if (comm.agree(rms_speed(g)) >= o.damp_vtol) return false;
       if (o.damp_atol <= 0) return true;
       if (sim.time < st.damp_next_check) return false;
       st.damp_next_check = sim.time + kCheckInterval;
       sim.set_viscosity(st.alpha_normal);
       sim.compute_rates();
-      const double a = max_accel(sim);
+      gather();
+      const double a = comm.agree(max_accel(g));
       sim.set_viscosity(o.damp_alpha);
       sim.compute_rates();
+      gather();
       return a < o.damp_atol;
     };
     while (true) {
@@ -184,22 +205,26 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
         write();
         st.next_out += o.out_interval;
       }
-      const double dt = std::min(sim.stable_dt(), o.damp_max - elapsed + 1e-12);
+      const double dt = std::min(comm.agree(stable_step(g)), o.damp_max - elapsed + 1e-12);
       const double w0 = prog.elapsed();
       sim.step(dt);
       if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
+      if (dist) dist->redistribute(sim);
+      gather();
       ++st.damping_steps;
-      if (auto bad = check_state(sim)) return fail("during the damping phase: " + *bad);
-      if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail("during the damping phase: " + *bad);
-      prog.update("damping", elapsed, o.damp_max, sim.steps, sim.P.size());
+      if (auto bad = comm.agree(check_state(g))) return fail("during the damping phase: " + *bad);
+      if (auto bad = comm.agree(hooks.check ? hooks.check(g) : std::nullopt))
+        return fail("during the damping phase: " + *bad);
+      prog.update("damping", elapsed, o.damp_max, sim.steps, g.P.size());
       if (between_steps()) return finish();
     }
     st.damping_time = sim.time - t0;
     sim.set_viscosity(st.alpha_normal);
     sim.compute_rates();  // rates with the normal viscosity
-    st.damp_end_rms = rms_speed(sim);
-    st.damp_end_accel = max_accel(sim);
+    gather();
+    st.damp_end_rms = comm.agree(rms_speed(g));
+    st.damp_end_accel = comm.agree(max_accel(g));
   }
   if (st.phase == RunState::Phase::Damping) {  // start of the main phase: t = 0
     sim.release_bodies();
@@ -207,6 +232,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     sim.use_scheme(sim.prm.scheme);
     sim.set_time(0.0);
     sim.start_open_boundaries();
+    gather();  // (the time and the gates of the main phase)
     st.phase = RunState::Phase::Main;
     st.main_start_steps = sim.steps;
     st.next_out = 0.0;
@@ -214,10 +240,11 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     st.next_out += o.out_interval;
   }
   while (sim.time < o.t_end - 1e-12) {
-    double dt = sim.stable_dt();
+    double dt = comm.agree(stable_step(g));
     if (sim.time + dt > st.next_out) dt = std::max(st.next_out - sim.time, 1e-12);  // land on output times
     const double w0 = prog.elapsed();
     sim.step(dt);
+    if (dist) dist->redistribute(sim);
     if (!o.absorbers.empty()) absorb<D>(sim, o.absorbers, dt);
     if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
     const auto fed = sim.feed_inflow();
@@ -239,17 +266,18 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
       }));
       st.removed_mass += mass;
     }
-    if (auto bad = check_state(sim)) return fail(*bad);
-    if (auto bad = hooks.check ? hooks.check(sim) : std::nullopt) return fail(*bad);
-    if (hooks.on_step) hooks.on_step(sim);
+    gather();
+    if (auto bad = comm.agree(check_state(g))) return fail(*bad);
+    if (auto bad = comm.agree(hooks.check ? hooks.check(g) : std::nullopt)) return fail(*bad);
+    if (hooks.on_step) hooks.on_step(g);
     if (sim.time >= st.next_out - 1e-12) {
       write();
       st.next_out += o.out_interval;
     }
-    prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size());
+    prog.update("run", sim.time, o.t_end, sim.steps, g.P.size());
     if (between_steps()) return finish();
   }
-  prog.update("run", sim.time, o.t_end, sim.steps, sim.P.size(), true);
+  prog.update("run", sim.time, o.t_end, sim.steps, g.P.size(), true);
   return finish();
 }
 

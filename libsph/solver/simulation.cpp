@@ -9,12 +9,14 @@
 
 #include "body/body_motion.hpp"
 #include "boundary/repulsive_force.hpp"
+#include "solver/stable_step.hpp"
 
 namespace sph {
 
 template <int D>
 Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> walls, SolverParams<D> p,
-                          std::vector<std::string> tags, std::vector<RigidBody<D>> bodies)
+                          std::vector<std::string> tags, std::vector<RigidBody<D>> bodies, const Comm* comm,
+                          std::vector<std::uint8_t> halo)
     : eos_(p.c, p.rho0),
       passes_(rate_passes<D>(p.kernel)),
       boundary_(RepulsiveForce{p.D_rep, p.r0}),
@@ -26,6 +28,8 @@ Simulation<D>::Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> w
   this->tag_names = std::move(tags);
   this->bodies = std::move(bodies);
   this->alpha = p.alpha;
+  this->comm = comm;
+  this->halo = std::move(halo);
   if (p.boundary == BoundaryKind::Dummy) dummy_.enable(2.0 * p.h);
   if (p.mirror.on()) {
     if (p.mirror.axis >= D || p.mirror.axis == up_axis<D>())
@@ -61,33 +65,7 @@ void Simulation<D>::sync_body_walls() {
 
 template <int D>
 double Simulation<D>::stable_dt() const {
-  const auto& prm = this->prm;
-  if (prm.dt_fixed > 0) return prm.dt_fixed;
-  double vmax2 = 0, amax2 = 0;
-  const std::size_t n = this->nf;
-  const auto& P = this->P;
-  const double* const V0 = P.v[0].data(); const double* const V1 = P.v[1].data();
-  const double* const V2 = P.v[D - 1].data();
-  const float* const A0 = this->acc[0].data(); const float* const A1 = this->acc[1].data();
-  const float* const A2 = this->acc[D - 1].data();
-#pragma omp parallel for simd reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    // the sums in the order of the dimensions (the same roundings as a loop over d)
-    double v2 = 0, a2 = 0;
-    v2 += V0[i] * V0[i];
-    a2 += double(A0[i]) * A0[i];
-    v2 += V1[i] * V1[i];
-    a2 += double(A1[i]) * A1[i];
-    if constexpr (D == 3) {
-      v2 += V2[i] * V2[i];
-      a2 += double(A2[i]) * A2[i];
-    }
-    vmax2 = std::max(vmax2, v2);
-    amax2 = std::max(amax2, a2);
-  }
-  const double dt_cfl = prm.cfl * prm.h / (prm.c + std::sqrt(vmax2));
-  const double dt_f = amax2 > 0 ? prm.force_factor * std::sqrt(prm.h / std::sqrt(amax2)) : dt_cfl;
-  return std::min(dt_cfl, dt_f);
+  return stable_step(*this);
 }
 
 template <int D>

@@ -16,6 +16,7 @@
 #include "fluid/linear_eos.hpp"
 #include "neighbour/cell_reorder.hpp"
 #include "neighbour/pair_loop.hpp"
+#include "parallel/fluid_rows.hpp"
 #include "solver/density_oscillation.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/rate_passes.hpp"
@@ -27,8 +28,11 @@ namespace sph {
 template <int D>
 class Simulation : public SolverState<D> {
  public:
+  // comm, halo: a distributed run's ranks and the halo classes of this rank's fluid, in the order
+  // of its fluid in `particles` (parallel/slab_exchange.hpp).
   Simulation(Particles<D> particles, std::vector<AnalyticWall<D>> walls, SolverParams<D> p,
-             std::vector<std::string> tags, std::vector<RigidBody<D>> bodies = {});
+             std::vector<std::string> tags, std::vector<RigidBody<D>> bodies = {}, const Comm* comm = nullptr,
+             std::vector<std::uint8_t> halo = {});
   Simulation(const Simulation&) = delete;  // the boundary models point into the state
   Simulation& operator=(const Simulation&) = delete;
 
@@ -89,6 +93,14 @@ class Simulation : public SolverState<D> {
   // one compute_rates(), which rebuilds what is derived from the particles).
   SolverState<D>& restore_state() { return *this; }
 
+  // A distributed run (parallel/slab_exchange.hpp, fluid_exchange.cpp): the bytes of a fluid
+  // particle's row (every array that follows it), the rows of the fluid particles idx appended to
+  // out, and the fluid replaced by rows (in cell order) with their halo classes, the boundary
+  // particles kept; the grids are rebuilt.
+  std::size_t fluid_row_bytes();
+  void pack_fluid(const std::vector<std::uint32_t>& idx, Bytes& out);
+  void replace_fluid(const std::vector<const std::byte*>& rows, std::vector<std::uint8_t> halo);
+
   // Bytes held by the particle arrays, the rates and the neighbour grids (memory_use.cpp).
   std::size_t memory_bytes() const;
 
@@ -126,15 +138,14 @@ class Simulation : public SolverState<D> {
   // and an insertion extends.
   template <class F>
   void for_each_fluid_array(F&& f) {
-    for (int d = 0; d < D; ++d) {
-      f(this->acc[d]);
-      f(this->xsph[d]);
-      if (!this->dv_prev[d].empty()) f(this->dv_prev[d]);
-    }
-    if (!this->drho_prev.empty()) f(this->drho_prev);
-    f(this->drho);
+    for_each_state_fluid_array(static_cast<SolverState<D>&>(*this), f);
     f(osc_.prev());
     f(osc_.streaks());
+  }
+  // f(a, shared) for every array a row of the fluid exchange carries (parallel/fluid_rows.hpp).
+  template <class F>
+  void for_each_row_array(F&& f) {
+    sph::for_each_row_array(static_cast<SolverState<D>&>(*this), osc_.prev(), osc_.streaks(), f);
   }
   void fluid_first();
   void resize();

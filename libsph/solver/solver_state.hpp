@@ -12,6 +12,7 @@
 #include "body/rigid_body.hpp"
 #include "boundary/analytic_wall.hpp"
 #include "core/particles.hpp"
+#include "parallel/comm.hpp"
 #include "solver/density_oscillation.hpp"
 #include "solver/solver_params.hpp"
 
@@ -53,6 +54,12 @@ struct SolverState {
                                                 // energy of the particles an inflow created [J, J/m in 2D]
   std::int64_t pair_count = 0;                  // fluid-fluid pairs within 2h in the last evaluation (each once per particle)
   PhaseTimes timing;
+  // A distributed run (parallel/slab_exchange.hpp): this rank's fluid holds its own particles and
+  // copies of its neighbours' near its slab (the halo); halo[i] is 0 for its own, 1 for a copy
+  // near enough that the rank computes it exactly through a step, 2 for one farther (empty: a
+  // run on one process, all its own). comm: the ranks (null: one process).
+  std::vector<std::uint8_t> halo;
+  const Comm* comm = nullptr;
 
   bool is_fluid(std::size_t i) const { return P.kind[i] == static_cast<std::uint8_t>(Kind::Fluid); }
   std::size_t fluid_count() const { return nf; }
@@ -73,6 +80,19 @@ struct SolverState {
   double end_vmax2 = 0;  // largest fluid |v|^2 at the end of the last step
   TimeScheme scheme_ = TimeScheme::Leapfrog;
 };
+
+// f(a) for each per-fluid-particle array of the state beside P that follows the particles (the
+// rates, the Verlet scheme's step before when it runs), in a fixed order.
+template <int D, class F>
+void for_each_state_fluid_array(SolverState<D>& s, F&& f) {
+  for (int d = 0; d < D; ++d) {
+    f(s.acc[d]);
+    f(s.xsph[d]);
+    if (!s.dv_prev[d].empty()) f(s.dv_prev[d]);
+  }
+  if (!s.drho_prev.empty()) f(s.drho_prev);
+  f(s.drho);
+}
 
 template <int D>
 double SolverState<D>::step_end_max_speed() const {

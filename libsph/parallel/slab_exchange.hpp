@@ -1,0 +1,271 @@
+#pragma once
+// The slab decomposition of a distributed run (issue 25): the fluid cut along x into one slab
+// per rank on the cells of the fluid grid (every rank's grid on the same cells:
+// halo_origin.hpp), each rank owning the particles of its cells and holding copies of the others'
+// within kWindow = 6 h of its slab (the halo). Through one step a rank then computes exactly every
+// particle within about 4 h of its slab (the XSPH pass reaches 2 h, the momentum pass 2 h more),
+// so the exchange runs once per step, after it: each rank keeps the particles now in its slab
+// (a particle that crossed a cut is already exact in the halo of its new rank: no separate
+// migration), drops its copies and receives fresh ones from their owners. The copies are merged
+// by cell and, within a cell, in their owner's order: each rank's fluid is one process's fluid
+// order restricted to its particles, so every pair sum is taken in the same order and a run on
+// any number of ranks gives the same bits as on one.
+// Load balance: after each step the cuts move by at most one cell (a quarter of 2 h, so that
+// the cells a rank takes over were exact) towards the particle count's quantiles.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "parallel/comm.hpp"
+#include "parallel/gathered_state.hpp"
+#include "parallel/halo_origin.hpp"
+#include "solver/simulation.hpp"
+
+namespace sph {
+
+template <int D>
+class SlabExchange {
+ public:
+  static constexpr double kWindow = 6.0, kNear = 3.0;  // halo and exact reach, in h
+
+  SlabExchange(const Comm& comm, double h)
+      : comm_(comm),
+        inv_(static_cast<double>(PairLoop<D>::kCellSub) / (2.0 * h)),
+        window_(static_cast<std::int64_t>(std::ceil(kWindow * h * inv_))),
+        near_(static_cast<std::int64_t>(std::floor(kNear * h * inv_))),
+        cut_x_(static_cast<std::size_t>(std::max(comm.size() - 1, 0))) {
+    for (int d = 0; d < D; ++d) inv_d_[d] = static_cast<double>(d == 0 ? PairLoop<D>::kCellSub : 1) / (2.0 * h);
+  }
+
+  // The start (every rank holds the whole case): this rank's particles, its halo copies and every
+  // boundary particle, in the case's order; halo: the classes of its fluid, in that order.
+  Particles<D> split(const Particles<D>& all, std::vector<std::uint8_t>& halo) {
+    std::vector<std::uint32_t> fluid;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) fluid.push_back(static_cast<std::uint32_t>(i));
+    std::array<double, D> o;
+    o.fill(std::numeric_limits<double>::max());
+    for (auto i : fluid)
+      for (int d = 0; d < D; ++d) o[d] = std::min(o[d], all.x[d][i]);
+    std::vector<std::int64_t> k(fluid.size());
+    for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell_x(all.x[0][fluid[q]], o[0]);
+    const std::vector<std::int64_t> hist = histogram(k, nullptr);
+    const std::vector<std::int64_t> cuts = ideal_cuts(hist);
+    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
+    const auto [lo, hi] = slab(comm_.rank(), cuts);
+    std::vector<std::uint32_t> keep;
+    halo.clear();
+    for (std::size_t q = 0; q < fluid.size(); ++q) {
+      const int c = halo_class(k[q], lo, hi);
+      if (c < 3) {
+        keep.push_back(fluid[q]);
+        halo.push_back(static_cast<std::uint8_t>(c));
+      }
+    }
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all.kind[i] != static_cast<std::uint8_t>(Kind::Fluid)) keep.push_back(static_cast<std::uint32_t>(i));
+    Particles<D> mine = all;
+    mine.permute(keep);
+    return mine;
+  }
+
+  // After a step: the cuts balanced, this rank's particles kept, fresh copies from their owners.
+  void redistribute(Simulation<D>& sim) {
+    const std::size_t n = sim.fluid_count();
+    const auto& P = sim.P;
+    const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
+    std::vector<std::int64_t> k(n);
+    for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
+    const std::vector<std::int64_t> cuts = balanced_cuts(k, sim.halo, o[0]);
+    const int me = comm_.rank(), R = comm_.size();
+    const auto [lo, hi] = slab(me, cuts);
+    std::vector<std::uint32_t> own;
+    for (std::size_t i = 0; i < n; ++i)
+      if (k[i] >= lo && k[i] < hi) {
+        if (sim.halo[i] > 1)
+          throw std::runtime_error(fmt::format("particle {} moved more than {} h in one step: beyond what rank {} holds "
+                                               "exactly", P.id[i], kWindow - kNear, me));
+        own.push_back(static_cast<std::uint32_t>(i));
+      }
+    std::vector<Bytes> to(static_cast<std::size_t>(R));
+    for (int q = 0; q < R; ++q) {
+      if (q == me) continue;
+      const auto [qlo, qhi] = slab(q, cuts);
+      std::vector<std::uint32_t> idx;
+      for (auto i : own)
+        if (k[i] >= qlo - window_ && k[i] < qhi + window_) idx.push_back(i);
+      to[q] = message(sim, idx, o);
+    }
+    Bytes mine = message(sim, own, o);
+    std::vector<Bytes> from = comm_.exchange(std::move(to));
+    from[me] = std::move(mine);
+    const std::size_t row = sim.fluid_row_bytes();
+    std::vector<Entry> all = entries(from, row);
+    std::vector<const std::byte*> rows(all.size());
+    std::vector<std::uint8_t> halo(all.size());
+    for (std::size_t q = 0; q < all.size(); ++q) {
+      rows[q] = all[q].row;
+      halo[q] = all[q].rank == me ? 0 : static_cast<std::uint8_t>(halo_class(all[q].kx, lo, hi));
+    }
+    sim.replace_fluid(rows, std::move(halo));
+  }
+
+  // Root: the whole state, its fluid in one process's order (every rank takes part).
+  const SolverState<D>& gather(Simulation<D>& sim) {
+    const std::size_t n = sim.fluid_count();
+    const std::array<double, D> o = halo_origin<D>(sim.P.x, n, sim.halo, comm_);
+    std::vector<std::uint32_t> own;
+    for (std::size_t i = 0; i < n; ++i)
+      if (sim.halo.empty() || sim.halo[i] == 0) own.push_back(static_cast<std::uint32_t>(i));
+    std::vector<Bytes> from = comm_.gather(message(sim, own, o));
+    if (comm_.root()) {
+      gathered_buf_ = std::move(from);
+      const std::vector<Entry> all = entries(gathered_buf_, sim.fluid_row_bytes());
+      std::vector<const std::byte*> rows(all.size());
+      for (std::size_t q = 0; q < all.size(); ++q) rows[q] = all[q].row;
+      gathered_.assign(sim, rows);
+    }
+    return gathered_;
+  }
+
+  // The cuts, for the run's log.
+  std::string describe() const {
+    std::string s = fmt::format("{} ranks, slabs along x, halo {} h", comm_.size(), kWindow);
+    if (!cut_x_.empty()) s += fmt::format(", cuts at x = {:.4f}", fmt::join(cut_x_, ", "));
+    return s;
+  }
+  const std::vector<double>& cuts() const { return cut_x_; }
+
+ private:
+  struct Entry {
+    std::uint64_t cell;
+    std::uint32_t index;  // in its owner's fluid
+    int rank;
+    std::int64_t kx;
+    const std::byte* row;
+  };
+
+  std::int64_t cell_x(double x, double o) const { return std::max<std::int64_t>(0, static_cast<std::int64_t>((x - o) * inv_)); }
+  std::uint64_t cell_key(const Particles<D>& P, std::size_t i, const std::array<double, D>& o) const {
+    std::uint64_t key = 0;
+    for (int d = D - 1; d >= 0; --d) {
+      const auto c = static_cast<std::uint64_t>(std::max<std::int64_t>(0, static_cast<std::int64_t>((P.x[d][i] - o[d]) * inv_d_[d])));
+      key = (key << 21) | std::min<std::uint64_t>(c, (1u << 21) - 1);
+    }
+    return key;
+  }
+
+  // [lo, hi) of rank r's cells along x.
+  std::array<std::int64_t, 2> slab(int r, const std::vector<std::int64_t>& cuts) const {
+    const std::int64_t lo = r == 0 ? std::numeric_limits<std::int64_t>::min() / 2 : cuts[r - 1];
+    const std::int64_t hi = r == comm_.size() - 1 ? std::numeric_limits<std::int64_t>::max() / 2 : cuts[r];
+    return {lo, hi};
+  }
+  // 0 in the slab, 1 within kNear h of it, 2 within the halo, 3 beyond.
+  int halo_class(std::int64_t k, std::int64_t lo, std::int64_t hi) const {
+    const std::int64_t d = k < lo ? lo - k : (k >= hi ? k - hi + 1 : 0);
+    return d == 0 ? 0 : d <= near_ ? 1 : d <= window_ ? 2 : 3;
+  }
+
+  // The particles per cell along x over all ranks (weights: the particles this rank counts).
+  std::vector<std::int64_t> histogram(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>* halo) const {
+    double top = 0;
+    for (std::size_t i = 0; i < k.size(); ++i)
+      if (!halo || (*halo)[i] == 0) top = std::max(top, static_cast<double>(k[i]));
+    if (halo) top = comm_.max(top);
+    std::vector<std::int64_t> h(static_cast<std::size_t>(top) + 1, 0);
+    for (std::size_t i = 0; i < k.size(); ++i)
+      if (!halo || (*halo)[i] == 0) ++h[static_cast<std::size_t>(k[i])];
+    if (halo) comm_.sum(h.data(), h.size());
+    return h;
+  }
+  // The cells at which the cumulative count reaches r / R of the particles.
+  std::vector<std::int64_t> ideal_cuts(const std::vector<std::int64_t>& h) const {
+    const int R = comm_.size();
+    std::vector<std::int64_t> cuts(static_cast<std::size_t>(std::max(R - 1, 0)));
+    const std::int64_t total = std::accumulate(h.begin(), h.end(), std::int64_t{0});
+    std::int64_t cum = 0;
+    std::size_t c = 0;
+    for (int r = 1; r < R; ++r) {
+      const std::int64_t target = total * r / R;
+      while (c < h.size() && cum + h[c] <= target) cum += h[c++];
+      cuts[r - 1] = static_cast<std::int64_t>(c);
+    }
+    return cuts;
+  }
+  // The cuts of the last step on the current cells, each moved one cell at most towards the
+  // quantiles, kept increasing.
+  std::vector<std::int64_t> balanced_cuts(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>& halo,
+                                          double o0) {
+    const std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo));
+    std::vector<std::int64_t> cuts(ideal.size());
+    for (std::size_t r = 0; r < cuts.size(); ++r) {
+      const auto old = static_cast<std::int64_t>(std::llround((cut_x_[r] - o0) * inv_));
+      cuts[r] = old + std::clamp<std::int64_t>(ideal[r] - old, -1, 1);
+      if (r > 0) cuts[r] = std::max(cuts[r], cuts[r - 1] + 1);
+      cut_x_[r] = o0 + static_cast<double>(cuts[r]) / inv_;
+    }
+    return cuts;
+  }
+
+  // A message: the count, then per particle its cell key (its cell along x in the low bits) and
+  // its index in the sender's fluid, then the rows.
+  static constexpr std::size_t kHead = 12;
+  Bytes message(Simulation<D>& sim, const std::vector<std::uint32_t>& idx, const std::array<double, D>& o) {
+    const std::size_t m = idx.size();
+    Bytes b(8 + m * kHead);
+    const std::uint64_t count = m;
+    std::memcpy(b.data(), &count, 8);
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::uint64_t key = cell_key(sim.P, idx[q], o);
+      std::memcpy(b.data() + 8 + kHead * q, &key, 8);
+      std::memcpy(b.data() + 16 + kHead * q, &idx[q], 4);
+    }
+    sim.pack_fluid(idx, b);
+    return b;
+  }
+  // Every message's particles, merged by cell and within a cell by their owner's order.
+  std::vector<Entry> entries(const std::vector<Bytes>& from, std::size_t row) const {
+    std::vector<Entry> all;
+    for (int r = 0; r < static_cast<int>(from.size()); ++r) {
+      const Bytes& b = from[r];
+      if (b.empty()) continue;
+      std::uint64_t m;
+      std::memcpy(&m, b.data(), 8);
+      const std::byte* rows = b.data() + 8 + kHead * m;
+      for (std::uint64_t q = 0; q < m; ++q) {
+        Entry e;
+        std::memcpy(&e.cell, b.data() + 8 + kHead * q, 8);
+        std::memcpy(&e.index, b.data() + 16 + kHead * q, 4);
+        e.kx = static_cast<std::int64_t>(e.cell & ((1u << 21) - 1));
+        e.rank = r;
+        e.row = rows + row * q;
+        all.push_back(e);
+      }
+    }
+    std::sort(all.begin(), all.end(), [](const Entry& a, const Entry& b) {
+      return a.cell != b.cell ? a.cell < b.cell : a.index < b.index;
+    });
+    return all;
+  }
+
+  const Comm& comm_;
+  double inv_;                    // cells per metre along x (the fluid grid's)
+  std::array<double, D> inv_d_{};
+  std::int64_t window_, near_;    // the halo and the exact reach, in cells along x
+  std::vector<double> cut_x_;     // the cuts, as positions (the cells move with the grid's origin)
+  std::vector<Bytes> gathered_buf_;
+  GatheredState<D> gathered_;
+};
+
+}  // namespace sph

@@ -1,0 +1,142 @@
+// A distributed run (parallel/slab_exchange.hpp) gives the same state, bit for bit, as one
+// process: run under mpiexec on 2 and 3 ranks (CTest), each case is run once on root alone and
+// once on all ranks, and root compares its gathered state with its own run's.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "../validation/case_runner.hpp"
+#include "parallel/distributable.hpp"
+#include "parallel/mpi_comm.hpp"
+#include "parallel/slab_exchange.hpp"
+#include "solver/stable_step.hpp"
+
+namespace {
+
+const sph::MpiComm& world() {
+  static const sph::MpiComm c;
+  return c;
+}
+
+sph::CaseInput case_input(const std::string& file, const std::vector<std::string>& overrides) {
+  sph::CaseInput in = sph::parse_case_file(std::string(SPH_SOURCE_DIR) + "/" + file, sph::case_schema());
+  for (const auto& o : overrides) sph::apply_override(in, sph::case_schema(), o);
+  return in;
+}
+
+// The case on all ranks: its slabs, the solver of this rank's, and the exchange.
+template <int D>
+struct Distributed {
+  sph::CaseData<D> data;
+  std::unique_ptr<sph::SlabExchange<D>> ex;
+  std::unique_ptr<sph::Simulation<D>> sim;
+  explicit Distributed(const sph::CaseInput& in) : data(sph::build_case<D>(in)) {
+    const auto prm = sph::solver_params<D>(in, data);
+    ex = std::make_unique<sph::SlabExchange<D>>(world(), prm.h);
+    std::vector<std::uint8_t> halo;
+    sph::Particles<D> mine = ex->split(data.particles, halo);
+    sim = std::make_unique<sph::Simulation<D>>(std::move(mine), data.walls, prm, data.tags, data.bodies, &world(),
+                                               std::move(halo));
+  }
+};
+
+// Root's gathered fluid against one process's, array by array.
+template <int D>
+void expect_same(const sph::SolverState<D>& one, const sph::SolverState<D>& all, const std::string& what) {
+  const auto &a = one.P, &b = all.P;
+  ASSERT_EQ(one.fluid_count(), all.fluid_count()) << what;
+  ASSERT_EQ(a.size(), b.size()) << what;
+  EXPECT_EQ(one.time, all.time) << what;
+  EXPECT_EQ(one.steps, all.steps) << what;
+  EXPECT_EQ(a.id, b.id) << what << ": the fluid's order";
+  for (int d = 0; d < D; ++d) {
+    EXPECT_EQ(a.x[d], b.x[d]) << what << ", x" << d;
+    EXPECT_EQ(a.v[d], b.v[d]) << what << ", v" << d;
+    EXPECT_EQ(one.acc[d], all.acc[d]) << what << ", acc" << d;
+  }
+  EXPECT_EQ(a.rho, b.rho) << what;
+  // (not drho: the step's cell sort leaves it behind, unread until the next pass rewrites it)
+}
+
+// `steps` steps of the solver, on root alone and on all ranks.
+template <int D>
+void same_steps(const std::string& file, const std::vector<std::string>& overrides, int steps) {
+  const sph::CaseInput in = case_input(file, overrides);
+  std::unique_ptr<sph::test::CaseRun<D>> one;
+  if (world().root()) {
+    one = std::make_unique<sph::test::CaseRun<D>>(in);
+    for (int k = 0; k < steps; ++k) one->sim->step(one->sim->stable_dt());
+  }
+  Distributed<D> all(in);
+  const sph::SolverState<D>* g = &all.ex->gather(*all.sim);
+  for (int k = 0; k < steps; ++k) {
+    all.sim->step(world().agree(sph::stable_step(*g)));
+    all.ex->redistribute(*all.sim);
+    g = &all.ex->gather(*all.sim);
+  }
+  if (world().root()) expect_same<D>(*one->sim, *g, file + " on " + std::to_string(world().size()) + " ranks");
+}
+
+// A whole run (damping phase, main phase) through the runner, on root alone and on all ranks.
+template <int D>
+void same_run(const std::string& file, const std::vector<std::string>& overrides) {
+  const sph::CaseInput in = case_input(file, overrides);
+  std::unique_ptr<sph::test::CaseRun<D>> one;
+  sph::RunResult r1;
+  if (world().root()) {
+    one = std::make_unique<sph::test::CaseRun<D>>(in);
+    r1 = sph::run_case(*one->sim, one->opt);
+  }
+  Distributed<D> all(in);
+  sph::RunOptions opt = sph::run_options(in);
+  opt.progress = false;
+  const sph::RunResult r = sph::run_case(*all.sim, opt, {}, nullptr, all.ex.get());
+  EXPECT_TRUE(r.ok) << r.error;
+  if (world().root()) {
+    EXPECT_EQ(r1.damping_steps, r.damping_steps);
+    EXPECT_EQ(r1.steps, r.steps);
+    expect_same<D>(*one->sim, all.ex->gather(*all.sim), file + " run on " + std::to_string(world().size()) + " ranks");
+  } else {
+    all.ex->gather(*all.sim);
+  }
+}
+
+}  // namespace
+
+// 2D: the dam break of pipelines/dambreak (800 fluid particles, analytic walls), 400 steps
+TEST(SlabExchange, DamBreak2DSameStateAsOneProcess) {
+  same_steps<2>("pipelines/dambreak/dambreak2d.toml", {"resolution.h=0.005"}, 400);
+}
+// 3D: the bench dam break at its coarsest (23 k fluid particles), 60 steps
+TEST(SlabExchange, DamBreak3DSameStateAsOneProcess) {
+  same_steps<3>("pipelines/bench/dambreak3d.toml", {"resolution.h=0.01143"}, 60);
+}
+// the runner: a jittered 2D still-water tank's damping phase (velocity relaxation) and 0.05 s after it
+TEST(SlabExchange, StillWaterRunSameStateAsOneProcess) {
+  same_run<2>("pipelines/stillwater/still2d_settled.toml", {"damping.max_time=0.3", "time.end=0.05"});
+}
+// what is not distributed yet is refused, naming it
+TEST(SlabExchange, BodiesRefusedNamingTheKey) {
+  const sph::CaseInput in = case_input("pipelines/solitary/solitary.toml", {"resolution.h=0.02"});
+  const sph::CaseData<2> data = sph::build_case<2>(in);
+  try {
+    sph::check_distributable<2>(in, data, sph::run_options(in), false, world().size());
+    FAIL() << "a case with a falling block was accepted";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("[[body]]"), std::string::npos) << e.what();
+  }
+}
+
+int main(int argc, char** argv) {
+  sph::MpiSession mpi(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  if (!world().root()) {  // one report: root's
+    auto& l = ::testing::UnitTest::GetInstance()->listeners();
+    delete l.Release(l.default_result_printer());
+  }
+  const int failed = RUN_ALL_TESTS();
+  // every rank's verdict (a failure on another rank shows in root's exit status)
+  std::int64_t f = failed != 0;
+  world().sum(&f, 1);
+  return f != 0;
+}
