@@ -140,6 +140,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   sph::install_stop_handlers();
   sph::StabilityGuard<D> guard;  // growing oscillation, energy (stability_guard.hpp)
   hooks.check = [&](const sph::SolverState<D>& s) { return guard.check(s); };
+  hooks.wants_state = [&](const sph::SolverState<D>& s) { return guard.wants_state(s) || series.wants_state(s); };
   // the thread count: fixed by -t or OMP_NUM_THREADS, else chosen by timing (thread_chooser.hpp)
   sph::ThreadChooser chooser(omp_get_max_threads(), cli.threads > 0 || std::getenv("OMP_NUM_THREADS"));
   if (chooser.adaptive()) {

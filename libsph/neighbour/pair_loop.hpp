@@ -7,8 +7,9 @@
 //   the filter      NeighbourFilter per thread: candidates filtered by distance on the pass's
 //                   SIMD path (simd_path_of), then run kLanes at a time
 //   the SIMD lanes  per-particle sums kept in lane arrays (one horizontal sum per particle)
-//   chunk sums      per chunk of cells and group, added in chunk order: the same bits on any
-//                   number of threads
+//   group sums      each particle's terms per group (finish() into a zeroed scratch), then added
+//                   exactly (core/exact_sum.hpp): the same bits on any number of threads and
+//                   ranks; a distributed run's halo copies are not counted (count_only())
 // A pass P provides:
 //   static constexpr int kSums;                    lane sums per particle
 //   Own own(i) const;                              what the pass needs of i
@@ -31,6 +32,7 @@
 
 #include <omp.h>
 
+#include "core/exact_sum.hpp"
 #include "core/parallel_min.hpp"
 #include "core/vec.hpp"
 #include "neighbour/neighbour_filter.hpp"
@@ -155,6 +157,10 @@ class PairLoop {
     grid_.build(x, n, support, kCellSub, fixed_origin);
   }
   const SortedCells<D>& grid() const { return grid_; }
+  // A distributed run: the group sums count the particles i with halo[i] == 0 only (null: all).
+  void count_only(const std::uint8_t* halo) { halo_ = halo; }
+  // The last run's group sums, exact (core/exact_sum.hpp): a distributed run adds the ranks'.
+  const std::vector<ExactVec<D>>& exact_group_sums() const { return exact_; }
   bool parallel() const { return n_ > kParallelMin; }
 
   // Runs pass p over the fluid (coordinates X, radius^2 r2max); `groups` per-group sums per chunk
@@ -184,7 +190,7 @@ class PairLoop {
   const MirrorPlane<D>* mirror() const { return mirror_; }
 
   std::size_t memory_bytes() const {
-    return grid_.memory_bytes() + chunk_sums_.capacity() * sizeof(Vec<D>);
+    return grid_.memory_bytes() + (chunk_sums_.capacity() + exact_.capacity()) * sizeof(ExactVec<D>);
   }
 
  private:
@@ -206,8 +212,9 @@ class PairLoop {
                          std::size_t groups, std::vector<Vec<D>>* group_sums, bool other_set, CellRows& cell_rows,
                          Rows& rows_of) {
     prepare();
-    chunk_sums_.assign(schedule_.chunks() * groups, Vec<D>::Zero());
-    Vec<D>* const CS = chunk_sums_.data();
+    chunk_sums_.assign(schedule_.chunks() * groups, ExactVec<D>{});
+    ExactVec<D>* const CS = chunk_sums_.data();
+    const std::uint8_t* const halo = halo_;
     std::int64_t pairs = 0;
     const double* const X0 = X[0];
     const double* const X1 = X[1];
@@ -216,8 +223,9 @@ class PairLoop {
     {
       NeighbourFilter<D>& near = filters_[static_cast<std::size_t>(omp_get_thread_num())];
       const double* const XX[3] = {X0, X1, X2};
+      std::vector<Vec<D>> mine(groups, Vec<D>::Zero());  // this particle's terms per group
       schedule_.run([&](std::size_t c0, std::size_t c1, std::size_t k) {
-        Vec<D>* const local = CS + k * groups;
+        ExactVec<D>* const local = CS + k * groups;
         for (std::size_t c = c0; c < c1; ++c) {
           const std::uint32_t b = grid_.begin(c), e = grid_.end(c);
           if (b == e) continue;
@@ -225,15 +233,22 @@ class PairLoop {
           for (std::uint32_t i = b; i < e; ++i) {
             const double xi[3] = {X0[i], X1[i], X2[i]};
             pairs += static_cast<std::int64_t>(
-                evaluate_particle<D>(p, near, rows_of(crow, xi), XX, r2max, i, local, other_set, ghosts));
+                evaluate_particle<D>(p, near, rows_of(crow, xi), XX, r2max, i, mine.data(), other_set, ghosts));
+            for (std::size_t t = 0; t < groups; ++t)
+              if (mine[t] != Vec<D>::Zero()) {
+                if (!halo || !halo[i]) local[t].add(mine[t]);
+                mine[t].setZero();
+              }
           }
         }
       });
     }
     if (group_sums) {
-      group_sums->assign(groups, Vec<D>::Zero());
+      exact_.assign(groups, ExactVec<D>{});
       for (std::size_t k = 0; k < schedule_.chunks(); ++k)
-        for (std::size_t t = 0; t < groups; ++t) (*group_sums)[t] += CS[k * groups + t];
+        for (std::size_t t = 0; t < groups; ++t) exact_[t].add(CS[k * groups + t]);
+      group_sums->resize(groups);
+      for (std::size_t t = 0; t < groups; ++t) (*group_sums)[t] = exact_[t].value();
     }
     return pairs;
   }
@@ -255,7 +270,8 @@ class PairLoop {
   SortedCells<D> grid_;
   std::vector<NeighbourFilter<D>> filters_;
   CellSchedule schedule_;
-  std::vector<Vec<D>> chunk_sums_;
+  std::vector<ExactVec<D>> chunk_sums_, exact_;
+  const std::uint8_t* halo_ = nullptr;
 };
 
 }  // namespace sph

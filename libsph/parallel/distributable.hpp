@@ -1,13 +1,17 @@
 #pragma once
 // What a distributed run (several MPI ranks) supports so far, checked before it starts: a case
 // with what it does not is refused naming the key, so that no run gives a wrong answer. The
-// slab exchange (slab_exchange.hpp) carries the fluid; bodies, open boundaries, outflows,
-// absorbers, symmetry planes, dummy walls and the group forces of force monitors still need
-// their sums across ranks.
+// slab exchange (slab_exchange.hpp) carries the fluid, the group forces (eq. 8) are summed over
+// the ranks (group_sums.hpp), every rank moves the bodies alike; an outflow removes each rank's
+// particles and copies alike (its ledger counts the own ones); a symmetry plane's ghosts are of
+// the particles near it, which the halo holds. Hinged bodies (their moment), open boundaries and
+// absorbers (the particles an inflow creates, the absorber's damping), and dummy walls (their own
+// passes over the fluid) are not distributed yet.
 #include <string>
 
 #include <fmt/format.h>
 
+#include "body/body_motion.hpp"
 #include "io/case_file.hpp"
 #include "params/case_input.hpp"
 #include "params/input_error.hpp"
@@ -23,14 +27,11 @@ void check_distributable(const CaseInput& in, const CaseData<D>& cd, const RunOp
                                  "(without mpiexec)", cd.source_file, what, ranks));
   };
   if (restart) refuse("--restart");
-  if (!cd.bodies.empty()) refuse("a [[body]] (rigid or prescribed motion)");
-  if (!opt.outflow.empty()) refuse("an [[outflow]]");
+  for (const auto& b : cd.bodies)
+    if (b.motion && b.motion->hinge()) refuse(fmt::format("[[body]] '{}' with a hinged motion", b.name));
   if (!opt.absorbers.empty()) refuse("an [[absorber]]");
   if (!in.list("inflow").empty()) refuse("an [[inflow]]");
-  for (const ParamSet& m : in.list("monitor"))
-    if (m.str("type") == "force") refuse(fmt::format("[[monitor]] '{}' of type = \"force\"", m.str("name")));
   const SolverParams<D> p = solver_params<D>(in, cd);
-  if (p.mirror.on()) refuse("domain.symmetry_axis (a symmetry plane)");
   if (p.boundary == BoundaryKind::Dummy) refuse("physics.boundary = \"dummy\"");
   if (!p.open.empty()) refuse("an open boundary");
 }

@@ -21,20 +21,8 @@ class GatheredState : public SolverState<D> {
   // The scalars, rules and boundary particles of `local` (root's own state), and the fluid from
   // `rows` (in the order of one process).
   void assign(const SolverState<D>& local, const std::vector<const std::byte*>& rows) {
+    assign_scalars(local);
     SolverState<D>& s = *this;
-    s.walls = local.walls;
-    s.prm = local.prm;
-    s.tag_names = local.tag_names;
-    s.bodies = local.bodies;
-    s.time = local.time;
-    s.steps = local.steps;
-    s.alpha = local.alpha;
-    s.verlet_fresh = local.verlet_fresh;
-    s.tag_force = local.tag_force;
-    s.open_work = local.open_work;
-    s.pair_count = local.pair_count;
-    s.timing = local.timing;
-    this->scheme_ = local.scheme();
     for (int d = 0; d < D; ++d) {  // the Verlet scheme's arrays exist where root's do
       s.dv_prev[d].assign(local.dv_prev[d].empty() ? 0 : 1, 0.0f);
     }
@@ -62,8 +50,33 @@ class GatheredState : public SolverState<D> {
     summarise();
   }
 
+  // A step after which no observer reads the particles: the scalars of `local` and the fluid's
+  // reductions over all ranks (the particles stay those of the last assign()).
+  void assign_scalars(const SolverState<D>& local, const OscillationStep& osc, double vmax2) {
+    assign_scalars(local);
+    this->osc_step = osc;
+    this->end_vmax2 = vmax2;
+  }
+
  private:
   DensityOscillation osc_;
+
+  void assign_scalars(const SolverState<D>& local) {
+    SolverState<D>& s = *this;
+    s.walls = local.walls;
+    s.prm = local.prm;
+    s.tag_names = local.tag_names;
+    s.bodies = local.bodies;
+    s.time = local.time;
+    s.steps = local.steps;
+    s.alpha = local.alpha;
+    s.verlet_fresh = local.verlet_fresh;
+    s.tag_force = local.tag_force;
+    s.open_work = local.open_work;
+    s.pair_count = local.pair_count;
+    s.timing = local.timing;
+    this->scheme_ = local.scheme();
+  }
 
   // Pointers to the boundary part of each of local's arrays, in the rows' visiting order.
   template <class P0, class S0>

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@
 #include "parallel/gathered_state.hpp"
 #include "parallel/halo_origin.hpp"
 #include "solver/simulation.hpp"
+#include "solver/stable_step.hpp"
+#include "solver/state_check.hpp"
 
 namespace sph {
 
@@ -106,18 +109,21 @@ class SlabExchange {
         if (k[i] >= qlo - window_ && k[i] < qhi + window_) idx.push_back(i);
       to[q] = message(sim, idx, o);
     }
-    Bytes mine = message(sim, own, o);
+    // this rank's own particles stay where they are (keys only, no rows): merged with the copies
+    to[me] = keys(sim, own, o);
     std::vector<Bytes> from = comm_.exchange(std::move(to));
-    from[me] = std::move(mine);
     const std::size_t row = sim.fluid_row_bytes();
-    std::vector<Entry> all = entries(from, row);
+    std::vector<Entry> all = entries(from, row, me);
     std::vector<const std::byte*> rows(all.size());
+    std::vector<std::uint32_t> keep(all.size());
     std::vector<std::uint8_t> halo(all.size());
     for (std::size_t q = 0; q < all.size(); ++q) {
-      rows[q] = all[q].row;
-      halo[q] = all[q].rank == me ? 0 : static_cast<std::uint8_t>(halo_class(all[q].kx, lo, hi));
+      const bool mine = all[q].rank == me;
+      rows[q] = mine ? nullptr : all[q].row;
+      keep[q] = mine ? all[q].index : 0;
+      halo[q] = mine ? 0 : static_cast<std::uint8_t>(halo_class(all[q].kx, lo, hi));
     }
-    sim.replace_fluid(rows, std::move(halo));
+    sim.replace_fluid(keep, rows, std::move(halo));
   }
 
   // Root: the whole state, its fluid in one process's order (every rank takes part).
@@ -135,6 +141,82 @@ class SlabExchange {
       for (std::size_t q = 0; q < all.size(); ++q) rows[q] = all[q].row;
       gathered_.assign(sim, rows);
     }
+    return gathered_;
+  }
+
+  // The step size of all ranks' fluid (the maxima of their own particles: exact in any order).
+  double stable_step(const Simulation<D>& sim) const {
+    if (sim.prm.dt_fixed > 0) return sim.prm.dt_fixed;
+    StepMaxima m = step_maxima(sim);
+    comm_.max(&m.v2, 1);
+    comm_.max(&m.a2, 1);
+    return stable_step_of(sim.prm, m);
+  }
+
+  // The solver's check of every rank's own particles (state_check.hpp): the first rank's
+  // complaint, on every rank.
+  std::optional<std::string> check(const Simulation<D>& sim) const {
+    const std::optional<std::string> mine = check_state(sim);
+    Bytes b;
+    for (char c : mine.value_or("")) b.push_back(static_cast<std::byte>(c));
+    std::optional<std::string> first;
+    for (const Bytes& m : comm_.gather(std::move(b)))
+      if (!first && !m.empty()) first = std::string(reinterpret_cast<const char*>(m.data()), m.size());
+    return comm_.agree(first);
+  }
+
+  // Root: the state's scalars after a step whose observers read no particles, with the fluid's
+  // reductions over all ranks (the largest speed; the oscillation record, its loud particle the
+  // first in one process's order); the particles stay those of the last gather().
+  const SolverState<D>& refresh(const Simulation<D>& sim) {
+    const std::size_t n = sim.fluid_count();
+    const auto& P = sim.P;
+    const DensityOscillation& rec = sim.oscillation_record();
+    const float loud = static_cast<float>(DensityOscillation::kLoudFraction * sim.prm.rho0);
+    double red[3] = {0.0, 0.0, -1.0};  // largest |v|^2, longest streak, longest loud streak
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sim.halo[i]) continue;
+      double v2 = 0;
+      for (int d = 0; d < D; ++d) v2 += P.v[d][i] * P.v[d][i];
+      red[0] = std::max(red[0], v2);
+      const int k = rec.streak(i);
+      red[1] = std::max(red[1], static_cast<double>(k));
+      if (std::abs(rec.last_change(i)) > loud) red[2] = std::max(red[2], static_cast<double>(k));
+    }
+    comm_.max(red, 3);
+    OscillationStep osc{static_cast<int>(red[1]), static_cast<int>(red[2]), -1, 0.0};
+    if (osc.loud_streak >= 0) {  // each rank's first such particle; the first of them by cell and owner's order
+      const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
+      Bytes b;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!sim.halo[i] && rec.streak(i) == osc.loud_streak && std::abs(rec.last_change(i)) > loud) {
+          const std::uint64_t key = cell_key(P, i, o);
+          const auto idx = static_cast<std::uint32_t>(i);
+          const double change = rec.last_change(i);
+          b.resize(28);
+          std::memcpy(b.data(), &key, 8);
+          std::memcpy(b.data() + 8, &idx, 4);
+          std::memcpy(b.data() + 12, &P.id[i], 8);
+          std::memcpy(b.data() + 20, &change, 8);
+          break;
+        }
+      std::uint64_t best_key = ~std::uint64_t{0};
+      std::uint32_t best_idx = ~std::uint32_t{0};
+      for (const Bytes& m : comm_.gather(std::move(b))) {
+        if (m.empty()) continue;
+        std::uint64_t key;
+        std::uint32_t idx;
+        std::memcpy(&key, m.data(), 8);
+        std::memcpy(&idx, m.data() + 8, 4);
+        if (key < best_key || (key == best_key && idx < best_idx)) {
+          best_key = key;
+          best_idx = idx;
+          std::memcpy(&osc.loud_id, m.data() + 12, 8);
+          std::memcpy(&osc.loud_change, m.data() + 20, 8);
+        }
+      }
+    }
+    if (comm_.root()) gathered_.assign_scalars(sim, osc, red[0]);
     return gathered_;
   }
 
@@ -222,6 +304,12 @@ class SlabExchange {
   // its index in the sender's fluid, then the rows.
   static constexpr std::size_t kHead = 12;
   Bytes message(Simulation<D>& sim, const std::vector<std::uint32_t>& idx, const std::array<double, D>& o) {
+    Bytes b = keys(sim, idx, o);
+    sim.pack_fluid(idx, b);
+    return b;
+  }
+  // The head of a message alone (a rank's own particles, which need no rows).
+  Bytes keys(const Simulation<D>& sim, const std::vector<std::uint32_t>& idx, const std::array<double, D>& o) const {
     const std::size_t m = idx.size();
     Bytes b(8 + m * kHead);
     const std::uint64_t count = m;
@@ -231,15 +319,17 @@ class SlabExchange {
       std::memcpy(b.data() + 8 + kHead * q, &key, 8);
       std::memcpy(b.data() + 16 + kHead * q, &idx[q], 4);
     }
-    sim.pack_fluid(idx, b);
     return b;
   }
   // Every message's particles, merged by cell and within a cell by their owner's order.
-  std::vector<Entry> entries(const std::vector<Bytes>& from, std::size_t row) const {
+  // (keys_only: the rank whose message carries no rows)
+  std::vector<Entry> entries(const std::vector<Bytes>& from, std::size_t row, int keys_only = -1) const {
     std::vector<Entry> all;
+    std::vector<std::size_t> starts;
     for (int r = 0; r < static_cast<int>(from.size()); ++r) {
       const Bytes& b = from[r];
       if (b.empty()) continue;
+      starts.push_back(all.size());
       std::uint64_t m;
       std::memcpy(&m, b.data(), 8);
       const std::byte* rows = b.data() + 8 + kHead * m;
@@ -249,13 +339,16 @@ class SlabExchange {
         std::memcpy(&e.index, b.data() + 16 + kHead * q, 4);
         e.kx = static_cast<std::int64_t>(e.cell & ((1u << 21) - 1));
         e.rank = r;
-        e.row = rows + row * q;
+        e.row = r == keys_only ? nullptr : rows + row * q;
         all.push_back(e);
       }
     }
-    std::sort(all.begin(), all.end(), [](const Entry& a, const Entry& b) {
-      return a.cell != b.cell ? a.cell < b.cell : a.index < b.index;
-    });
+    // each message is in its sender's order (by cell, then index): a merge of sorted runs
+    auto before = [](const Entry& a, const Entry& b) { return a.cell != b.cell ? a.cell < b.cell : a.index < b.index; };
+    for (std::size_t k = 1; k < starts.size(); ++k)
+      std::inplace_merge(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(starts[k]),
+                         all.begin() + static_cast<std::ptrdiff_t>(k + 1 < starts.size() ? starts[k + 1] : all.size()),
+                         before);
     return all;
   }
 

@@ -29,13 +29,28 @@ void Simulation<D>::pack_fluid(const std::vector<std::uint32_t>& idx, Bytes& out
 
 template <int D>
 void Simulation<D>::replace_fluid(const std::vector<const std::byte*>& rows, std::vector<std::uint8_t> halo) {
+  replace_fluid(std::vector<std::uint32_t>(rows.size(), 0), rows, std::move(halo));
+}
+
+template <int D>
+void Simulation<D>::replace_fluid(const std::vector<std::uint32_t>& keep, const std::vector<const std::byte*>& rows,
+                                  std::vector<std::uint8_t> halo) {
   const std::size_t n = rows.size(), old = this->nf, tail = this->P.size() - old;
   std::size_t off = 0;
   for_each_row_array([&](auto& a, bool shared) {
     using T = std::decay_t<decltype(a[0])>;
-    std::vector<T> b(n + (shared ? tail : 0));
-    for (std::size_t k = 0; k < n; ++k) std::memcpy(&b[k], rows[k] + off, sizeof(T));
-    if (shared) std::copy(a.begin() + static_cast<std::ptrdiff_t>(old), a.end(), b.begin() + static_cast<std::ptrdiff_t>(n));
+    std::vector<T> b;
+    b.reserve(n + (shared ? tail : 0));
+    for (std::size_t k = 0; k < n; ++k) {
+      if (rows[k]) {
+        T v;
+        std::memcpy(&v, rows[k] + off, sizeof(T));
+        b.push_back(v);
+      } else {
+        b.push_back(a[keep[k]]);
+      }
+    }
+    if (shared) b.insert(b.end(), a.begin() + static_cast<std::ptrdiff_t>(old), a.end());
     a.swap(b);
     off += sizeof(T);
   });
@@ -53,5 +68,9 @@ template void Simulation<2>::pack_fluid(const std::vector<std::uint32_t>&, Bytes
 template void Simulation<3>::pack_fluid(const std::vector<std::uint32_t>&, Bytes&);
 template void Simulation<2>::replace_fluid(const std::vector<const std::byte*>&, std::vector<std::uint8_t>);
 template void Simulation<3>::replace_fluid(const std::vector<const std::byte*>&, std::vector<std::uint8_t>);
+template void Simulation<2>::replace_fluid(const std::vector<std::uint32_t>&, const std::vector<const std::byte*>&,
+                                           std::vector<std::uint8_t>);
+template void Simulation<3>::replace_fluid(const std::vector<std::uint32_t>&, const std::vector<const std::byte*>&,
+                                           std::vector<std::uint8_t>);
 
 }  // namespace sph

@@ -11,6 +11,7 @@
 
 #include "io/frame.hpp"
 #include "io/xdmf_index.hpp"
+#include "parallel/group_sums.hpp"
 #include "parallel/slab_exchange.hpp"
 #include "solver/progress.hpp"
 #include "solver/run_options.hpp"
@@ -75,6 +76,9 @@ struct RunHooks {
   std::function<bool()> stop_requested;
   // after every step (damping phase too): a reason to stop the run, or nothing (stability_guard.hpp)
   std::function<std::optional<std::string>(const SolverState<D>&)> check;
+  // after every step of the main phase: true when on_step or check read the particles (not only
+  // the state's scalars); a distributed run gathers them to root only then
+  std::function<bool(const SolverState<D>&)> wants_state;
   // after every step (damping phase too): the step's wall time (the thread count's choice)
   std::function<void(double)> step_timed;
 };
@@ -92,8 +96,13 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   // the whole state: sim itself on one process, root's gathered copy in a distributed run
   // (refreshed by gather() after each change of the state)
   const SolverState<D>* whole = &sim;
+  bool fresh = true;  // its particles are the current ones (not only its scalars: refresh())
   auto gather = [&] {
     if (dist) whole = &dist->gather(sim);
+    fresh = true;
+  };
+  auto gather_stale = [&] {
+    if (!fresh) gather();
   };
   gather();
   const SolverState<D>& g = *whole;  // (gather() keeps the address: dist's copy, or sim)
@@ -117,6 +126,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   std::optional<XdmfIndex> index;
   auto write = [&]() {
     if (o.out_dir.empty()) return;
+    gather_stale();
     if (!comm.root()) {
       ++st.frame_no;
       return;
@@ -159,6 +169,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     const bool stop = comm.agree(hooks.stop_requested && hooks.stop_requested());
     const bool due = comm.agree((o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
                                 (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s));
+    if (stop || due) gather_stale();
     if ((stop || due) && hooks.checkpoint) {
       const double t0 = prog.elapsed();
       hooks.checkpoint(g, st);
@@ -240,7 +251,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     st.next_out += o.out_interval;
   }
   while (sim.time < o.t_end - 1e-12) {
-    double dt = comm.agree(stable_step(g));
+    double dt = dist ? dist->stable_step(sim) : stable_step(g);
     if (sim.time + dt > st.next_out) dt = std::max(st.next_out - sim.time, 1e-12);  // land on output times
     const double w0 = prog.elapsed();
     sim.step(dt);
@@ -252,8 +263,11 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     st.added_mass += fed.mass;
     const bool outlets = std::any_of(sim.prm.open.begin(), sim.prm.open.end(), [](const auto& r) { return !r.inflow(); });
     if (!o.outflow.empty() || outlets) {
-      double mass = 0;
-      st.removed += static_cast<std::int64_t>(sim.remove_fluid_if([&](std::size_t i) {
+      // the ledger counts a distributed run's own particles (each rank removes its copies too),
+      // its mass summed exactly: the same on any number of ranks
+      ExactSum mass;
+      std::int64_t count = 0;
+      auto leaves = [&](std::size_t i) {
         bool out = false;
         for (const auto& [lo, hi] : o.outflow) {
           bool in = true;
@@ -261,14 +275,44 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
           out = out || in;
         }
         for (const auto& r : sim.prm.open) out = out || (!r.inflow() && r.past_downstream(sim.P.x, i));
-        if (out) mass += sim.P.m[i];
         return out;
-      }));
-      st.removed_mass += mass;
+      };
+      // (on several ranks all compact, and so sort, together when any particle of any rank goes)
+      std::int64_t any = 0;
+      if (dist)
+        for (std::size_t i = 0; i < sim.fluid_count() && !any; ++i) any = leaves(i);
+      comm.sum(&any, 1);
+      sim.remove_fluid_if([&](std::size_t i) {
+        const bool out = leaves(i);
+        if (out && (sim.halo.empty() || !sim.halo[i])) {
+          mass.add(sim.P.m[i]);
+          ++count;
+        }
+        return out;
+      }, any > 0);
+      comm.sum(&count, 1);
+      st.removed += count;
+      st.removed_mass += sum_of_all_ranks(mass, comm);
     }
-    gather();
-    if (auto bad = comm.agree(check_state(g))) return fail(*bad);
-    if (auto bad = comm.agree(hooks.check ? hooks.check(g) : std::nullopt)) return fail(*bad);
+    // a distributed run gathers the particles to root only for the observers that read them
+    // (frames, monitors, the guard's energy, checkpoints: gather_stale()), else their reductions
+    if (dist) {
+      const bool frame = sim.time >= st.next_out - 1e-12;
+      if (frame || comm.agree(hooks.wants_state && hooks.wants_state(sim))) {
+        gather();
+      } else {
+        dist->refresh(sim);
+        fresh = false;
+      }
+    }
+    if (auto bad = dist ? dist->check(sim) : check_state(g)) return fail(*bad);
+    auto guard = [&] { return comm.agree(hooks.check ? hooks.check(g) : std::nullopt); };
+    auto bad = guard();
+    if (bad && !fresh) {  // the guard's stop message names a particle's position: with the particles
+      gather();
+      bad = guard();
+    }
+    if (bad) return fail(*bad);
     if (hooks.on_step) hooks.on_step(g);
     if (sim.time >= st.next_out - 1e-12) {
       write();

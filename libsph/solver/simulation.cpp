@@ -9,6 +9,7 @@
 
 #include "body/body_motion.hpp"
 #include "boundary/repulsive_force.hpp"
+#include "parallel/group_sums.hpp"
 #include "solver/stable_step.hpp"
 
 namespace sph {
@@ -70,6 +71,7 @@ double Simulation<D>::stable_dt() const {
 
 template <int D>
 RateInputs<D> Simulation<D>::rate_inputs() {
+  loop_.count_only(this->halo.empty() ? nullptr : this->halo.data());  // (a distributed run's own particles)
   return {*this, loop_, boundary_, walls_model_, dummy_, wall_loop_, tag_accel_, xsph_new_, uniform_mass_, m_fluid_,
           this->prm.mirror.on() ? &ghosts_ : nullptr};
 }
@@ -112,6 +114,7 @@ void Simulation<D>::set_wall_accelerations() {
 // The bodies' forces from the groups' (eq. 8), and the hinged bodies' moments.
 template <int D>
 void Simulation<D>::bodies_from_forces() {
+  if (this->comm) this->tag_force = group_sums_of_all_ranks(loop_.exact_group_sums(), *this->comm);
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
   body_moments();
 }

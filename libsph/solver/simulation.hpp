@@ -62,17 +62,18 @@ class Simulation : public SolverState<D> {
   // Multiply every fluid velocity by f (the relaxation of the damping phase).
   void scale_fluid_velocity(double f);
 
-  // Remove the fluid particles for which pred(i) is true (outflow); returns how many.
+  // Remove the fluid particles for which pred(i) is true (outflow); returns how many. `always`:
+  // compact and re-sort even if none goes (a distributed run's ranks sort together).
   template <class Pred>
-  std::size_t remove_fluid_if(Pred&& pred) {
+  std::size_t remove_fluid_if(Pred&& pred, bool always = false) {
     // called every step with an outflow: allocate nothing unless a particle goes
     const std::size_t nf = this->nf;
     std::size_t first = 0;
     while (first < nf && !pred(first)) ++first;
-    if (first == nf) return 0;
+    if (first == nf && !always) return 0;
     std::vector<std::uint32_t> keep(first);
     for (std::size_t i = 0; i < first; ++i) keep[i] = static_cast<std::uint32_t>(i);
-    for (std::size_t i = first + 1; i < this->P.size(); ++i)
+    for (std::size_t i = first + (first < nf ? 1 : 0); i < this->P.size(); ++i)
       if (i >= nf || !pred(i)) keep.push_back(static_cast<std::uint32_t>(i));
     return compact(keep);
   }
@@ -100,6 +101,13 @@ class Simulation : public SolverState<D> {
   std::size_t fluid_row_bytes();
   void pack_fluid(const std::vector<std::uint32_t>& idx, Bytes& out);
   void replace_fluid(const std::vector<const std::byte*>& rows, std::vector<std::uint8_t> halo);
+  // The same where most rows are particles this solver holds: source k is the fluid particle
+  // keep[k] where rows[k] is null.
+  void replace_fluid(const std::vector<std::uint32_t>& keep, const std::vector<const std::byte*>& rows,
+                     std::vector<std::uint8_t> halo);
+
+  // The density-oscillation record of the fluid, in particle order (a distributed run reduces it).
+  const DensityOscillation& oscillation_record() const { return osc_; }
 
   // Bytes held by the particle arrays, the rates and the neighbour grids (memory_use.cpp).
   std::size_t memory_bytes() const;
@@ -141,6 +149,7 @@ class Simulation : public SolverState<D> {
     for_each_state_fluid_array(static_cast<SolverState<D>&>(*this), f);
     f(osc_.prev());
     f(osc_.streaks());
+    if (!this->halo.empty()) f(this->halo);  // (a distributed run's)
   }
   // f(a, shared) for every array a row of the fluid exchange carries (parallel/fluid_rows.hpp).
   template <class F>

@@ -44,6 +44,11 @@ class StabilityGuard {
   explicit StabilityGuard(StabilityGuardOptions o = {}) : o_(o), limit_(o.osc_steps) {}
 
   // A reason to stop the run, or nothing. Call after every step (damping phase included).
+  // True when check() reads the particles after this step (its energy evaluation); otherwise it
+  // reads the state's scalars only (a distributed run then gathers no particles).
+  bool wants_state(const SolverState<D>& s) const {
+    return s.time >= 0 && (!started_ || s.steps % o_.energy_every == 0);
+  }
   std::optional<std::string> check(const SolverState<D>& s) {
     if (!have_gaps_) gaps0_ = fluid_wall_gaps(s), have_gaps_ = true;  // the fluid's gaps at the start
     if (auto bad = check_oscillation(s)) return bad;

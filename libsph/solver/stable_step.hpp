@@ -9,10 +9,12 @@
 
 namespace sph {
 
+// The largest |v|^2 and |dv/dt|^2 of the fluid (a distributed run's: of this rank's own).
+struct StepMaxima {
+  double v2 = 0, a2 = 0;
+};
 template <int D>
-double stable_step(const SolverState<D>& s) {
-  const auto& prm = s.prm;
-  if (prm.dt_fixed > 0) return prm.dt_fixed;
+StepMaxima step_maxima(const SolverState<D>& s) {
   double vmax2 = 0, amax2 = 0;
   const std::size_t n = s.fluid_count();
   const auto& P = s.P;
@@ -20,6 +22,7 @@ double stable_step(const SolverState<D>& s) {
   const double* const V2 = P.v[D - 1].data();
   const float* const A0 = s.acc[0].data(); const float* const A1 = s.acc[1].data();
   const float* const A2 = s.acc[D - 1].data();
+  const std::uint8_t* const H = s.halo.empty() ? nullptr : s.halo.data();
 #pragma omp parallel for simd reduction(max : vmax2, amax2) schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     // the sums in the order of the dimensions (the same roundings as a loop over d)
@@ -32,12 +35,25 @@ double stable_step(const SolverState<D>& s) {
       v2 += V2[i] * V2[i];
       a2 += double(A2[i]) * A2[i];
     }
-    vmax2 = std::max(vmax2, v2);
-    amax2 = std::max(amax2, a2);
+    const double own = (H && H[i]) ? 0.0 : 1.0;  // a halo copy counts where its owner is
+    vmax2 = std::max(vmax2, own * v2);
+    amax2 = std::max(amax2, own * a2);
   }
-  const double dt_cfl = prm.cfl * prm.h / (prm.c + std::sqrt(vmax2));
-  const double dt_f = amax2 > 0 ? prm.force_factor * std::sqrt(prm.h / std::sqrt(amax2)) : dt_cfl;
+  return {vmax2, amax2};
+}
+
+// The step of those maxima: the CFL and force conditions.
+template <int D>
+double stable_step_of(const SolverParams<D>& prm, const StepMaxima& m) {
+  const double dt_cfl = prm.cfl * prm.h / (prm.c + std::sqrt(m.v2));
+  const double dt_f = m.a2 > 0 ? prm.force_factor * std::sqrt(prm.h / std::sqrt(m.a2)) : dt_cfl;
   return std::min(dt_cfl, dt_f);
+}
+
+template <int D>
+double stable_step(const SolverState<D>& s) {
+  if (s.prm.dt_fixed > 0) return s.prm.dt_fixed;
+  return stable_step_of(s.prm, step_maxima(s));
 }
 
 }  // namespace sph

@@ -69,6 +69,8 @@ std::optional<std::string> check_state(const SolverState<D>& s) {
         ok[l] &= s >= 0.0;
       }
     }
+    if (!s.halo.empty())  // a distributed run's halo copies: their owners check them
+      for (std::size_t l = 0; l < m; ++l) ok[l] |= s.halo[b + l] != 0;
     std::int32_t all = 1;
 #pragma omp simd reduction(& : all)
     for (std::size_t l = 0; l < m; ++l) all &= ok[l];
@@ -82,11 +84,13 @@ std::optional<std::string> check_state(const SolverState<D>& s) {
   if (more_walls)  // beyond kScanPlanes plane walls: the rest particle by particle
     for (std::size_t i = 0; i < first; ++i)
       for (const auto& w : walls)
-        if (w.behind(P.pos(i), 0.5 * prm.dx)) {
-          first = i;
-          break;
-        }
+        if (s.halo.empty() || !s.halo[i])
+          if (w.behind(P.pos(i), 0.5 * prm.dx)) {
+            first = i;
+            break;
+          }
   for (std::size_t i = first; i < n; ++i) {
+    if (!s.halo.empty() && s.halo[i]) continue;
     bool finite = std::isfinite(P.rho[i]);
     for (int d = 0; d < D; ++d) finite = finite && std::isfinite(P.x[d][i]) && std::isfinite(P.v[d][i]);
     if (!finite)

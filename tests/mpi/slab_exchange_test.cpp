@@ -3,9 +3,12 @@
 // once on all ranks, and root compares its gathered state with its own run's.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "../validation/case_runner.hpp"
+#include "body/motion_from_case.hpp"
 #include "parallel/distributable.hpp"
 #include "parallel/mpi_comm.hpp"
 #include "parallel/slab_exchange.hpp"
@@ -18,8 +21,13 @@ const sph::MpiComm& world() {
   return c;
 }
 
-sph::CaseInput case_input(const std::string& file, const std::vector<std::string>& overrides) {
-  sph::CaseInput in = sph::parse_case_file(std::string(SPH_SOURCE_DIR) + "/" + file, sph::case_schema());
+// A case file of the repository, with TOML text appended and --set style overrides.
+sph::CaseInput case_input(const std::string& file, const std::vector<std::string>& overrides,
+                          const std::string& more = "") {
+  std::ifstream f(std::string(SPH_SOURCE_DIR) + "/" + file);
+  std::stringstream text;
+  text << f.rdbuf() << "\n" << more;
+  sph::CaseInput in = sph::parse_case_text(text.str(), file, sph::case_schema());
   for (const auto& o : overrides) sph::apply_override(in, sph::case_schema(), o);
   return in;
 }
@@ -55,19 +63,27 @@ void expect_same(const sph::SolverState<D>& one, const sph::SolverState<D>& all,
     EXPECT_EQ(one.acc[d], all.acc[d]) << what << ", acc" << d;
   }
   EXPECT_EQ(a.rho, b.rho) << what;
+  EXPECT_EQ(one.tag_force, all.tag_force) << what << ": the forces on the boundary groups";
+  ASSERT_EQ(one.bodies.size(), all.bodies.size()) << what;
+  for (std::size_t k = 0; k < one.bodies.size(); ++k) {
+    EXPECT_EQ(one.bodies[k].pos, all.bodies[k].pos) << what << ": body " << k;
+    EXPECT_EQ(one.bodies[k].vel, all.bodies[k].vel) << what << ": body " << k;
+  }
   // (not drho: the step's cell sort leaves it behind, unread until the next pass rewrites it)
 }
 
 // `steps` steps of the solver, on root alone and on all ranks.
 template <int D>
-void same_steps(const std::string& file, const std::vector<std::string>& overrides, int steps) {
+void same_steps(const std::string& file, const std::vector<std::string>& overrides, int steps, bool release = false) {
   const sph::CaseInput in = case_input(file, overrides);
   std::unique_ptr<sph::test::CaseRun<D>> one;
   if (world().root()) {
     one = std::make_unique<sph::test::CaseRun<D>>(in);
+    if (release) one->sim->release_bodies();
     for (int k = 0; k < steps; ++k) one->sim->step(one->sim->stable_dt());
   }
   Distributed<D> all(in);
+  if (release) all.sim->release_bodies();
   const sph::SolverState<D>* g = &all.ex->gather(*all.sim);
   for (int k = 0; k < steps; ++k) {
     all.sim->step(world().agree(sph::stable_step(*g)));
@@ -79,8 +95,8 @@ void same_steps(const std::string& file, const std::vector<std::string>& overrid
 
 // A whole run (damping phase, main phase) through the runner, on root alone and on all ranks.
 template <int D>
-void same_run(const std::string& file, const std::vector<std::string>& overrides) {
-  const sph::CaseInput in = case_input(file, overrides);
+void same_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& more = "") {
+  const sph::CaseInput in = case_input(file, overrides, more);
   std::unique_ptr<sph::test::CaseRun<D>> one;
   sph::RunResult r1;
   if (world().root()) {
@@ -95,6 +111,9 @@ void same_run(const std::string& file, const std::vector<std::string>& overrides
   if (world().root()) {
     EXPECT_EQ(r1.damping_steps, r.damping_steps);
     EXPECT_EQ(r1.steps, r.steps);
+    if (!more.empty()) EXPECT_GT(r1.removed, 0u) << "the outflow took no water: the test tests nothing";
+    EXPECT_EQ(r1.removed, r.removed) << "the outflow's ledger";
+    EXPECT_EQ(r1.removed_mass, r.removed_mass) << "the outflow's ledger";
     expect_same<D>(*one->sim, all.ex->gather(*all.sim), file + " run on " + std::to_string(world().size()) + " ranks");
   } else {
     all.ex->gather(*all.sim);
@@ -115,15 +134,36 @@ TEST(SlabExchange, DamBreak3DSameStateAsOneProcess) {
 TEST(SlabExchange, StillWaterRunSameStateAsOneProcess) {
   same_run<2>("pipelines/stillwater/still2d_settled.toml", {"damping.max_time=0.3", "time.end=0.05"});
 }
+// 2D with a falling block (Section 3): the solitary-wave case, its block moved alike on every rank by
+// the group forces summed over the ranks; 6.2 k fluid particles, 150 steps after the release
+TEST(SlabExchange, SolitaryCase2DFallingBlockSameAsOneProcess) {
+  same_steps<2>("pipelines/solitary/solitary.toml", {"resolution.h=0.01"}, 150, true);
+}
+// 3D with a falling block: the 3D solitary tank at h = 0.03 (4.1 k fluid particles)
+TEST(SlabExchange, SolitaryCase3DFallingBlockSameAsOneProcess) {
+  same_steps<3>("pipelines/convergence/solitary3d.toml", {"resolution.h=0.03"}, 40, true);
+}
+// an outflow (each rank removes its particles and copies alike): the 2D dam break's surge leaving
+// through a box beside the column
+TEST(SlabExchange, OutflowRunSameStateAndLedgerAsOneProcess) {
+  same_run<2>("pipelines/dambreak/dambreak2d.toml", {"time.end=0.12"},
+              "[[outflow]]\nmin = [0.16, -0.05]\nmax = [0.65, 0.08]\n");
+}
+// a symmetry plane (the mirror ghosts of the particles near it): the 3D solitary tank, half its width
+TEST(SlabExchange, SymmetryPlane3DSameStateAsOneProcess) {
+  same_steps<3>("pipelines/convergence/solitary3d.toml",
+                {"resolution.h=0.03", "domain.symmetry_axis=\"y\"", "domain.symmetry_at=0.2"}, 40, true);
+}
 // what is not distributed yet is refused, naming it
-TEST(SlabExchange, BodiesRefusedNamingTheKey) {
-  const sph::CaseInput in = case_input("pipelines/solitary/solitary.toml", {"resolution.h=0.02"});
-  const sph::CaseData<2> data = sph::build_case<2>(in);
+TEST(SlabExchange, HingedBodyRefusedNamingTheKey) {
+  const sph::CaseInput in = case_input("pipelines/wavemaker/flap_regular.toml", {});
+  sph::CaseData<2> data = sph::build_case<2>(in);
+  sph::attach_body_motions<2>(in, data.body_tables, data.bodies);
   try {
     sph::check_distributable<2>(in, data, sph::run_options(in), false, world().size());
-    FAIL() << "a case with a falling block was accepted";
+    FAIL() << "a case with a hinged flap was accepted";
   } catch (const sph::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("[[body]]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hinged"), std::string::npos) << e.what();
   }
 }
 
