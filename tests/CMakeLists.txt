@@ -93,4 +93,9 @@ if(SPH_MPI)
     set_tests_properties(mpi.slab_exchange_${ranks}_ranks PROPERTIES LABELS mpi RUN_SERIAL TRUE
       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
+  add_test(NAME mpi.restart_on_other_rank_counts
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh $<TARGET_FILE_DIR:sphrun> ${PROJECT_SOURCE_DIR}
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi.restart_on_other_rank_counts PROPERTIES LABELS mpi RUN_SERIAL TRUE
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

@@ -58,6 +58,13 @@ struct Cli {
   bool quiet = false, restart = false;
 };
 
+// True once the ranks of a distributed run go separate ways (root writes the output): an error
+// after it is root's alone, and ends every rank (until then every rank meets the same errors).
+bool& ranks_parted() {
+  static bool parted = false;
+  return parted;
+}
+
 // The run of a case, step by step (libsph/run/): the solver, a restart's checkpoint, the disk
 // budget, the output folder, the log, the series and checkpoints, the run, its report.
 // `writing` is set once the output folder is accepted and this run writes it: only then are the
@@ -80,16 +87,27 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   // several ranks (mpiexec): this rank's slab of the fluid and its halo (parallel/slab_exchange.hpp)
   std::optional<sph::SlabExchange<D>> dist;
   std::vector<std::uint8_t> halo;
+  std::optional<sph::RestartPoint> ck;
+  std::unique_ptr<sph::Simulation<D>> restored;  // a distributed restart: the whole run, on each rank
   if (comm.size() > 1) {
-    sph::check_distributable<D>(in, cd, opt, cli.restart, comm.size());
+    sph::check_distributable<D>(in, cd, opt, comm.size());
     dist.emplace(comm, prm.h);
+    if (cli.restart) {  // (any number of ranks: the checkpoint holds the whole state, as on one process)
+      restored = std::make_unique<sph::Simulation<D>>(cd.particles, cd.walls, prm, cd.tags, cd.bodies);
+      ck = sph::restart_from(run_dir, cli.case_file, *restored, id.case_id, id.parameters);
+    }
     cd.particles = dist->split(cd.particles, halo);
   }
   sph::Simulation<D> sim(std::move(cd.particles), cd.walls, prm, cd.tags, cd.bodies, dist ? &comm : nullptr,
                          std::move(halo));
+  if (restored) {
+    dist->adopt(sim, *restored);
+    restored.reset();
+  }
   const sph::SolverState<D>& whole = dist ? dist->gather(sim) : sim;  // what the observers read
+  ranks_parted() = true;
   if (!comm.root()) {  // its part of the run; root writes everything
-    const sph::RunResult r = sph::run_case(sim, opt, {}, nullptr, &*dist);
+    const sph::RunResult r = sph::run_case(sim, opt, {}, ck ? &ck->meta.run : nullptr, &*dist);
     return r.ok ? 0 : r.interrupted ? kExitStopped : kExitBlowUp;
   }
   id.mass0 = sph::fluid_mass(whole);
@@ -102,12 +120,9 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
     lock.emplace(run_dir);
   }
 
-  // A restart: the checkpoint is restored before anything is written.
-  std::optional<sph::RestartPoint> ck;
-  if (cli.restart) {
-    ck = sph::restart_from(run_dir, cli.case_file, sim, id.case_id, id.parameters);
-    id.mass0 = ck->meta.mass0;
-  }
+  // A restart: the checkpoint is restored before anything is written (on several ranks: above).
+  if (cli.restart && !ck) ck = sph::restart_from(run_dir, cli.case_file, sim, id.case_id, id.parameters);
+  if (ck) id.mass0 = ck->meta.mass0;
   const sph::RunState* resume = ck ? &ck->meta.run : nullptr;
   const sph::DiskBudget disk = sph::check_disk_budget(in, opt, whole, resume, run_dir);
   if (!lock) {
@@ -122,7 +137,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   if (ck) {
     for (const auto& n : ck->notes) log.say(n);
     log.say(fmt::format("restart from {}: t = {:.6f} s, step {}, {} particles, next frame {}", ck->path, sim.time,
-                        sim.steps, sim.P.size(), ck->meta.run.frame_no));
+                        sim.steps, whole.P.size(), ck->meta.run.frame_no));
   }
   sph::log_run_header(log, in, whole, opt, disk);
   if (dist) log.say("distributed: " + dist->describe());
@@ -161,6 +176,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
 
   const sph::RunResult r = sph::run_case(sim, opt, hooks, resume, dist ? &*dist : nullptr);
   if (chooser.adaptive()) log.say("threads: " + chooser.summary());
+  if (dist) log.say("distributed: " + dist->traffic());
   switch (sph::report_run(r, opt, sim, guard, id.mass0, last_checkpoint, {cli.case_file, cli.out_dir}, log)) {
     case sph::RunOutcome::BlowUp: return kExitBlowUp;
     case sph::RunOutcome::Stopped: return kExitStopped;
@@ -277,8 +293,8 @@ int main(int argc, char** argv) {
     const int dim = sph::case_file_dim(cli.case_file);
     return ended(dim == 2 ? run_dim<2>(cli, writing, comm) : run_dim<3>(cli, writing, comm));
   } catch (const sph::InputError& e) {  // (every rank reads the same input: each stops here)
-    if (comm.root()) std::cerr << "sphrun: error: " << e.what() << "\n";
-    return kExitInput;
+    if (comm.root() || ranks_parted()) std::cerr << "sphrun: error: " << e.what() << "\n";
+    return ranks_parted() ? ended(kExitInput) : kExitInput;
   } catch (const sph::OutputError& e) {
     std::cerr << "sphrun: error: " << e.what() << "\n";
     // a refused folder (a symlink in it, another kind) or a refusal before the start: its

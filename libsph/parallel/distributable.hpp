@@ -21,12 +21,11 @@
 namespace sph {
 
 template <int D>
-void check_distributable(const CaseInput& in, const CaseData<D>& cd, const RunOptions& opt, bool restart, int ranks) {
+void check_distributable(const CaseInput& in, const CaseData<D>& cd, const RunOptions& opt, int ranks) {
   auto refuse = [&](const std::string& what) {
     throw InputError(fmt::format("{}: {} is not supported on several MPI ranks yet ({} ranks asked); run it on one "
                                  "(without mpiexec)", cd.source_file, what, ranks));
   };
-  if (restart) refuse("--restart");
   for (const auto& b : cd.bodies)
     if (b.motion && b.motion->hinge()) refuse(fmt::format("[[body]] '{}' with a hinged motion", b.name));
   if (!opt.absorbers.empty()) refuse("an [[absorber]]");

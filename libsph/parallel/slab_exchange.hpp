@@ -82,6 +82,37 @@ class SlabExchange {
     return mine;
   }
 
+  // A restart (every rank has restored the whole run into `whole`, a solver on one process):
+  // `local` takes its state, its fluid this rank's slab and halo of whole's, cut as at the start.
+  void adopt(Simulation<D>& local, Simulation<D>& whole) {
+    const std::size_t n = whole.fluid_count();
+    const auto& P = whole.P;
+    std::array<double, D> o;
+    o.fill(std::numeric_limits<double>::max());
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) o[d] = std::min(o[d], P.x[d][i]);
+    std::vector<std::int64_t> k(n);
+    for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
+    const std::vector<std::int64_t> cuts = ideal_cuts(histogram(k, nullptr));
+    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
+    const auto [lo, hi] = slab(comm_.rank(), cuts);
+    std::vector<std::uint32_t> idx;
+    std::vector<std::uint8_t> halo;
+    for (std::size_t i = 0; i < n; ++i)
+      if (const int c = halo_class(k[i], lo, hi); c < 3) {
+        idx.push_back(static_cast<std::uint32_t>(i));
+        halo.push_back(static_cast<std::uint8_t>(c));
+      }
+    Bytes rows;
+    whole.pack_fluid(idx, rows);
+    const std::size_t row = whole.fluid_row_bytes();
+    std::vector<const std::byte*> at(idx.size());
+    for (std::size_t q = 0; q < idx.size(); ++q) at[q] = rows.data() + q * row;
+    static_cast<SolverState<D>&>(local) = static_cast<const SolverState<D>&>(whole);  // time, bodies, rates, ...
+    local.comm = &comm_;
+    local.replace_fluid(at, std::move(halo));
+  }
+
   // After a step: the cuts balanced, this rank's particles kept, fresh copies from their owners.
   void redistribute(Simulation<D>& sim) {
     const std::size_t n = sim.fluid_count();
@@ -109,6 +140,10 @@ class SlabExchange {
         if (k[i] >= qlo - window_ && k[i] < qhi + window_) idx.push_back(i);
       to[q] = message(sim, idx, o);
     }
+    for (int q = 0; q < R; ++q) traffic_.bytes += q == me ? 0 : static_cast<double>(to[q].size());
+    traffic_.copies += static_cast<double>(n - own.size());
+    traffic_.own += static_cast<double>(own.size());
+    ++traffic_.exchanges;
     // this rank's own particles stay where they are (keys only, no rows): merged with the copies
     to[me] = keys(sim, own, o);
     std::vector<Bytes> from = comm_.exchange(std::move(to));
@@ -227,6 +262,15 @@ class SlabExchange {
     return s;
   }
   const std::vector<double>& cuts() const { return cut_x_; }
+  // What this rank's exchanges moved, per exchange: its own particles, the copies it held, the
+  // bytes it sent (for run.log and the scaling model of pipelines/bench/README.md).
+  std::string traffic() const {
+    const double k = std::max(traffic_.exchanges, 1.0);
+    return fmt::format("rank {} per step: {:.0f} own particles, {:.0f} halo copies ({:.1f} %), {:.0f} kB sent; cuts "
+                       "now at x = {:.4f}", comm_.rank(), traffic_.own / k, traffic_.copies / k,
+                       100.0 * traffic_.copies / std::max(traffic_.own, 1.0), traffic_.bytes / k / 1e3,
+                       fmt::join(cut_x_, ", "));
+  }
 
  private:
   struct Entry {
@@ -357,6 +401,9 @@ class SlabExchange {
   std::array<double, D> inv_d_{};
   std::int64_t window_, near_;    // the halo and the exact reach, in cells along x
   std::vector<double> cut_x_;     // the cuts, as positions (the cells move with the grid's origin)
+  struct {
+    double own = 0, copies = 0, bytes = 0, exchanges = 0;
+  } traffic_;
   std::vector<Bytes> gathered_buf_;
   GatheredState<D> gathered_;
 };

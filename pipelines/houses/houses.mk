@@ -67,7 +67,7 @@ WAVE2D_END ?= $(NEST_T)
 $(HO)/wave2d/done: pipelines/houses/house2d.toml | build
 	@mkdir -p $(@D)
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set resolution.h=$(WAVE2D_H) --set time.end=$(WAVE2D_END) > $(@D)/sphgeom.txt
-	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run
+	$(SPHRUN_MPI) $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run $(if $(SPHRUN_MPI),-t 1)
 	@touch $@
 
 $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)) | build
@@ -78,7 +78,7 @@ $(HO)/%/done: pipelines/houses/houses.toml meshes/house_%.obj $(WAVE_DEP_$(WAVE)
 	nest=$$(if [ "$(WAVE)" = 2d ]; then bash pipelines/houses/nest_sets.sh $(HO)/wave2d/run $(NEST_T) $(HOUSE_END) $(@D)/block_path.csv $(HOUSE_H) $(CUT_X); fi) || exit 2; \
 	$(BIN)/sphgeom $< -o $(@D)/case.h5 --set mesh.file=\"../../meshes/house_$*.obj\" --set resolution.h=$(HOUSE_H) \
 	  --set mesh.inset=$(HOUSE_INSET) $(SYM_SET_$(SYM)) $$nest --preview $(@D)/preview.vtu > $(@D)/sphgeom.txt 2> $(@D)/sphgeom.err; s=$$?; cat $(@D)/sphgeom.err >&2; exit $$s
-	$(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS) --set time.scheme=\"$(HOUSE_SCHEME)\"
+	$(SPHRUN_MPI) $(BIN)/sphrun $(@D)/case.h5 -o $(@D)/run -t $(HOUSE_THREADS) --set time.scheme=\"$(HOUSE_SCHEME)\"
 	@touch $@
 
 $(addprefix houses-,$(DESIGNS)): houses-%: $(HO)/%/done

@@ -2,6 +2,7 @@
 // interval too short to measure tells nothing. (That this process's own spinning does not count
 // is printed, not asserted: the tests that ctest runs beside it load the machine too.)
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +23,7 @@ void spin(double seconds) {
 TEST(OtherLoad, CountsAnotherProcess) {
   sph::OtherLoad load;
   EXPECT_LT(load.others_since_last(), 0.0);  // at once: too short an interval
+  const auto t0 = std::chrono::steady_clock::now();
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -29,10 +31,15 @@ TEST(OtherLoad, CountsAnotherProcess) {
     _exit(0);
   }
   int status = 0;
-  waitpid(child, &status, 0);
+  rusage ru{};
+  wait4(child, &status, 0, &ru);
   const double with_child = load.others_since_last();
-  std::printf("a child spinning 0.6 s: others' load %.2f cores\n", with_child);
-  EXPECT_GT(with_child, 0.3);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the cores the child had (beside other tests it may have had less than one)
+  const double child_cores = (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec)) / wall;
+  std::printf("a child spinning 0.6 s, on %.2f cores: others' load %.2f cores\n", child_cores, with_child);
+  EXPECT_GT(child_cores, 0.05) << "the child did not run";
+  EXPECT_GT(with_child, 0.7 * child_cores);
   spin(0.6);  // this process itself
   const double self_only = load.others_since_last();
   std::printf("this process spinning 0.6 s: others' load %.2f cores (other tests may run beside it)\n", self_only);

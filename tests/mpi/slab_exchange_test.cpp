@@ -160,7 +160,7 @@ TEST(SlabExchange, HingedBodyRefusedNamingTheKey) {
   sph::CaseData<2> data = sph::build_case<2>(in);
   sph::attach_body_motions<2>(in, data.body_tables, data.bodies);
   try {
-    sph::check_distributable<2>(in, data, sph::run_options(in), false, world().size());
+    sph::check_distributable<2>(in, data, sph::run_options(in), world().size());
     FAIL() << "a case with a hinged flap was accepted";
   } catch (const sph::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("hinged"), std::string::npos) << e.what();
