@@ -90,12 +90,12 @@ if(SPH_MPI)
   foreach(ranks 2 3)
     add_test(NAME mpi.slab_exchange_${ranks}_ranks
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:test_mpi>)
-    set_tests_properties(mpi.slab_exchange_${ranks}_ranks PROPERTIES LABELS mpi RUN_SERIAL TRUE
+    set_tests_properties(mpi.slab_exchange_${ranks}_ranks PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 300
       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
   add_test(NAME mpi.restart_on_other_rank_counts
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh $<TARGET_FILE_DIR:sphrun> ${PROJECT_SOURCE_DIR}
                    ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi.restart_on_other_rank_counts PROPERTIES LABELS mpi RUN_SERIAL TRUE
+  set_tests_properties(mpi.restart_on_other_rank_counts PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

@@ -177,7 +177,7 @@ int run(const Cli& cli, const sph::CaseInput& in, sph::CaseData<D> cd, bool& wri
   const sph::RunResult r = sph::run_case(sim, opt, hooks, resume, dist ? &*dist : nullptr);
   if (chooser.adaptive()) log.say("threads: " + chooser.summary());
   if (dist) log.say("distributed: " + dist->traffic());
-  switch (sph::report_run(r, opt, sim, guard, id.mass0, last_checkpoint, {cli.case_file, cli.out_dir}, log)) {
+  switch (sph::report_run(r, opt, sim, whole, guard, id.mass0, last_checkpoint, {cli.case_file, cli.out_dir}, log)) {
     case sph::RunOutcome::BlowUp: return kExitBlowUp;
     case sph::RunOutcome::Stopped: return kExitStopped;
     case sph::RunOutcome::Done: break;

@@ -35,6 +35,8 @@ class Monitor {
   virtual double next_sample() const = 0;              // time of the next sample (checkpoints)
   virtual void set_next_sample(double t) = 0;          // ... restored on a restart
   virtual const CsvSeries& series() const = 0;
+  // False for a monitor that reads the state's scalars only (the group forces).
+  virtual bool reads_particles() const { return true; }
   const std::string& name() const { return name_; }
 
  protected:
@@ -52,6 +54,7 @@ class ForceMonitorEntry final : public Monitor<D> {
                     double interval, const std::string& path, bool append)
       : Monitor<D>(name), m_(name, tags, pattern, interval, path, append), pattern_(pattern) {}
   void sample(const SolverState<D>& s) override { m_.sample(s.time, s.tag_force, s.prm.mirror); }
+  bool reads_particles() const override { return false; }
   double next_sample() const override { return m_.next_sample(); }
   void set_next_sample(double t) override { m_.set_next_sample(t); }
   const CsvSeries& series() const override { return m_.series(); }

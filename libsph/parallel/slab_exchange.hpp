@@ -29,7 +29,9 @@
 
 #include "parallel/comm.hpp"
 #include "parallel/gathered_state.hpp"
+#include "parallel/group_sums.hpp"
 #include "parallel/halo_origin.hpp"
+#include "solver/diagnostics.hpp"
 #include "solver/simulation.hpp"
 #include "solver/stable_step.hpp"
 #include "solver/state_check.hpp"
@@ -187,6 +189,16 @@ class SlabExchange {
     comm_.max(&m.a2, 1);
     return stable_step_of(sim.prm, m);
   }
+
+  // The damping phase's figures over all ranks' own particles: the RMS speed (its sum exact: the
+  // same bits as one process) and the largest acceleration.
+  double rms_speed(const Simulation<D>& sim) const {
+    auto [sum, n] = speed_square_sum(sim);
+    comm_.sum(&n, 1);
+    const double total = sum_of_all_ranks(sum, comm_);
+    return n ? std::sqrt(total / static_cast<double>(n)) : 0.0;
+  }
+  double max_accel(const Simulation<D>& sim) const { return comm_.max(sph::max_accel(sim)); }
 
   // The solver's check of every rank's own particles (state_check.hpp): the first rank's
   // complaint, on every rank.

@@ -29,17 +29,19 @@ struct RunOrigin {
   std::string case_file, out_dir;
 };
 
+// sim: this process's solver (its memory, its pairs per particle); whole: the run's state (a
+// distributed run's gathered one, else sim).
 template <int D>
 RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulation<D>& sim,
-                      const StabilityGuard<D>& guard, double mass0, const std::string& last_checkpoint,
+                      const SolverState<D>& whole, const StabilityGuard<D>& guard, double mass0, const std::string& last_checkpoint,
                       const RunOrigin& origin, RunLog& log) {
-  if (opt.damping && sim.time >= 0)
+  if (opt.damping && whole.time >= 0)
     log.say(fmt::format("damping phase: {:.3f} s in {} steps; at its end RMS speed {:.2e} m/s, largest acceleration "
                         "{:.3g} m/s^2: {}", r.damping_time, r.damping_steps, r.damp_end_rms, r.damp_end_accel,
                         r.damp_equilibrium ? "static equilibrium (damping.v_tol and a_tol met)"
                                            : "stopped at damping.max_time before static equilibrium"));
   log.say(guard.summary());
-  for (const auto& b : sim.bodies)  // the energy a wave maker fed in (the guard's budget counts it as input)
+  for (const auto& b : whole.bodies)  // the energy a wave maker fed in (the guard's budget counts it as input)
     if (b.motion && b.motion->prescribed())
       log.say(fmt::format("body '{}' ({}): work done on the fluid {:.6g} J{}", b.name, b.motion->name(), b.work_in,
                           D == 2 ? "/m" : ""));
@@ -52,16 +54,16 @@ RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulatio
   }
   if (r.interrupted) {  // on stderr even with --quiet
     log.say_always(fmt::format("interrupted by {} at t = {:.6f} s (step {}): checkpoint {} written; go on with: "
-                               "sphrun {} -o {} --restart", stop_signal_name(), sim.time, sim.steps, last_checkpoint,
+                               "sphrun {} -o {} --restart", stop_signal_name(), whole.time, whole.steps, last_checkpoint,
                                origin.case_file, origin.out_dir));
     return RunOutcome::Stopped;
   }
-  const PhaseTimes& t = sim.timing;
+  const PhaseTimes& t = whole.timing;
   // r.wall covers both phases: the throughput counts the steps of both
   const double steps = static_cast<double>(r.steps + r.damping_steps);
-  const double ps = steps * sim.P.size() / std::max(r.wall, 1e-9);
+  const double ps = steps * whole.P.size() / std::max(r.wall, 1e-9);
   log.say(fmt::format("done: {} steps to t = {:.4f} s, {} frames, wall {:.1f} s, {:.3g} particle-steps/s", r.steps,
-                      sim.time, r.frames, r.wall, ps));
+                      whole.time, r.frames, r.wall, ps));
   log.say(fmt::format("time per phase: neighbours {:.1f} s, forces {:.1f} s, integration {:.1f} s, output {:.1f} s",
                       t.neighbours, t.forces, t.integration, r.output_s));
   const double npp = static_cast<double>(sim.pair_count) / std::max<std::size_t>(sim.fluid_count(), 1);
@@ -70,17 +72,17 @@ RunOutcome report_run(const RunResult& r, const RunOptions& opt, const Simulatio
   const double peak_mb = ru.ru_maxrss / 1024.0;  // kB on Linux
   const double other = std::max(r.wall - t.neighbours - t.forces - t.integration - r.output_s, 0.0);
   // pairs per second of fluid particles (boundary particles take part in no pair of eqs. 1-3)
-  const double pairs_s = npp * static_cast<double>(sim.fluid_count()) * steps / std::max(r.wall, 1e-9);
+  const double pairs_s = npp * static_cast<double>(whole.fluid_count()) * steps / std::max(r.wall, 1e-9);
   const double bpp = double(sim.memory_bytes()) / sim.P.size();
   log.say(fmt::format("bench: particles {} neighbours_per_particle {:.1f} steps {} wall_s {:.3f} particle_steps_per_s "
                       "{:.4g} pair_interactions_per_s {:.4g} bytes_per_particle {:.0f} peak_rss_MB {:.1f}",
-                      sim.P.size(), npp, r.steps, r.wall, ps, pairs_s, bpp, peak_mb));
+                      whole.P.size(), npp, r.steps, r.wall, ps, pairs_s, bpp, peak_mb));
   {  // the same figures, machine-readable (make bench collects them)
     std::ofstream perf = open_output_stream((std::filesystem::path(origin.out_dir) / "perf.csv").string(), false);
     perf << "threads,particles,fluid_particles,neighbours_per_particle,steps,wall_s,particle_steps_per_s,"
             "pair_interactions_per_s,neighbour_s,forces_s,integration_s,output_s,other_s,peak_rss_MB,bytes_per_particle\n";
     perf << fmt::format("{},{},{},{:.2f},{},{:.3f},{:.4g},{:.4g},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f},{:.1f}\n",
-                        omp_get_max_threads(), sim.P.size(), sim.fluid_count(), npp, r.steps, r.wall, ps, pairs_s,
+                        omp_get_max_threads(), whole.P.size(), whole.fluid_count(), npp, r.steps, r.wall, ps, pairs_s,
                         t.neighbours, t.forces, t.integration, r.output_s, other, peak_mb, bpp);
   }
   log.say(fmt::format("fluid mass: initial {:.6e} + created by inflow {:.6e} ({} particles) = present {:.6e} + "

@@ -67,11 +67,12 @@ class RunSeries {
       for (auto& m : monitors_) m->sample(s);
     };
   }
-  // True when a monitor samples after this step (a distributed run then gathers the particles).
+  // True when a monitor that reads particles samples after this step (a distributed run then
+  // gathers them).
   bool wants_state(const SolverState<D>& s) const {
     for (const auto& m : monitors_)
-      if (s.time + 1e-12 >= m->next_sample()) return true;
-    return bodies_.is_open();
+      if (m->reads_particles() && s.time + 1e-12 >= m->next_sample()) return true;
+    return false;  // (bodies.csv and the force monitors read the bodies and the group forces)
   }
   // Every series' mark, and each monitor's name and next sample time, into a checkpoint's meta.
   void mark(CheckpointMeta& m) const {

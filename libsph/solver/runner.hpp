@@ -104,8 +104,17 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   auto gather_stale = [&] {
     if (!fresh) gather();
   };
+  // after a change of the state that no observer reads particles of: root's scalars refreshed
+  auto refresh = [&] {
+    if (!dist) return;
+    dist->refresh(sim);
+    fresh = false;
+  };
   gather();
   const SolverState<D>& g = *whole;  // (gather() keeps the address: dist's copy, or sim)
+  // the damping phase's figures (over all ranks)
+  auto rms = [&] { return dist ? dist->rms_speed(sim) : rms_speed(g); };
+  auto amax = [&] { return dist ? dist->max_accel(sim) : max_accel(g); };
   Progress prog(o.progress && comm.root());
   RunState st;
   if (resume) {
@@ -143,6 +152,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     if (hooks.on_frame && sim.time >= 0) hooks.on_frame(g);
   };
   auto finish = [&]() {
+    gather_stale();  // (the end state's particles, for the report: every rank takes part)
     res.damping_time = st.damping_time;
     res.damp_end_rms = st.damp_end_rms;
     res.damp_end_accel = st.damp_end_accel;
@@ -192,17 +202,16 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     // (Why the acceleration test matters, measured: pipelines/bench/README.md.)
     constexpr double kCheckInterval = 0.01;  // [s]
     auto settled = [&] {
-      if (comm.agree(rms_speed(g)) >= o.damp_vtol) return false;
+      if (rms() >= o.damp_vtol) return false;
       if (o.damp_atol <= 0) return true;
       if (sim.time < st.damp_next_check) return false;
       st.damp_next_check = sim.time + kCheckInterval;
       sim.set_viscosity(st.alpha_normal);
       sim.compute_rates();
-      gather();
-      const double a = comm.agree(max_accel(g));
+      const double a = amax();
       sim.set_viscosity(o.damp_alpha);
       sim.compute_rates();
-      gather();
+      refresh();
       return a < o.damp_atol;
     };
     while (true) {
@@ -216,15 +225,15 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
         write();
         st.next_out += o.out_interval;
       }
-      const double dt = std::min(comm.agree(stable_step(g)), o.damp_max - elapsed + 1e-12);
+      const double dt = std::min(dist ? dist->stable_step(sim) : stable_step(g), o.damp_max - elapsed + 1e-12);
       const double w0 = prog.elapsed();
       sim.step(dt);
       if (hooks.step_timed) hooks.step_timed(prog.elapsed() - w0);
       if (o.damp_relax > 0) sim.scale_fluid_velocity(std::exp(-o.damp_relax * dt));
       if (dist) dist->redistribute(sim);
-      gather();
+      refresh();
       ++st.damping_steps;
-      if (auto bad = comm.agree(check_state(g))) return fail("during the damping phase: " + *bad);
+      if (auto bad = dist ? dist->check(sim) : check_state(g)) return fail("during the damping phase: " + *bad);
       if (auto bad = comm.agree(hooks.check ? hooks.check(g) : std::nullopt))
         return fail("during the damping phase: " + *bad);
       prog.update("damping", elapsed, o.damp_max, sim.steps, g.P.size());
@@ -233,9 +242,9 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     st.damping_time = sim.time - t0;
     sim.set_viscosity(st.alpha_normal);
     sim.compute_rates();  // rates with the normal viscosity
-    gather();
-    st.damp_end_rms = comm.agree(rms_speed(g));
-    st.damp_end_accel = comm.agree(max_accel(g));
+    refresh();
+    st.damp_end_rms = rms();
+    st.damp_end_accel = amax();
   }
   if (st.phase == RunState::Phase::Damping) {  // start of the main phase: t = 0
     sim.release_bodies();
@@ -243,7 +252,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     sim.use_scheme(sim.prm.scheme);
     sim.set_time(0.0);
     sim.start_open_boundaries();
-    gather();  // (the time and the gates of the main phase)
+    refresh();  // (the time and the gates of the main phase)
     st.phase = RunState::Phase::Main;
     st.main_start_steps = sim.steps;
     st.next_out = 0.0;

@@ -21,6 +21,8 @@ void spin(double seconds) {
 }  // namespace
 
 TEST(OtherLoad, CountsAnotherProcess) {
+  // niced processes' time is left out by design (solver/other_load.hpp), and a child of a niced test is niced
+  if (getpriority(PRIO_PROCESS, 0) > 0) GTEST_SKIP() << "run under nice: the child's load would not count";
   sph::OtherLoad load;
   EXPECT_LT(load.others_since_last(), 0.0);  // at once: too short an interval
   const auto t0 = std::chrono::steady_clock::now();
