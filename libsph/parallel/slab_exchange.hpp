@@ -58,25 +58,7 @@ class SlabExchange {
     std::vector<std::uint32_t> fluid;
     for (std::size_t i = 0; i < all.size(); ++i)
       if (all.kind[i] == static_cast<std::uint8_t>(Kind::Fluid)) fluid.push_back(static_cast<std::uint32_t>(i));
-    std::array<double, D> o;
-    o.fill(std::numeric_limits<double>::max());
-    for (auto i : fluid)
-      for (int d = 0; d < D; ++d) o[d] = std::min(o[d], all.x[d][i]);
-    std::vector<std::int64_t> k(fluid.size());
-    for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell_x(all.x[0][fluid[q]], o[0]);
-    const std::vector<std::int64_t> hist = histogram(k, nullptr);
-    const std::vector<std::int64_t> cuts = ideal_cuts(hist);
-    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
-    const auto [lo, hi] = slab(comm_.rank(), cuts);
-    std::vector<std::uint32_t> keep;
-    halo.clear();
-    for (std::size_t q = 0; q < fluid.size(); ++q) {
-      const int c = halo_class(k[q], lo, hi);
-      if (c < 3) {
-        keep.push_back(fluid[q]);
-        halo.push_back(static_cast<std::uint8_t>(c));
-      }
-    }
+    std::vector<std::uint32_t> keep = first_cut(all, fluid, halo);
     for (std::size_t i = 0; i < all.size(); ++i)
       if (all.kind[i] != static_cast<std::uint8_t>(Kind::Fluid)) keep.push_back(static_cast<std::uint32_t>(i));
     Particles<D> mine = all;
@@ -87,24 +69,10 @@ class SlabExchange {
   // A restart (every rank has restored the whole run into `whole`, a solver on one process):
   // `local` takes its state, its fluid this rank's slab and halo of whole's, cut as at the start.
   void adopt(Simulation<D>& local, Simulation<D>& whole) {
-    const std::size_t n = whole.fluid_count();
-    const auto& P = whole.P;
-    std::array<double, D> o;
-    o.fill(std::numeric_limits<double>::max());
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < D; ++d) o[d] = std::min(o[d], P.x[d][i]);
-    std::vector<std::int64_t> k(n);
-    for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
-    const std::vector<std::int64_t> cuts = ideal_cuts(histogram(k, nullptr));
-    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
-    const auto [lo, hi] = slab(comm_.rank(), cuts);
-    std::vector<std::uint32_t> idx;
+    std::vector<std::uint32_t> fluid(whole.fluid_count());
+    std::iota(fluid.begin(), fluid.end(), 0u);
     std::vector<std::uint8_t> halo;
-    for (std::size_t i = 0; i < n; ++i)
-      if (const int c = halo_class(k[i], lo, hi); c < 3) {
-        idx.push_back(static_cast<std::uint32_t>(i));
-        halo.push_back(static_cast<std::uint8_t>(c));
-      }
+    const std::vector<std::uint32_t> idx = first_cut(whole.P, fluid, halo);
     Bytes rows;
     whole.pack_fluid(idx, rows);
     const std::size_t row = whole.fluid_row_bytes();
@@ -292,6 +260,30 @@ class SlabExchange {
     std::int64_t kx;
     const std::byte* row;
   };
+
+  // The cuts at the start (or a restart) from the whole fluid `fluid` of P: the particle count's
+  // quantiles; returns the particles of this rank's slab and halo (in the order of `fluid`), and
+  // their classes in halo.
+  std::vector<std::uint32_t> first_cut(const Particles<D>& P, const std::vector<std::uint32_t>& fluid,
+                                       std::vector<std::uint8_t>& halo) {
+    std::array<double, D> o;
+    o.fill(std::numeric_limits<double>::max());
+    for (auto i : fluid)
+      for (int d = 0; d < D; ++d) o[d] = std::min(o[d], P.x[d][i]);
+    std::vector<std::int64_t> k(fluid.size());
+    for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell_x(P.x[0][fluid[q]], o[0]);
+    const std::vector<std::int64_t> cuts = ideal_cuts(histogram(k, nullptr));
+    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
+    const auto [lo, hi] = slab(comm_.rank(), cuts);
+    std::vector<std::uint32_t> keep;
+    halo.clear();
+    for (std::size_t q = 0; q < fluid.size(); ++q)
+      if (const int c = halo_class(k[q], lo, hi); c < 3) {
+        keep.push_back(fluid[q]);
+        halo.push_back(static_cast<std::uint8_t>(c));
+      }
+    return keep;
+  }
 
   std::int64_t cell_x(double x, double o) const { return std::max<std::int64_t>(0, static_cast<std::int64_t>((x - o) * inv_)); }
   std::uint64_t cell_key(const Particles<D>& P, std::size_t i, const std::array<double, D>& o) const {
