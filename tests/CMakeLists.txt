@@ -80,14 +80,14 @@ set_tests_properties(pipelines.install_deps_conflict pipelines.paraview_house_vi
                      PROPERTIES LABELS pipelines)
 set_tests_properties(pipelines.paraview_house_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
-# tests/mpi: a distributed run against one process, under mpiexec on 2 and 3 ranks (SPH_MPI; the
+# tests/mpi: a distributed run against one process, under mpiexec on 2, 3 and 4 ranks (SPH_MPI; the
 # allow-run-as-root settings for CI, which runs as root; --oversubscribe: more ranks than cores)
 if(SPH_MPI)
   file(GLOB mpi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*_test.cpp)
   add_executable(test_mpi ${mpi_srcs})
   target_link_libraries(test_mpi PRIVATE sphgeometry sph_mpi GTest::gtest)
   target_compile_definitions(test_mpi PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  foreach(ranks 2 3)
+  foreach(ranks 2 3 4)
     add_test(NAME mpi.slab_exchange_${ranks}_ranks
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:test_mpi>)
     set_tests_properties(mpi.slab_exchange_${ranks}_ranks PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 300

@@ -1,5 +1,5 @@
 // A distributed run (parallel/slab_exchange.hpp) gives the same state, bit for bit, as one
-// process: run under mpiexec on 2 and 3 ranks (CTest), each case is run once on root alone and
+// process: run under mpiexec on 2, 3 and 4 ranks (CTest), each case is run once on root alone and
 // once on all ranks, and root compares its gathered state with its own run's.
 #include <gtest/gtest.h>
 
