@@ -11,7 +11,7 @@
 // order restricted to its particles, so every pair sum is taken in the same order and a run on
 // any number of ranks gives the same bits as on one.
 // Load balance: after each step the cuts move by at most one cell (a quarter of 2 h, so that
-// the cells a rank takes over were exact) towards the particle count's quantiles.
+// the cells a rank takes over were exact) towards the quantiles of the measured cost.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -90,7 +90,7 @@ class SlabExchange {
     const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
     std::vector<std::int64_t> k(n);
     for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
-    const std::vector<std::int64_t> cuts = balanced_cuts(k, sim.halo, o[0]);
+    const std::vector<std::int64_t> cuts = balanced_cuts(k, sim.halo, o[0], sim.timing.forces);
     const int me = comm_.rank(), R = comm_.size();
     const auto [lo, hi] = slab(me, cuts);
     std::vector<std::uint32_t> own;
@@ -246,10 +246,10 @@ class SlabExchange {
   // bytes it sent (for run.log and the scaling model of pipelines/bench/README.md).
   std::string traffic() const {
     const double k = std::max(traffic_.exchanges, 1.0);
-    return fmt::format("rank {} per step: {:.0f} own particles, {:.0f} halo copies ({:.1f} %), {:.0f} kB sent; cuts "
-                       "now at x = {:.4f}", comm_.rank(), traffic_.own / k, traffic_.copies / k,
-                       100.0 * traffic_.copies / std::max(traffic_.own, 1.0), traffic_.bytes / k / 1e3,
-                       fmt::join(cut_x_, ", "));
+    return fmt::format("rank {} per step: {:.0f} own particles, {:.0f} halo copies ({:.1f} %), {:.0f} kB sent, "
+                       "pair passes {:.3g} us per own particle; cuts now at x = {:.4f}", comm_.rank(), traffic_.own / k,
+                       traffic_.copies / k, 100.0 * traffic_.copies / std::max(traffic_.own, 1.0),
+                       traffic_.bytes / k / 1e3, cost_ * 1e6, fmt::join(cut_x_, ", "));
   }
 
  private:
@@ -307,15 +307,17 @@ class SlabExchange {
     return d == 0 ? 0 : d <= near_ ? 1 : d <= window_ ? 2 : 3;
   }
 
-  // The particles per cell along x over all ranks (weights: the particles this rank counts).
-  std::vector<std::int64_t> histogram(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>* halo) const {
+  // The cost per cell along x over all ranks: the particles this rank owns (halo: else all of k),
+  // each of weight `w`.
+  std::vector<std::int64_t> histogram(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>* halo,
+                                      std::int64_t w = 1) const {
     double top = 0;
     for (std::size_t i = 0; i < k.size(); ++i)
       if (!halo || (*halo)[i] == 0) top = std::max(top, static_cast<double>(k[i]));
     if (halo) top = comm_.max(top);
     std::vector<std::int64_t> h(static_cast<std::size_t>(top) + 1, 0);
     for (std::size_t i = 0; i < k.size(); ++i)
-      if (!halo || (*halo)[i] == 0) ++h[static_cast<std::size_t>(k[i])];
+      if (!halo || (*halo)[i] == 0) h[static_cast<std::size_t>(k[i])] += w;
     if (halo) comm_.sum(h.data(), h.size());
     return h;
   }
@@ -334,10 +336,21 @@ class SlabExchange {
     return cuts;
   }
   // The cuts of the last step on the current cells, each moved one cell at most towards the
-  // quantiles, kept increasing.
+  // quantiles of the measured cost, kept increasing. The cost of a particle is its rank's pair-pass
+  // time per own particle over the last steps (copies included: a rank with more of them is
+  // slower), so the work the wave carries to the shore moves the cuts after it. (The cuts decide
+  // who computes a particle, never what it becomes: any cuts give the same bits.)
   std::vector<std::int64_t> balanced_cuts(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>& halo,
-                                          double o0) {
-    const std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo));
+                                          double o0, double forces_s) {
+    std::int64_t own = 0;
+    for (auto c : halo) own += c == 0;
+    if (last_forces_s_ >= 0 && own > 0) {
+      const double per = (forces_s - last_forces_s_) / static_cast<double>(own);
+      cost_ = cost_ > 0 ? 0.8 * cost_ + 0.2 * per : per;
+    }
+    last_forces_s_ = forces_s;
+    const std::int64_t w = cost_ > 0 ? std::max<std::int64_t>(1, std::llround(cost_ * 1e10)) : 1;  // (0.1 ns units)
+    const std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo, w));
     std::vector<std::int64_t> cuts(ideal.size());
     for (std::size_t r = 0; r < cuts.size(); ++r) {
       const auto old = static_cast<std::int64_t>(std::llround((cut_x_[r] - o0) * inv_));
@@ -408,6 +421,7 @@ class SlabExchange {
   struct {
     double own = 0, copies = 0, bytes = 0, exchanges = 0;
   } traffic_;
+  double last_forces_s_ = -1, cost_ = 0;  // the pair passes' time at the last exchange; its cost per particle [s]
   std::vector<Bytes> gathered_buf_;
   GatheredState<D> gathered_;
 };

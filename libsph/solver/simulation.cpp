@@ -114,7 +114,13 @@ void Simulation<D>::set_wall_accelerations() {
 // The bodies' forces from the groups' (eq. 8), and the hinged bodies' moments.
 template <int D>
 void Simulation<D>::bodies_from_forces() {
-  if (this->comm) this->tag_force = group_sums_of_all_ranks(loop_.exact_group_sums(), *this->comm);
+  if (this->comm) {  // (its wait for the other ranks is not the passes' time: the load balance reads that)
+    const double t0 = omp_get_wtime();
+    this->tag_force = group_sums_of_all_ranks(loop_.exact_group_sums(), *this->comm);
+    const double wait = omp_get_wtime() - t0;
+    this->timing.forces -= wait;
+    this->timing.exchange += wait;
+  }
   for (auto& b : this->bodies) b.force = b.tag >= 0 ? this->tag_force[b.tag] : Vec<D>::Zero();
   body_moments();
 }

@@ -21,6 +21,7 @@ namespace sph {
 // Wall-clock seconds per phase of the step, accumulated.
 struct PhaseTimes {
   double neighbours = 0, forces = 0, integration = 0;
+  double exchange = 0;  // a distributed run's sums over the ranks within the passes (not in forces)
 };
 
 template <int D>
