@@ -10,8 +10,7 @@
 // by cell and, within a cell, in their owner's order: each rank's fluid is one process's fluid
 // order restricted to its particles, so every pair sum is taken in the same order and a run on
 // any number of ranks gives the same bits as on one.
-// Load balance: after each step the cuts move by at most one cell (a quarter of 2 h, so that
-// the cells a rank takes over were exact) towards the quantiles of the measured cost.
+// Load balance: slab_cuts.hpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,6 +30,7 @@
 #include "parallel/gathered_state.hpp"
 #include "parallel/group_sums.hpp"
 #include "parallel/halo_origin.hpp"
+#include "parallel/slab_cuts.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/simulation.hpp"
 #include "solver/stable_step.hpp"
@@ -48,7 +48,7 @@ class SlabExchange {
         inv_(static_cast<double>(PairLoop<D>::kCellSub) / (2.0 * h)),
         window_(static_cast<std::int64_t>(std::ceil(kWindow * h * inv_))),
         near_(static_cast<std::int64_t>(std::floor(kNear * h * inv_))),
-        cut_x_(static_cast<std::size_t>(std::max(comm.size() - 1, 0))) {
+        cuts_(comm, inv_) {
     for (int d = 0; d < D; ++d) inv_d_[d] = static_cast<double>(d == 0 ? PairLoop<D>::kCellSub : 1) / (2.0 * h);
   }
 
@@ -90,9 +90,9 @@ class SlabExchange {
     const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
     std::vector<std::int64_t> k(n);
     for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
-    const std::vector<std::int64_t> cuts = balanced_cuts(k, sim.halo, o[0], sim.timing.forces);
+    const std::vector<std::int64_t> cuts = cuts_.balanced(k, sim.halo, o[0], sim.timing.forces);
     const int me = comm_.rank(), R = comm_.size();
-    const auto [lo, hi] = slab(me, cuts);
+    const auto [lo, hi] = cuts_.slab(me, cuts);
     std::vector<std::uint32_t> own;
     for (std::size_t i = 0; i < n; ++i)
       if (k[i] >= lo && k[i] < hi) {
@@ -104,7 +104,7 @@ class SlabExchange {
     std::vector<Bytes> to(static_cast<std::size_t>(R));
     for (int q = 0; q < R; ++q) {
       if (q == me) continue;
-      const auto [qlo, qhi] = slab(q, cuts);
+      const auto [qlo, qhi] = cuts_.slab(q, cuts);
       std::vector<std::uint32_t> idx;
       for (auto i : own)
         if (k[i] >= qlo - window_ && k[i] < qhi + window_) idx.push_back(i);
@@ -238,10 +238,10 @@ class SlabExchange {
   // The cuts, for the run's log.
   std::string describe() const {
     std::string s = fmt::format("{} ranks, slabs along x, halo {} h", comm_.size(), kWindow);
-    if (!cut_x_.empty()) s += fmt::format(", cuts at x = {:.4f}", fmt::join(cut_x_, ", "));
+    if (!cuts_.positions().empty()) s += fmt::format(", cuts at x = {:.4f}", fmt::join(cuts_.positions(), ", "));
     return s;
   }
-  const std::vector<double>& cuts() const { return cut_x_; }
+  const std::vector<double>& cuts() const { return cuts_.positions(); }
   // What this rank's exchanges moved, per exchange: its own particles, the copies it held, the
   // bytes it sent (for run.log and the scaling model of pipelines/bench/README.md).
   std::string traffic() const {
@@ -249,7 +249,7 @@ class SlabExchange {
     return fmt::format("rank {} per step: {:.0f} own particles, {:.0f} halo copies ({:.1f} %), {:.0f} kB sent, "
                        "pair passes {:.3g} us per own particle; cuts now at x = {:.4f}", comm_.rank(), traffic_.own / k,
                        traffic_.copies / k, 100.0 * traffic_.copies / std::max(traffic_.own, 1.0),
-                       traffic_.bytes / k / 1e3, cost_ * 1e6, fmt::join(cut_x_, ", "));
+                       traffic_.bytes / k / 1e3, cuts_.cost() * 1e6, fmt::join(cuts_.positions(), ", "));
   }
 
  private:
@@ -272,9 +272,8 @@ class SlabExchange {
       for (int d = 0; d < D; ++d) o[d] = std::min(o[d], P.x[d][i]);
     std::vector<std::int64_t> k(fluid.size());
     for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell_x(P.x[0][fluid[q]], o[0]);
-    const std::vector<std::int64_t> cuts = ideal_cuts(histogram(k, nullptr));
-    for (std::size_t r = 0; r < cuts.size(); ++r) cut_x_[r] = o[0] + static_cast<double>(cuts[r]) / inv_;
-    const auto [lo, hi] = slab(comm_.rank(), cuts);
+    const std::vector<std::int64_t> cuts = cuts_.first(k, o[0]);
+    const auto [lo, hi] = cuts_.slab(comm_.rank(), cuts);
     std::vector<std::uint32_t> keep;
     halo.clear();
     for (std::size_t q = 0; q < fluid.size(); ++q)
@@ -295,70 +294,10 @@ class SlabExchange {
     return key;
   }
 
-  // [lo, hi) of rank r's cells along x.
-  std::array<std::int64_t, 2> slab(int r, const std::vector<std::int64_t>& cuts) const {
-    const std::int64_t lo = r == 0 ? std::numeric_limits<std::int64_t>::min() / 2 : cuts[r - 1];
-    const std::int64_t hi = r == comm_.size() - 1 ? std::numeric_limits<std::int64_t>::max() / 2 : cuts[r];
-    return {lo, hi};
-  }
   // 0 in the slab, 1 within kNear h of it, 2 within the halo, 3 beyond.
   int halo_class(std::int64_t k, std::int64_t lo, std::int64_t hi) const {
     const std::int64_t d = k < lo ? lo - k : (k >= hi ? k - hi + 1 : 0);
     return d == 0 ? 0 : d <= near_ ? 1 : d <= window_ ? 2 : 3;
-  }
-
-  // The cost per cell along x over all ranks: the particles this rank owns (halo: else all of k),
-  // each of weight `w`.
-  std::vector<std::int64_t> histogram(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>* halo,
-                                      std::int64_t w = 1) const {
-    double top = 0;
-    for (std::size_t i = 0; i < k.size(); ++i)
-      if (!halo || (*halo)[i] == 0) top = std::max(top, static_cast<double>(k[i]));
-    if (halo) top = comm_.max(top);
-    std::vector<std::int64_t> h(static_cast<std::size_t>(top) + 1, 0);
-    for (std::size_t i = 0; i < k.size(); ++i)
-      if (!halo || (*halo)[i] == 0) h[static_cast<std::size_t>(k[i])] += w;
-    if (halo) comm_.sum(h.data(), h.size());
-    return h;
-  }
-  // The cells at which the cumulative count reaches r / R of the particles.
-  std::vector<std::int64_t> ideal_cuts(const std::vector<std::int64_t>& h) const {
-    const int R = comm_.size();
-    std::vector<std::int64_t> cuts(static_cast<std::size_t>(std::max(R - 1, 0)));
-    const std::int64_t total = std::accumulate(h.begin(), h.end(), std::int64_t{0});
-    std::int64_t cum = 0;
-    std::size_t c = 0;
-    for (int r = 1; r < R; ++r) {
-      const std::int64_t target = total * r / R;
-      while (c < h.size() && cum + h[c] <= target) cum += h[c++];
-      cuts[r - 1] = static_cast<std::int64_t>(c);
-    }
-    return cuts;
-  }
-  // The cuts of the last step on the current cells, each moved one cell at most towards the
-  // quantiles of the measured cost, kept increasing. The cost of a particle is its rank's pair-pass
-  // time per own particle over the last steps (copies included: a rank with more of them is
-  // slower), so the work the wave carries to the shore moves the cuts after it. (The cuts decide
-  // who computes a particle, never what it becomes: any cuts give the same bits.)
-  std::vector<std::int64_t> balanced_cuts(const std::vector<std::int64_t>& k, const std::vector<std::uint8_t>& halo,
-                                          double o0, double forces_s) {
-    std::int64_t own = 0;
-    for (auto c : halo) own += c == 0;
-    if (last_forces_s_ >= 0 && own > 0) {
-      const double per = (forces_s - last_forces_s_) / static_cast<double>(own);
-      cost_ = cost_ > 0 ? 0.8 * cost_ + 0.2 * per : per;
-    }
-    last_forces_s_ = forces_s;
-    const std::int64_t w = cost_ > 0 ? std::max<std::int64_t>(1, std::llround(cost_ * 1e10)) : 1;  // (0.1 ns units)
-    const std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo, w));
-    std::vector<std::int64_t> cuts(ideal.size());
-    for (std::size_t r = 0; r < cuts.size(); ++r) {
-      const auto old = static_cast<std::int64_t>(std::llround((cut_x_[r] - o0) * inv_));
-      cuts[r] = old + std::clamp<std::int64_t>(ideal[r] - old, -1, 1);
-      if (r > 0) cuts[r] = std::max(cuts[r], cuts[r - 1] + 1);
-      cut_x_[r] = o0 + static_cast<double>(cuts[r]) / inv_;
-    }
-    return cuts;
   }
 
   // A message: the count, then per particle its cell key (its cell along x in the low bits) and
@@ -417,11 +356,10 @@ class SlabExchange {
   double inv_;                    // cells per metre along x (the fluid grid's)
   std::array<double, D> inv_d_{};
   std::int64_t window_, near_;    // the halo and the exact reach, in cells along x
-  std::vector<double> cut_x_;     // the cuts, as positions (the cells move with the grid's origin)
+  SlabCuts cuts_;
   struct {
     double own = 0, copies = 0, bytes = 0, exchanges = 0;
   } traffic_;
-  double last_forces_s_ = -1, cost_ = 0;  // the pair passes' time at the last exchange; its cost per particle [s]
   std::vector<Bytes> gathered_buf_;
   GatheredState<D> gathered_;
 };
