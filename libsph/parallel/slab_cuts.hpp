@@ -82,7 +82,14 @@ class SlabCuts {
     }
     last_forces_s_ = forces_s;
     const std::int64_t w = cost_ > 0 ? std::max<std::int64_t>(1, std::llround(cost_ * 1e10)) : 1;  // (0.1 ns units)
-    const std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo, w));
+    std::vector<std::int64_t> ideal = ideal_cuts(histogram(k, &halo, w));
+    if (wander_) {  // a test's cuts: each a step of -1, 0 or +1 cells, the same on every rank
+      ++moves_;
+      for (std::size_t r = 0; r < ideal.size(); ++r) {
+        const auto old = static_cast<std::int64_t>(std::llround((cut_x_[r] - o0) * inv_));
+        ideal[r] = old + static_cast<std::int64_t>((moves_ * 2654435761u + r * 40503u) % 3) - 1;
+      }
+    }
     std::vector<std::int64_t> cuts(ideal.size());
     for (std::size_t r = 0; r < cuts.size(); ++r) {
       const auto old = static_cast<std::int64_t>(std::llround((cut_x_[r] - o0) * inv_));
@@ -94,6 +101,9 @@ class SlabCuts {
   }
 
   const std::vector<double>& positions() const { return cut_x_; }
+  // Tests: the cuts wander (a step of -1, 0 or +1 cells each, every step) instead of balancing:
+  // the state must not change by a bit.
+  void wander(bool on) { wander_ = on; }
   double cost() const { return cost_; }  // this rank's pair-pass time per own particle [s]
 
  private:
@@ -101,6 +111,8 @@ class SlabCuts {
   double inv_;
   std::vector<double> cut_x_;
   double last_forces_s_ = -1, cost_ = 0;  // the pair passes' time at the last balance; its cost per particle
+  bool wander_ = false;
+  std::uint64_t moves_ = 0;
 };
 
 }  // namespace sph

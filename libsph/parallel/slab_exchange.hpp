@@ -242,6 +242,7 @@ class SlabExchange {
     return s;
   }
   const std::vector<double>& cuts() const { return cuts_.positions(); }
+  void wander(bool on) { cuts_.wander(on); }  // (slab_cuts.hpp: tests)
   // What this rank's exchanges moved, per exchange: its own particles, the copies it held, the
   // bytes it sent (for run.log and the scaling model of pipelines/bench/README.md).
   std::string traffic() const {

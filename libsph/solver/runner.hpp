@@ -110,6 +110,13 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     dist->refresh(sim);
     fresh = false;
   };
+  // A distributed run's copies take their owners' rates after every evaluation of them here (and
+  // the solver's first, in its constructor): a rank computes its copies' rates only as far as the
+  // copies' own neighbours reach, and the next step's kick would carry the farther ones inwards.
+  auto copies_from_owners = [&] {
+    if (dist) dist->redistribute(sim);
+  };
+  copies_from_owners();
   gather();
   const SolverState<D>& g = *whole;  // (gather() keeps the address: dist's copy, or sim)
   // the damping phase's figures (over all ranks)
@@ -211,6 +218,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
       const double a = amax();
       sim.set_viscosity(o.damp_alpha);
       sim.compute_rates();
+      copies_from_owners();
       refresh();
       return a < o.damp_atol;
     };
@@ -242,6 +250,7 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
     st.damping_time = sim.time - t0;
     sim.set_viscosity(st.alpha_normal);
     sim.compute_rates();  // rates with the normal viscosity
+    copies_from_owners();
     refresh();
     st.damp_end_rms = rms();
     st.damp_end_accel = amax();

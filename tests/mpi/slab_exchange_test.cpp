@@ -38,13 +38,16 @@ struct Distributed {
   sph::CaseData<D> data;
   std::unique_ptr<sph::SlabExchange<D>> ex;
   std::unique_ptr<sph::Simulation<D>> sim;
-  explicit Distributed(const sph::CaseInput& in) : data(sph::build_case<D>(in)) {
+  // wander: the cuts move at random (slab_cuts.hpp) instead of balancing
+  explicit Distributed(const sph::CaseInput& in, bool wander = false) : data(sph::build_case<D>(in)) {
     const auto prm = sph::solver_params<D>(in, data);
     ex = std::make_unique<sph::SlabExchange<D>>(world(), prm.h);
+    ex->wander(wander);
     std::vector<std::uint8_t> halo;
     sph::Particles<D> mine = ex->split(data.particles, halo);
     sim = std::make_unique<sph::Simulation<D>>(std::move(mine), data.walls, prm, data.tags, data.bodies, &world(),
                                                std::move(halo));
+    ex->redistribute(*sim);  // the copies' rates from their owners (solver/runner.hpp)
   }
 };
 
@@ -95,7 +98,8 @@ void same_steps(const std::string& file, const std::vector<std::string>& overrid
 
 // A whole run (damping phase, main phase) through the runner, on root alone and on all ranks.
 template <int D>
-void same_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& more = "") {
+void same_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& more = "",
+              bool wander = false) {
   const sph::CaseInput in = case_input(file, overrides, more);
   std::unique_ptr<sph::test::CaseRun<D>> one;
   sph::RunResult r1;
@@ -103,7 +107,7 @@ void same_run(const std::string& file, const std::vector<std::string>& overrides
     one = std::make_unique<sph::test::CaseRun<D>>(in);
     r1 = sph::run_case(*one->sim, one->opt);
   }
-  Distributed<D> all(in);
+  Distributed<D> all(in, wander);
   sph::RunOptions opt = sph::run_options(in);
   opt.progress = false;
   const sph::RunResult r = sph::run_case(*all.sim, opt, {}, nullptr, all.ex.get());
@@ -133,6 +137,12 @@ TEST(SlabExchange, DamBreak3DSameStateAsOneProcess) {
 // the runner: a jittered 2D still-water tank's damping phase (velocity relaxation) and 0.05 s after it
 TEST(SlabExchange, StillWaterRunSameStateAsOneProcess) {
   same_run<2>("pipelines/stillwater/still2d_settled.toml", {"damping.max_time=0.3", "time.end=0.05"});
+}
+// the cuts decide who computes a particle, never what it becomes: the still-water run (its damping
+// phase's rate evaluations) and the dam break's surge with cuts that wander a cell at random every step
+TEST(SlabExchange, WanderingCutsChangeNoBit) {
+  same_run<2>("pipelines/stillwater/still2d_settled.toml", {"damping.max_time=0.3", "time.end=0.05"}, "", true);
+  same_run<2>("pipelines/dambreak/dambreak2d.toml", {"time.end=0.06"}, "", true);
 }
 // 2D with a falling block (Section 3): the solitary-wave case, its block moved alike on every rank by
 // the group forces summed over the ranks; 6.2 k fluid particles, 150 steps after the release
