@@ -58,22 +58,29 @@ struct Particles {
     for (auto c : kind) n += (c == static_cast<std::uint8_t>(k));
     return n;
   }
+  // f(a) for every array, in a fixed order (what a reorder, an insertion or an exchange between
+  // ranks carries).
+  template <class F>
+  void for_each_array(F&& f) {
+    for (int d = 0; d < D; ++d) {
+      f(x[d]);
+      f(v[d]);
+    }
+    f(rho); f(p); f(m); f(kind); f(tag); f(id);
+  }
   // Insert the particles of q before index at, in every array.
   void insert(std::size_t at, const Particles& q) {
-    auto put = [&](auto& a, const auto& b) { a.insert(a.begin() + static_cast<std::ptrdiff_t>(at), b.begin(), b.end()); };
-    for (int d = 0; d < D; ++d) {
-      put(x[d], q.x[d]);
-      put(v[d], q.v[d]);
-    }
-    put(rho, q.rho); put(p, q.p); put(m, q.m); put(kind, q.kind); put(tag, q.tag); put(id, q.id);
+    std::vector<const void*> from;  // q's arrays, in the same order
+    const_cast<Particles&>(q).for_each_array([&](auto& b) { from.push_back(&b); });
+    std::size_t k = 0;
+    for_each_array([&](auto& a) {
+      const auto& b = *static_cast<const std::decay_t<decltype(a)>*>(from[k++]);
+      a.insert(a.begin() + static_cast<std::ptrdiff_t>(at), b.begin(), b.end());
+    });
   }
   // Reorder or compact every array (see gather()).
   void permute(const std::vector<std::uint32_t>& perm) {
-    for (int d = 0; d < D; ++d) {
-      gather(x[d], perm);
-      gather(v[d], perm);
-    }
-    gather(rho, perm); gather(p, perm); gather(m, perm); gather(kind, perm); gather(tag, perm); gather(id, perm);
+    for_each_array([&](auto& a) { gather(a, perm); });
   }
 };
 

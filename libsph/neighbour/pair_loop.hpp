@@ -223,7 +223,8 @@ class PairLoop {
     {
       NeighbourFilter<D>& near = filters_[static_cast<std::size_t>(omp_get_thread_num())];
       const double* const XX[3] = {X0, X1, X2};
-      std::vector<Vec<D>> mine(groups, Vec<D>::Zero());  // this particle's terms per group
+      std::vector<Vec<D>>& mine = scratch_[static_cast<std::size_t>(omp_get_thread_num())];  // i's terms per group
+      mine.assign(groups, Vec<D>::Zero());
       schedule_.run([&](std::size_t c0, std::size_t c1, std::size_t k) {
         ExactVec<D>* const local = CS + k * groups;
         for (std::size_t c = c0; c < c1; ++c) {
@@ -260,8 +261,10 @@ class PairLoop {
   // buffer is allocated once), and the cells shared out.
   void prepare() {
     const int nt = parallel() ? omp_get_max_threads() : 1;
-    if (filters_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    if (filters_.size() < static_cast<std::size_t>(omp_get_max_threads())) {
       filters_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+      scratch_.resize(filters_.size());
+    }
     schedule_.plan(grid_.cells(), n_, [&](std::size_t c) { return grid_.begin(c); }, nt, chunk_cells());
   }
 
@@ -269,6 +272,7 @@ class PairLoop {
   const MirrorPlane<D>* mirror_ = nullptr;
   SortedCells<D> grid_;
   std::vector<NeighbourFilter<D>> filters_;
+  std::vector<std::vector<Vec<D>>> scratch_;  // per thread: a particle's terms per group (kept: no allocation per pass)
   CellSchedule schedule_;
   std::vector<ExactVec<D>> chunk_sums_, exact_;
   const std::uint8_t* halo_ = nullptr;

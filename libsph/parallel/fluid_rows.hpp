@@ -13,12 +13,7 @@ namespace sph {
 template <int D, class F>
 void for_each_row_array(SolverState<D>& s, std::vector<float>& osc_prev, std::vector<std::uint16_t>& osc_streaks,
                         F&& f) {
-  auto& P = s.P;
-  for (int d = 0; d < D; ++d) {
-    f(P.x[d], true);
-    f(P.v[d], true);
-  }
-  f(P.rho, true); f(P.p, true); f(P.m, true); f(P.kind, true); f(P.tag, true); f(P.id, true);
+  s.P.for_each_array([&](auto& a) { f(a, true); });
   for_each_state_fluid_array(s, [&](auto& a) { f(a, false); });
   f(osc_prev, false);
   f(osc_streaks, false);

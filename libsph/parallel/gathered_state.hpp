@@ -28,20 +28,15 @@ class GatheredState : public SolverState<D> {
     }
     s.drho_prev.assign(local.drho_prev.empty() ? 0 : 1, 0.0f);
     const std::size_t n = rows.size(), lnf = local.fluid_count(), tail = local.P.size() - lnf;
-    std::size_t off = 0;
-    SolverState<D>& src = const_cast<SolverState<D>&>(local);  // read only: its boundary part
-    std::vector<float> no_prev;
-    std::vector<std::uint16_t> no_streaks;
-    // the boundary part of P's arrays comes from local, in the same visiting order
-    const auto tails = collect_tails(src, no_prev, no_streaks);
-    std::size_t k = 0;
+    std::vector<const void*> boundary;  // local's P arrays (the rows' shared ones, in their order)
+    const_cast<Particles<D>&>(local.P).for_each_array([&](auto& a) { boundary.push_back(a.data() + lnf); });
+    std::size_t off = 0, k = 0;
     for_each_row_array(s, osc_.prev(), osc_.streaks(), [&](auto& a, bool shared) {
       using T = std::decay_t<decltype(a[0])>;
       a.resize(n + (shared ? tail : 0));
       for (std::size_t q = 0; q < n; ++q) std::memcpy(&a[q], rows[q] + off, sizeof(T));
-      if (shared) std::memcpy(a.data() + n, tails[k], tail * sizeof(T));
+      if (shared) std::memcpy(a.data() + n, boundary[k++], tail * sizeof(T));
       off += sizeof(T);
-      ++k;
     });
     this->nf = n;
     this->nstatic = local.static_end() - lnf + n;
@@ -76,17 +71,6 @@ class GatheredState : public SolverState<D> {
     s.pair_count = local.pair_count;
     s.timing = local.timing;
     this->scheme_ = local.scheme();
-  }
-
-  // Pointers to the boundary part of each of local's arrays, in the rows' visiting order.
-  template <class P0, class S0>
-  static std::vector<const void*> collect_tails(SolverState<D>& src, P0& prev, S0& streaks) {
-    std::vector<const void*> t;
-    const std::size_t lnf = src.fluid_count();
-    for_each_row_array(src, prev, streaks, [&](auto& a, bool shared) {
-      t.push_back(shared ? static_cast<const void*>(a.data() + lnf) : nullptr);
-    });
-    return t;
   }
 
   // What the drift reduces over the fluid (its largest speed, the oscillation record), from the

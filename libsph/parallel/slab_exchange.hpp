@@ -45,12 +45,10 @@ class SlabExchange {
 
   SlabExchange(const Comm& comm, double h)
       : comm_(comm),
-        inv_(static_cast<double>(PairLoop<D>::kCellSub) / (2.0 * h)),
-        window_(static_cast<std::int64_t>(std::ceil(kWindow * h * inv_))),
-        near_(static_cast<std::int64_t>(std::floor(kNear * h * inv_))),
-        cuts_(comm, inv_) {
-    for (int d = 0; d < D; ++d) inv_d_[d] = static_cast<double>(d == 0 ? PairLoop<D>::kCellSub : 1) / (2.0 * h);
-  }
+        inv_(cells_per_metre(h)),
+        window_(static_cast<std::int64_t>(std::ceil(kWindow * h * inv_[0]))),
+        near_(static_cast<std::int64_t>(std::floor(kNear * h * inv_[0]))),
+        cuts_(comm, inv_[0]) {}
 
   // The start (every rank holds the whole case): this rank's particles, its halo copies and every
   // boundary particle, in the case's order; halo: the classes of its fluid, in that order.
@@ -87,9 +85,9 @@ class SlabExchange {
   void redistribute(Simulation<D>& sim) {
     const std::size_t n = sim.fluid_count();
     const auto& P = sim.P;
-    const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
+    const std::array<double, D> o = sim.grid_origin();  // (the step's sort: positions unchanged since)
     std::vector<std::int64_t> k(n);
-    for (std::size_t i = 0; i < n; ++i) k[i] = cell_x(P.x[0][i], o[0]);
+    for (std::size_t i = 0; i < n; ++i) k[i] = cell(P.x[0][i], o[0]);
     const std::vector<std::int64_t> cuts = cuts_.balanced(k, sim.halo, o[0], sim.timing.forces);
     const int me = comm_.rank(), R = comm_.size();
     const auto [lo, hi] = cuts_.slab(me, cuts);
@@ -128,13 +126,13 @@ class SlabExchange {
       keep[q] = mine ? all[q].index : 0;
       halo[q] = mine ? 0 : static_cast<std::uint8_t>(halo_class(all[q].kx, lo, hi));
     }
-    sim.replace_fluid(keep, rows, std::move(halo));
+    sim.replace_fluid(keep, rows, std::move(halo), &o);
   }
 
   // Root: the whole state, its fluid in one process's order (every rank takes part).
   const SolverState<D>& gather(Simulation<D>& sim) {
     const std::size_t n = sim.fluid_count();
-    const std::array<double, D> o = halo_origin<D>(sim.P.x, n, sim.halo, comm_);
+    const std::array<double, D>& o = sim.grid_origin();
     std::vector<std::uint32_t> own;
     for (std::size_t i = 0; i < n; ++i)
       if (sim.halo.empty() || sim.halo[i] == 0) own.push_back(static_cast<std::uint32_t>(i));
@@ -201,7 +199,7 @@ class SlabExchange {
     comm_.max(red, 3);
     OscillationStep osc{static_cast<int>(red[1]), static_cast<int>(red[2]), -1, 0.0};
     if (osc.loud_streak >= 0) {  // each rank's first such particle; the first of them by cell and owner's order
-      const std::array<double, D> o = halo_origin<D>(P.x, n, sim.halo, comm_);
+      const std::array<double, D>& o = sim.grid_origin();
       Bytes b;
       for (std::size_t i = 0; i < n; ++i)
         if (!sim.halo[i] && rec.streak(i) == osc.loud_streak && std::abs(rec.last_change(i)) > loud) {
@@ -272,7 +270,7 @@ class SlabExchange {
     for (auto i : fluid)
       for (int d = 0; d < D; ++d) o[d] = std::min(o[d], P.x[d][i]);
     std::vector<std::int64_t> k(fluid.size());
-    for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell_x(P.x[0][fluid[q]], o[0]);
+    for (std::size_t q = 0; q < fluid.size(); ++q) k[q] = cell(P.x[0][fluid[q]], o[0]);
     const std::vector<std::int64_t> cuts = cuts_.first(k, o[0]);
     const auto [lo, hi] = cuts_.slab(comm_.rank(), cuts);
     std::vector<std::uint32_t> keep;
@@ -285,13 +283,20 @@ class SlabExchange {
     return keep;
   }
 
-  std::int64_t cell_x(double x, double o) const { return std::max<std::int64_t>(0, static_cast<std::int64_t>((x - o) * inv_)); }
+  // The fluid grid's cells per metre along each axis (as SortedCells computes them: the same bits).
+  static std::array<double, D> cells_per_metre(double h) {
+    std::array<double, D> inv;
+    for (int d = 0; d < D; ++d) inv[d] = static_cast<double>(d == 0 ? PairLoop<D>::kCellSub : 1) / (2.0 * h);
+    return inv;
+  }
+  // A coordinate's cell along axis d (as the grid's, clamped at its lower edge).
+  std::int64_t cell(double x, double o, int d = 0) const {
+    return std::max<std::int64_t>(0, static_cast<std::int64_t>((x - o) * inv_[d]));
+  }
   std::uint64_t cell_key(const Particles<D>& P, std::size_t i, const std::array<double, D>& o) const {
     std::uint64_t key = 0;
-    for (int d = D - 1; d >= 0; --d) {
-      const auto c = static_cast<std::uint64_t>(std::max<std::int64_t>(0, static_cast<std::int64_t>((P.x[d][i] - o[d]) * inv_d_[d])));
-      key = (key << 21) | std::min<std::uint64_t>(c, (1u << 21) - 1);
-    }
+    for (int d = D - 1; d >= 0; --d)
+      key = (key << 21) | std::min<std::uint64_t>(static_cast<std::uint64_t>(cell(P.x[d][i], o[d], d)), (1u << 21) - 1);
     return key;
   }
 
@@ -354,8 +359,7 @@ class SlabExchange {
   }
 
   const Comm& comm_;
-  double inv_;                    // cells per metre along x (the fluid grid's)
-  std::array<double, D> inv_d_{};
+  std::array<double, D> inv_;     // the fluid grid's cells per metre
   std::int64_t window_, near_;    // the halo and the exact reach, in cells along x
   SlabCuts cuts_;
   struct {

@@ -34,7 +34,7 @@ void Simulation<D>::replace_fluid(const std::vector<const std::byte*>& rows, std
 
 template <int D>
 void Simulation<D>::replace_fluid(const std::vector<std::uint32_t>& keep, const std::vector<const std::byte*>& rows,
-                                  std::vector<std::uint8_t> halo) {
+                                  std::vector<std::uint8_t> halo, const std::array<double, D>* origin) {
   const std::size_t n = rows.size(), old = this->nf, tail = this->P.size() - old;
   std::size_t off = 0;
   for_each_row_array([&](auto& a, bool shared) {
@@ -59,7 +59,7 @@ void Simulation<D>::replace_fluid(const std::vector<std::uint32_t>& keep, const 
   for (auto& b : xsph_new_) b.resize(n);
   this->halo = std::move(halo);
   build_boundary_grid();
-  sort_particles(/*with_rates=*/true);
+  sort_particles(/*with_rates=*/true, origin);
 }
 
 template std::size_t Simulation<2>::fluid_row_bytes();
@@ -69,8 +69,8 @@ template void Simulation<3>::pack_fluid(const std::vector<std::uint32_t>&, Bytes
 template void Simulation<2>::replace_fluid(const std::vector<const std::byte*>&, std::vector<std::uint8_t>);
 template void Simulation<3>::replace_fluid(const std::vector<const std::byte*>&, std::vector<std::uint8_t>);
 template void Simulation<2>::replace_fluid(const std::vector<std::uint32_t>&, const std::vector<const std::byte*>&,
-                                           std::vector<std::uint8_t>);
+                                           std::vector<std::uint8_t>, const std::array<double, 2>*);
 template void Simulation<3>::replace_fluid(const std::vector<std::uint32_t>&, const std::vector<const std::byte*>&,
-                                           std::vector<std::uint8_t>);
+                                           std::vector<std::uint8_t>, const std::array<double, 3>*);
 
 }  // namespace sph

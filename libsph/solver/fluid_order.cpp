@@ -8,12 +8,12 @@
 namespace sph {
 
 template <int D>
-void Simulation<D>::sort_particles(bool with_rates) {
+void Simulation<D>::sort_particles(bool with_rates, const std::array<double, D>* origin) {
   const double t0 = omp_get_wtime();
   auto& P = this->P;
   const std::size_t nf = this->nf;
   if (this->comm) {  // every rank's grid on the same cells (parallel/halo_origin.hpp)
-    const std::array<double, D> o = halo_origin<D>(P.x, nf, this->halo, *this->comm);
+    const std::array<double, D> o = origin ? *origin : halo_origin<D>(P.x, nf, this->halo, *this->comm);
     loop_.build(P.x, nf, 2.0 * this->prm.h, &o);
   } else {
     loop_.build(P.x, nf, 2.0 * this->prm.h);
@@ -78,8 +78,8 @@ std::size_t Simulation<D>::compact(const std::vector<std::uint32_t>& keep_all) {
   return removed;
 }
 
-template void Simulation<2>::sort_particles(bool);
-template void Simulation<3>::sort_particles(bool);
+template void Simulation<2>::sort_particles(bool, const std::array<double, 2>*);
+template void Simulation<3>::sort_particles(bool, const std::array<double, 3>*);
 template std::size_t Simulation<2>::compact(const std::vector<std::uint32_t>&);
 template std::size_t Simulation<3>::compact(const std::vector<std::uint32_t>&);
 

@@ -183,9 +183,12 @@ RunResult run_case(Simulation<D>& sim, const RunOptions& o, const RunHooks<D>& h
   // After a step: a checkpoint when one is due or a stop was asked for; true = stop now.
   double last_checkpoint = prog.elapsed();
   auto between_steps = [&]() {
-    const bool stop = comm.agree(hooks.stop_requested && hooks.stop_requested());
-    const bool due = comm.agree((o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
-                                (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s));
+    // root's stop request and checkpoint clock, in one agreement (bit 0 stop, bit 1 due)
+    const int asked = comm.agree(int(hooks.stop_requested && hooks.stop_requested()) |
+                                 int((o.checkpoint_steps > 0 && sim.steps % o.checkpoint_steps == 0) ||
+                                     (o.checkpoint_wall_s > 0 && prog.elapsed() - last_checkpoint >= o.checkpoint_wall_s))
+                                     << 1);
+    const bool stop = asked & 1, due = asked & 2;
     if (stop || due) gather_stale();
     if ((stop || due) && hooks.checkpoint) {
       const double t0 = prog.elapsed();

@@ -50,7 +50,11 @@ class Simulation : public SolverState<D> {
   // cell keeps its place), so that the particles of a grid row are contiguous in memory. The
   // rates acc and drho only with_rates: between the steps' sorts and the passes that follow them
   // they are not read; after fluid is inserted between two steps they are.
-  void sort_particles(bool with_rates = false);
+  // origin: a distributed run's grid origin when it is known (else the ranks compute it).
+  void sort_particles(bool with_rates = false, const std::array<double, D>* origin = nullptr);
+  // The fluid grid's origin (a distributed run's: every rank's, that of all ranks' fluid as it was
+  // at the last sort, which positions have not left since: no step moves them after it).
+  const std::array<double, D>& grid_origin() const { return loop_.grid().origin(); }
 
   // Let the rigid bodies move and open the gates (at the end of the damping phase).
   void release_bodies();
@@ -102,9 +106,9 @@ class Simulation : public SolverState<D> {
   void pack_fluid(const std::vector<std::uint32_t>& idx, Bytes& out);
   void replace_fluid(const std::vector<const std::byte*>& rows, std::vector<std::uint8_t> halo);
   // The same where most rows are particles this solver holds: source k is the fluid particle
-  // keep[k] where rows[k] is null.
+  // keep[k] where rows[k] is null; the grid on `origin` (the fluid's as a whole is unchanged).
   void replace_fluid(const std::vector<std::uint32_t>& keep, const std::vector<const std::byte*>& rows,
-                     std::vector<std::uint8_t> halo);
+                     std::vector<std::uint8_t> halo, const std::array<double, D>* origin = nullptr);
 
   // The density-oscillation record of the fluid, in particle order (a distributed run reduces it).
   const DensityOscillation& oscillation_record() const { return osc_; }
